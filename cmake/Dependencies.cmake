@@ -1,0 +1,19 @@
+# Every dependency comes from a Debian bookworm package (scripts/install-deps).
+find_package(PkgConfig REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS graph)
+find_package(fmt CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+
+# Z3 ships no CMake config on Debian: use pkg-config behind an alias.
+pkg_check_modules(Z3 REQUIRED IMPORTED_TARGET z3)
+if(NOT TARGET mrdfs::z3)
+  add_library(mrdfs::z3 ALIAS PkgConfig::Z3)
+endif()
+
+if(BUILD_TESTING OR NOT DEFINED BUILD_TESTING)
+  find_package(GTest CONFIG REQUIRED)
+  find_package(rapidcheck CONFIG REQUIRED)
+endif()
+find_package(benchmark CONFIG)

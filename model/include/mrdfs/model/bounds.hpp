@@ -1,0 +1,37 @@
+// The paper's arithmetic on an instance: the lower bound of Section IV-A, the
+// bound of Theorem 2 and that of Theorem 3. Exact rational arithmetic where
+// the paper divides (values are returned as numerator/denominator pairs or as
+// doubles for display only).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include "mrdfs/model/uint128.hpp"
+
+namespace mrdfs {
+
+// Returns the binomial coefficient C(n, m) (0 if m > n); nullopt on overflow.
+std::optional<std::uint64_t> binomial(std::uint64_t n, std::uint64_t m);
+
+// A non-negative rational number p / q with q > 0, compared exactly.
+struct Rational {
+  std::uint64_t p = 0;
+  std::uint64_t q = 1;
+  double value() const { return static_cast<double>(p) / static_cast<double>(q); }
+  friend bool operator<(const Rational& a, const Rational& b) {
+    return static_cast<Uint128>(a.p) * b.q < static_cast<Uint128>(b.p) * a.q;
+  }
+  friend bool operator<=(const Rational& a, const Rational& b) { return !(b < a); }
+};
+
+// Lower bound on t_c (Section IV-A): max(2e/k, 2r) on trees, max(e/k, 2r) on graphs.
+Rational lower_bound(std::uint64_t edges, std::uint64_t radius, std::uint64_t robots, bool tree);
+
+// Theorem 2: min(2e, 2e/k + (2/k) C(k+r, k-1)); nullopt if C overflows.
+std::optional<Rational> theorem2_bound(std::uint64_t edges, std::uint64_t radius, std::uint64_t robots);
+
+// Theorem 3 (k = 2): e + r.
+inline std::uint64_t theorem3_bound(std::uint64_t edges, std::uint64_t radius) { return edges + radius; }
+
+}  // namespace mrdfs

@@ -1,0 +1,153 @@
+// The world state of MR-DFS between two steps, as one flat byte string.
+//
+// The checker stores millions of worlds, so a world is a fixed-length array of
+// bytes whose layout depends only on the instance (n vertices, e edges, k robots):
+//
+//   header   8 bytes       time (u32), phase (u8: 0 = genesis, 1 = running), 3 zero bytes
+//   ports    4e bytes      per port slot (2e slots, see Graph::first_slot): flags (u8), departures (u8)
+//   robots   k * (12 + 2n) per robot: vertex (u32), next port (u8), status (u8), 2 zero bytes,
+//                          finish time (u32); then per vertex: original entrance (u8), last left (u8)
+//
+// "Genesis" is time 0 before the robots at root announce (SEMANTICS.md, step 4);
+// every execution starts there. A robot's per-vertex pair is the part of the
+// device at v that concerns robot i (SEMANTICS.md, "The bookkeeping device"); it
+// is stored with the robot so that a permutation of robots is a permutation of
+// whole blocks, which lets the checker canonicalise by sorting blocks.
+// Equal worlds have equal bytes (padding is always zero), so memcmp and a hash of
+// the bytes are exact.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+#include "mrdfs/model/graph.hpp"
+#include "mrdfs/model/rules.hpp"
+
+namespace mrdfs {
+
+// Port flag bits.
+inline constexpr std::uint8_t kFinished = 1;        // x is finished at v
+inline constexpr std::uint8_t kEntered = 2;         // compact device: a robot entered v through x
+inline constexpr std::uint8_t kVertexEntrance = 4;  // Algorithm 2: x is v's original entrance edge
+
+// Original-entrance byte values besides a port number.
+inline constexpr Port kNotVisited = 0xFF;  // robot has never been at v
+inline constexpr Port kNoEntrance = 0xFE;  // robot has been at v and entered no edge (root)
+
+enum class RobotStatus : std::uint8_t { active = 0, terminated = 1 };
+enum class Phase : std::uint8_t { genesis = 0, running = 1 };
+
+inline constexpr std::size_t kMaxRobots = 254;
+
+// Byte offsets of one instance's worlds; all accessors are inline and unchecked.
+struct WorldLayout {
+  std::uint32_t vertices = 0;
+  std::uint32_t slots = 0;
+  std::uint32_t robots = 0;
+  std::uint32_t robots_offset = 0;
+  std::uint32_t block_bytes = 0;
+  std::uint32_t bytes = 0;
+
+  static constexpr std::uint32_t kHeaderBytes = 8;
+  static constexpr std::uint32_t kRobotRecordBytes = 12;
+
+  WorldLayout() = default;
+  WorldLayout(std::size_t vertex_count, std::size_t slot_count, std::size_t robot_count);
+
+  static std::uint32_t load32(const std::uint8_t* p) {
+    std::uint32_t x;
+    std::memcpy(&x, p, 4);
+    return x;
+  }
+  static void store32(std::uint8_t* p, std::uint32_t x) { std::memcpy(p, &x, 4); }
+
+  std::uint32_t time(const std::uint8_t* w) const { return load32(w); }
+  void set_time(std::uint8_t* w, std::uint32_t t) const { store32(w, t); }
+  Phase phase(const std::uint8_t* w) const { return static_cast<Phase>(w[4]); }
+  void set_phase(std::uint8_t* w, Phase p) const { w[4] = static_cast<std::uint8_t>(p); }
+
+  std::uint8_t& flags(std::uint8_t* w, std::size_t slot) const { return w[kHeaderBytes + 2 * slot]; }
+  std::uint8_t flags(const std::uint8_t* w, std::size_t slot) const { return w[kHeaderBytes + 2 * slot]; }
+  std::uint8_t& departures(std::uint8_t* w, std::size_t slot) const {
+    return w[kHeaderBytes + 2 * slot + 1];
+  }
+  std::uint8_t departures(const std::uint8_t* w, std::size_t slot) const {
+    return w[kHeaderBytes + 2 * slot + 1];
+  }
+
+  std::uint8_t* block(std::uint8_t* w, std::size_t robot) const {
+    return w + robots_offset + robot * block_bytes;
+  }
+  const std::uint8_t* block(const std::uint8_t* w, std::size_t robot) const {
+    return w + robots_offset + robot * block_bytes;
+  }
+  Vertex vertex(const std::uint8_t* w, std::size_t robot) const { return load32(block(w, robot)); }
+  void set_vertex(std::uint8_t* w, std::size_t robot, Vertex v) const { store32(block(w, robot), v); }
+  Port next_port(const std::uint8_t* w, std::size_t robot) const { return block(w, robot)[4]; }
+  void set_next_port(std::uint8_t* w, std::size_t robot, Port p) const { block(w, robot)[4] = p; }
+  RobotStatus status(const std::uint8_t* w, std::size_t robot) const {
+    return static_cast<RobotStatus>(block(w, robot)[5]);
+  }
+  void set_status(std::uint8_t* w, std::size_t robot, RobotStatus s) const {
+    block(w, robot)[5] = static_cast<std::uint8_t>(s);
+  }
+  std::uint32_t finish_time(const std::uint8_t* w, std::size_t robot) const {
+    return load32(block(w, robot) + 8);
+  }
+  void set_finish_time(std::uint8_t* w, std::size_t robot, std::uint32_t t) const {
+    store32(block(w, robot) + 8, t);
+  }
+  // Robot i's original entrance edge to v (kNotVisited, kNoEntrance or a port).
+  Port& entrance(std::uint8_t* w, std::size_t robot, Vertex v) const {
+    return block(w, robot)[kRobotRecordBytes + 2 * v];
+  }
+  Port entrance(const std::uint8_t* w, std::size_t robot, Vertex v) const {
+    return block(w, robot)[kRobotRecordBytes + 2 * v];
+  }
+  // The edge by which robot i last left v on a DFS move (kNoPort if never).
+  Port& last_left(std::uint8_t* w, std::size_t robot, Vertex v) const {
+    return block(w, robot)[kRobotRecordBytes + 2 * v + 1];
+  }
+  Port last_left(const std::uint8_t* w, std::size_t robot, Vertex v) const {
+    return block(w, robot)[kRobotRecordBytes + 2 * v + 1];
+  }
+};
+
+// An owned world: exactly layout.bytes bytes.
+using World = std::vector<std::uint8_t>;
+
+// An instance of the model: graph, root, k robots and rules. Immutable.
+class Model {
+ public:
+  // Requires nothing; throws InputError if robots < 1 or > 254, or if
+  // Algorithm 2 is asked for on a graph that is not a tree.
+  Model(Graph graph, std::size_t robots, Rules rules = {});
+
+  const Graph& graph() const { return graph_; }
+  std::size_t robots() const { return layout_.robots; }
+  const Rules& rules() const { return rules_; }
+  const WorldLayout& layout() const { return layout_; }
+
+  // Returns the genesis world: time 0, all robots at root, before announcing.
+  World genesis() const;
+
+  // Returns true iff every robot has terminated (the world has no successor).
+  bool is_final(const std::uint8_t* world) const;
+
+  // Returns the exploration time t_c of a final world (the last finishing time).
+  std::uint32_t exploration_time(const std::uint8_t* world) const;
+
+  // Returns true iff port p is eligible at v: not finished at v and not the
+  // original entrance edge of any robot to v (SEMANTICS.md; per the rules'
+  // device: Algorithm 2 has one entrance per vertex, the compact device reads
+  // its "entered" mark).
+  bool eligible(const std::uint8_t* world, Vertex v, Port p) const;
+
+ private:
+  Graph graph_;
+  Rules rules_;
+  WorldLayout layout_;
+};
+
+}  // namespace mrdfs

@@ -1,0 +1,289 @@
+// The rules of one MR-DFS step, written once (see step.hpp and SEMANTICS.md).
+//
+// Algorithm 1 (graphs) keeps, per robot and vertex, the original entrance edge
+// and the edge last left by; Algorithm 2 (trees) keeps one original entrance
+// edge per vertex. Both keep per exit a finished mark and a departure count.
+#include "mrdfs/model/step.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "mrdfs/model/errors.hpp"
+
+namespace mrdfs {
+
+namespace {
+
+std::size_t slot_of(const Graph& g, Vertex v, Port p) { return g.first_slot(v) + p; }
+
+// Algorithm 2: the port of v marked as v's original entrance (kNoPort if none).
+Port vertex_entrance(const Model& model, const std::uint8_t* w, Vertex v) {
+  const Graph& g = model.graph();
+  for (Port p = 0; p < g.degree(v); ++p)
+    if (model.layout().flags(w, slot_of(g, v, p)) & kVertexEntrance) return p;
+  return kNoPort;
+}
+
+}  // namespace
+
+void move_robots(const Model& model, std::uint8_t* w, Port* arrival_ports) {
+  const WorldLayout& L = model.layout();
+  const Graph& g = model.graph();
+  if (L.phase(w) == Phase::genesis) {
+    L.set_phase(w, Phase::running);
+    for (std::size_t i = 0; i < L.robots; ++i) arrival_ports[i] = kNoPort;
+    return;
+  }
+  L.set_time(w, L.time(w) + 1);
+  for (std::size_t i = 0; i < L.robots; ++i) {
+    if (L.status(w, i) != RobotStatus::active) {
+      arrival_ports[i] = kNoPort;
+      continue;
+    }
+    const PortTarget& t = g.target(L.vertex(w, i), L.next_port(w, i));
+    L.set_vertex(w, i, t.neighbour);
+    L.set_next_port(w, i, kNoPort);
+    arrival_ports[i] = t.back;
+  }
+}
+
+Arrival arrive(const Model& model, std::uint8_t* w, RobotId i, Port x) {
+  const WorldLayout& L = model.layout();
+  const Graph& g = model.graph();
+  if (L.status(w, i) != RobotStatus::active) return Arrival::none;
+  Vertex v = L.vertex(w, i);
+  Port& entrance = L.entrance(w, i, v);
+  if (x == kNoPort) {  // time 0 at root (SEMANTICS.md step 4)
+    entrance = kNoEntrance;
+    return Arrival::first_visit;
+  }
+  std::uint8_t& flags = L.flags(w, slot_of(g, v, x));
+  if (model.rules().compact_device) flags |= kEntered;
+
+  if (model.rules().algorithm == Algorithm::tree) {
+    // Algorithm 2, lines 3-8. "Not visited by any robot before": no port of v
+    // carries the entrance mark yet (v != root; root counts as visited).
+    bool robot_was_here = entrance != kNotVisited;
+    if (v != g.root() && vertex_entrance(model, w, v) == kNoPort) flags |= kVertexEntrance;
+    if (robot_was_here) {
+      flags |= kFinished;
+      return Arrival::return_;
+    }
+    entrance = x;
+    return Arrival::first_visit;
+  }
+
+  // Algorithm 1, lines 2-10.
+  if (entrance == kNotVisited) {
+    entrance = x;
+    return Arrival::first_visit;
+  }
+  Port& last_left = L.last_left(w, i, v);
+  flags |= kFinished;
+  if (x != last_left) {
+    if (model.rules().literal_bounce) last_left = x;
+    L.set_next_port(w, i, x);
+    return Arrival::bounce;
+  }
+  return Arrival::return_;
+}
+
+Port retreat_port(const Model& model, const std::uint8_t* w, RobotId i) {
+  const WorldLayout& L = model.layout();
+  Vertex v = L.vertex(w, i);
+  if (v == model.graph().root()) return kNoPort;
+  if (model.rules().algorithm == Algorithm::tree) return vertex_entrance(model, w, v);
+  return L.entrance(w, i, v);
+}
+
+std::size_t allowed_ports(const Model& model, const std::uint8_t* w, RobotId i, Port* out) {
+  const WorldLayout& L = model.layout();
+  const Graph& g = model.graph();
+  Vertex v = L.vertex(w, i);
+  std::size_t n = 0;
+  unsigned fewest = 0x100;
+  for (Port p = 0; p < g.degree(v); ++p) {
+    if (!model.eligible(w, v, p)) continue;
+    if (model.rules().no_preference) {
+      out[n++] = p;
+      continue;
+    }
+    unsigned d = L.departures(w, slot_of(g, v, p));
+    if (d < fewest) {
+      fewest = d;
+      n = 0;
+    }
+    if (d == fewest) out[n++] = p;
+  }
+  if (n == 0) out[n++] = retreat_port(model, w, i);
+  return n;
+}
+
+Choice choice_kind(const Model& model, const std::uint8_t* w, RobotId i, Port p) {
+  if (p == kNoPort) return Choice::terminate;
+  return p == retreat_port(model, w, i) ? Choice::retreat : Choice::explore;
+}
+
+void announce(const Model& model, std::uint8_t* w, RobotId i, Port p) {
+  const WorldLayout& L = model.layout();
+  const Graph& g = model.graph();
+  Vertex v = L.vertex(w, i);
+  switch (choice_kind(model, w, i, p)) {
+    case Choice::terminate:
+      L.set_status(w, i, RobotStatus::terminated);
+      L.set_finish_time(w, i, L.time(w));
+      L.set_next_port(w, i, kNoPort);
+      return;
+    case Choice::explore: {
+      std::uint8_t& d = L.departures(w, slot_of(g, v, p));
+      if (d == 0xFF)
+        throw ModelLimit("departure counter of port " + std::to_string(p) + " at vertex " +
+                         std::to_string(v) + " would exceed 255");
+      ++d;
+      break;
+    }
+    case Choice::retreat:
+      break;
+  }
+  if (model.rules().algorithm == Algorithm::graph) L.last_left(w, i, v) = p;
+  L.set_next_port(w, i, p);
+}
+
+namespace {
+
+std::string departures_text(unsigned n) {
+  return std::to_string(n) + (n == 1 ? " departure" : " departures");
+}
+
+const char* was_were(std::size_t n) { return n == 1 ? " was" : " were"; }
+
+std::string port_list(const Model& model, const std::uint8_t* w, Vertex v, const Port* ports,
+                      std::size_t n) {
+  std::string s;
+  for (std::size_t j = 0; j < n; ++j) {
+    if (!s.empty()) s += ", ";
+    if (ports[j] == kNoPort) {
+      s += "terminate";
+      continue;
+    }
+    s += "port " + std::to_string(ports[j]);
+    if (model.eligible(w, v, ports[j]))
+      s += " (" + departures_text(model.layout().departures(w, model.graph().first_slot(v) + ports[j])) +
+           ")";
+  }
+  return s;
+}
+
+// Explains why robot i may not announce p (p is not among allowed[0..n)).
+std::string explain_refusal(const Model& model, const std::uint8_t* w, RobotId i, Port p,
+                            const Port* allowed, std::size_t n) {
+  const WorldLayout& L = model.layout();
+  const Graph& g = model.graph();
+  Vertex v = L.vertex(w, i);
+  std::string who = "robot " + std::to_string(i) + " at vertex " + std::to_string(v) + " at t = " +
+                    std::to_string(L.time(w));
+  const char* line13 = model.rules().algorithm == Algorithm::tree ? "Algorithm 2 line 10"
+                                                                  : "Algorithm 1 line 13";
+  const char* line15 = model.rules().algorithm == Algorithm::tree ? "Algorithm 2 line 12"
+                                                                  : "Algorithm 1 line 15";
+  if (p != kNoPort && p >= g.degree(v))
+    return who + " took port " + std::to_string(p) + ", but the vertex has only " +
+           std::to_string(g.degree(v)) + " ports";
+  bool some_eligible = model.eligible(w, v, allowed[0]) && allowed[0] != kNoPort;
+  if (p == kNoPort) {
+    if (some_eligible)
+      return who + " terminated while " + port_list(model, w, v, allowed, n) + was_were(n) +
+             " eligible: " + line13;
+    return who + " terminated away from the root; it must return by its original entrance edge (" +
+           line15 + ")";
+  }
+  if (!some_eligible)
+    return who + " took port " + std::to_string(p) + ", but no edge is eligible there, so it must " +
+           (allowed[0] == kNoPort ? std::string("terminate at the root")
+                                  : "return by its original entrance edge, port " +
+                                        std::to_string(allowed[0])) +
+           " (" + line15 + ")";
+  if (!model.eligible(w, v, p)) {
+    std::uint8_t f = L.flags(w, g.first_slot(v) + p);
+    std::string why = (f & kFinished) ? "it is finished at v" : "it is an original entrance edge to v";
+    return who + " took port " + std::to_string(p) + ", which is not eligible (" + why + ") while " +
+           port_list(model, w, v, allowed, n) + was_were(n) + ": eligibility, " + line13;
+  }
+  return who + " took port " + std::to_string(p) + " with " +
+         departures_text(L.departures(w, g.first_slot(v) + p)) + " while " +
+         port_list(model, w, v, allowed, n) + was_were(n) + " eligible: least-used rule, " + line13;
+}
+
+}  // namespace
+
+std::optional<StepViolation> perform_step(const Model& model, std::uint8_t* out,
+                                          const StepChoices& choices,
+                                          std::vector<Arrival>* arrivals) {
+  const WorldLayout& L = model.layout();
+  const std::size_t k = L.robots;
+  std::vector<Port> arrival(k);
+  move_robots(model, out, arrival.data());
+  const bool interleaved = model.rules().interleaved;
+
+  std::vector<Arrival> kind(k, Arrival::none);
+  if (!interleaved)
+    for (std::size_t i = 0; i < k; ++i) kind[i] = arrive(model, out, static_cast<RobotId>(i), arrival[i]);
+
+  // Who must appear in the announcements: choosers (or, interleaved, every
+  // robot that moved).
+  std::vector<std::uint8_t> pending(k, 0);
+  for (std::size_t i = 0; i < k; ++i) {
+    bool moved = L.status(out, i) == RobotStatus::active;
+    pending[i] = interleaved ? moved : announces(kind[i]);
+  }
+  std::vector<Port> allowed(256);
+  for (const VertexChoices& vc : choices) {
+    if (vc.order.size() != vc.ports.size())
+      return StepViolation{0, vc.vertex, "the announcements at vertex " + std::to_string(vc.vertex) +
+                                             " list " + std::to_string(vc.order.size()) +
+                                             " robots but " + std::to_string(vc.ports.size()) +
+                                             " ports"};
+    for (std::size_t j = 0; j < vc.order.size(); ++j) {
+      RobotId i = vc.order[j];
+      Port p = vc.ports[j];
+      if (i >= k) return StepViolation{i, vc.vertex, "robot " + std::to_string(i) + " does not exist"};
+      if (L.vertex(out, i) != vc.vertex || !pending[i])
+        return StepViolation{i, vc.vertex,
+                             "robot " + std::to_string(i) + " announces at vertex " +
+                                 std::to_string(vc.vertex) + " at t = " + std::to_string(L.time(out)) +
+                                 ", but it " +
+                                 (L.vertex(out, i) != vc.vertex
+                                      ? "stands at vertex " + std::to_string(L.vertex(out, i))
+                                      : std::string("does not announce there now (it bounced, "
+                                                    "terminated, or already announced)")) };
+      pending[i] = 0;
+      if (interleaved) kind[i] = arrive(model, out, i, arrival[i]);
+      if (kind[i] == Arrival::bounce) {
+        if (p != L.next_port(out, i))
+          return StepViolation{i, vc.vertex,
+                               "robot " + std::to_string(i) + " at vertex " + std::to_string(vc.vertex) +
+                                   " at t = " + std::to_string(L.time(out)) + " bounced in through port " +
+                                   std::to_string(L.next_port(out, i)) + " and must go straight back " +
+                                   "through it, but took " +
+                                   (p == kNoPort ? std::string("none") : "port " + std::to_string(p)) +
+                                   " (Algorithm 1 line 3)"};
+        continue;
+      }
+      std::size_t n = allowed_ports(model, out, i, allowed.data());
+      if (std::find(allowed.begin(), allowed.begin() + static_cast<std::ptrdiff_t>(n), p) ==
+          allowed.begin() + static_cast<std::ptrdiff_t>(n))
+        return StepViolation{i, vc.vertex, explain_refusal(model, out, i, p, allowed.data(), n)};
+      announce(model, out, i, p);
+    }
+  }
+  for (std::size_t i = 0; i < k; ++i)
+    if (pending[i])
+      return StepViolation{static_cast<RobotId>(i), L.vertex(out, i),
+                           "robot " + std::to_string(i) + " at vertex " +
+                               std::to_string(L.vertex(out, i)) + " at t = " +
+                               std::to_string(L.time(out)) + " must announce but no announcement lists it"};
+  if (arrivals) *arrivals = kind;
+  return std::nullopt;
+}
+
+}  // namespace mrdfs

@@ -1,0 +1,15 @@
+# Tests mirror the source folders. Labels: unit, property, exhaustive, proof, slow.
+include(GoogleTest)
+
+# mrdfs_test(NAME LABEL label SOURCES ... LIBS ...)
+function(mrdfs_test name)
+  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(model)
+add_subdirectory(generators)
+add_subdirectory(checker)
+add_subdirectory(cli)
