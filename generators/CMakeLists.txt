@@ -1,0 +1,23 @@
+# Instances: exhaustive enumerators (trees by level sequences, graphs by nauty),
+# families, random instances and graph files.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NAUTY REQUIRED IMPORTED_TARGET nauty)
+
+add_library(mrdfs_generators
+  src/random.cpp
+  src/port_conventions.cpp
+  src/rooted_trees.cpp
+  src/connected_graphs.cpp
+  src/automorphism_orbits.cpp
+  src/rooted_graphs.cpp
+  src/families.cpp
+  src/random_families.cpp
+  src/graph6.cpp
+  src/dot.cpp
+  src/edge_list.cpp
+  src/graph_file.cpp
+)
+add_library(mrdfs::generators ALIAS mrdfs_generators)
+target_include_directories(mrdfs_generators PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(mrdfs_generators PUBLIC mrdfs::model PRIVATE PkgConfig::NAUTY)
