@@ -1,5 +1,5 @@
 # Instances: exhaustive enumerators (trees by level sequences, graphs by nauty),
-# families, random instances and graph files.
+# families, random instances, graph files, and the instance language.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(NAUTY REQUIRED IMPORTED_TARGET nauty)
 
@@ -16,6 +16,11 @@ add_library(mrdfs_generators
   src/dot.cpp
   src/edge_list.cpp
   src/graph_file.cpp
+  src/spec_syntax.cpp
+  src/family_table.cpp
+  src/instance_streams.cpp
+  src/instances.cpp
+  src/instance_language_help.cpp
 )
 add_library(mrdfs::generators ALIAS mrdfs_generators)
 target_include_directories(mrdfs_generators PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -1,0 +1,53 @@
+// InstanceSource: the specs' streams one after another; single_instance: a
+// spec that must name exactly one graph (docs/instances.md).
+#include "mrdfs/generators/instances.hpp"
+
+#include "instance_streams.hpp"
+#include "mrdfs/model/errors.hpp"
+
+namespace mrdfs::generators {
+
+InstanceSource::InstanceSource() = default;
+InstanceSource::InstanceSource(InstanceSource&&) noexcept = default;
+InstanceSource& InstanceSource::operator=(InstanceSource&&) noexcept = default;
+InstanceSource::~InstanceSource() = default;
+
+InstanceSource InstanceSource::parse(const std::vector<std::string>& specs) {
+  InstanceSource source;
+  for (const std::string& text : specs) {
+    const ParsedSpec spec = parse_spec(text);
+    std::unique_ptr<SpecStream> stream = spec.family->open(spec);
+    if (spec.index) stream = select_index(std::move(stream), *spec.index, spec.text);
+    source.streams_.push_back(std::move(stream));
+  }
+  return source;
+}
+
+bool InstanceSource::next(Instance& out) {
+  for (; current_ < streams_.size(); ++current_)
+    if (streams_[current_]->next(out)) return true;
+  return false;
+}
+
+std::optional<std::uint64_t> InstanceSource::count() const {
+  std::uint64_t total = 0;
+  for (const auto& stream : streams_) {
+    const std::optional<std::uint64_t> count = stream->count();
+    if (!count || *count > UINT64_MAX - total) return std::nullopt;
+    total += *count;
+  }
+  return total;
+}
+
+Graph single_instance(const std::string& spec) {
+  InstanceSource source = InstanceSource::parse({spec});
+  Instance first, second;
+  if (!source.next(first))
+    throw InputError(spec + ": names no instance (expected a spec naming exactly one)");
+  if (source.next(second))
+    throw InputError(spec + ": names more than one instance (" + first.name + ", " + second.name +
+                     ", ...; expected exactly one: give single values or index=I)");
+  return std::move(first.graph);
+}
+
+}  // namespace mrdfs::generators
