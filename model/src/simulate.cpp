@@ -5,36 +5,58 @@
 
 namespace mrdfs {
 
+EdgeUsage::EdgeUsage(const Model& model)
+    : model_(model), used_(model.graph().edge_count() * model.robots(), 0) {}
+
+std::size_t EdgeUsage::add(const StepRecord& record) {
+  const std::size_t k = model_.robots();
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < k; ++i) {
+    if (record.moved[i] == kNoPort) continue;
+    ++moved;
+    used_[model_.graph().target(record.from[i], record.moved[i]).edge * k + i] = 1;
+  }
+  return moved;
+}
+
+std::vector<std::uint32_t> EdgeUsage::multiplicity() const {
+  const std::size_t k = model_.robots();
+  std::vector<std::uint32_t> m(model_.graph().edge_count(), 0);
+  for (std::size_t e = 0; e < m.size(); ++e)
+    for (std::size_t i = 0; i < k; ++i) m[e] += used_[e * k + i];
+  return m;
+}
+
+RunSummary summarize(const Model& model, const std::uint8_t* w, const EdgeUsage& usage,
+                     std::uint64_t moves, std::uint64_t steps) {
+  RunSummary summary;
+  summary.complete = model.is_final(w);
+  summary.moves = moves;
+  summary.steps = steps;
+  summary.multiplicity = usage.multiplicity();
+  const std::size_t k = model.robots();
+  summary.finish_times.resize(k);
+  for (std::size_t i = 0; i < k; ++i) summary.finish_times[i] = model.layout().finish_time(w, i);
+  if (summary.complete) summary.exploration_time = model.exploration_time(w);
+  return summary;
+}
+
 RunSummary run_policy(const Model& model, Policy& policy, std::uint64_t max_steps, World& world,
                       const StepObserver& observe) {
-  const WorldLayout& L = model.layout();
-  const Graph& g = model.graph();
-  const std::size_t k = model.robots();
   world = model.genesis();
-  RunSummary summary;
-  // used[edge * k + robot]: robot has traversed edge.
-  std::vector<std::uint8_t> used(g.edge_count() * k, 0);
+  EdgeUsage usage(model);
+  std::uint64_t moves = 0, steps = 0;
   StepRecord record;
-  // Genesis is not a step of time; it is always performed.
-  for (std::uint64_t s = 0; !model.is_final(world.data()); ++s) {
-    if (s > max_steps) return summary;
+  // Genesis (the announcements at time 0) is not a step of time; steps counts
+  // the steps of time taken.
+  while (!model.is_final(world.data()) && steps < max_steps) {
+    bool genesis = model.layout().phase(world.data()) == Phase::genesis;
     policy_step(model, world.data(), policy, record);
-    for (std::size_t i = 0; i < k; ++i) {
-      if (record.moved[i] == kNoPort) continue;
-      ++summary.moves;
-      used[g.target(record.from[i], record.moved[i]).edge * k + i] = 1;
-    }
-    if (L.phase(world.data()) == Phase::running && record.time > 0) ++summary.steps;
+    moves += usage.add(record);
+    if (!genesis) ++steps;
     if (observe) observe(record, world.data());
   }
-  summary.complete = true;
-  summary.exploration_time = model.exploration_time(world.data());
-  summary.finish_times.resize(k);
-  for (std::size_t i = 0; i < k; ++i) summary.finish_times[i] = L.finish_time(world.data(), i);
-  summary.multiplicity.assign(g.edge_count(), 0);
-  for (std::size_t e = 0; e < g.edge_count(); ++e)
-    for (std::size_t i = 0; i < k; ++i) summary.multiplicity[e] += used[e * k + i];
-  return summary;
+  return summarize(model, world.data(), usage, moves, steps);
 }
 
 }  // namespace mrdfs

@@ -18,6 +18,24 @@ struct RunSummary {
   std::uint64_t steps = 0;
 };
 
+// Counts which robots traversed which edges, step by step.
+class EdgeUsage {
+ public:
+  explicit EdgeUsage(const Model& model);
+  // Records the traversals of one step; returns how many robots moved.
+  std::size_t add(const StepRecord& record);
+  // By edge id: the number of distinct robots that traversed it.
+  std::vector<std::uint32_t> multiplicity() const;
+
+ private:
+  const Model& model_;
+  std::vector<std::uint8_t> used_;  // used_[edge * k + robot]
+};
+
+// Returns the summary of a finished (or cut-off) run from its final world.
+RunSummary summarize(const Model& model, const std::uint8_t* final_world, const EdgeUsage& usage,
+                     std::uint64_t moves, std::uint64_t steps);
+
 // Called after each step with its record and the world after it.
 using StepObserver = std::function<void(const StepRecord&, const std::uint8_t* world)>;
 

@@ -1,0 +1,9 @@
+# State-space search over the model, traces and replay. Knows no claim by name.
+add_library(mrdfs_checker
+  src/draw.cpp
+  src/trace.cpp
+  src/search.cpp
+)
+add_library(mrdfs::checker ALIAS mrdfs_checker)
+target_include_directories(mrdfs_checker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(mrdfs_checker PUBLIC mrdfs::model nlohmann_json::nlohmann_json PRIVATE fmt::fmt)

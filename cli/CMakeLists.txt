@@ -1,0 +1,12 @@
+# The `mrdfs` command.
+add_executable(mrdfs
+  main.cpp
+  options.cpp
+  output.cpp
+  simulate_command.cpp
+  replay_command.cpp
+  generate_command.cpp
+)
+target_compile_definitions(mrdfs PRIVATE MRDFS_VERSION="${PROJECT_VERSION}")
+target_link_libraries(mrdfs PRIVATE mrdfs::checker mrdfs::generators mrdfs::model
+                      CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

@@ -1,0 +1,19 @@
+// The subcommands of `mrdfs`. Each lives in its own file and registers itself
+// on the application; main.cpp lists them.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace mrdfs::cli {
+
+// Thrown by a subcommand's callback to end the program with an exit status
+// (0 holds / done, 1 counterexample, 2 bad input, 3 incomplete).
+struct CommandResult {
+  int exit_code;
+};
+
+void register_simulate(CLI::App& app);
+void register_replay(CLI::App& app);
+void register_generate(CLI::App& app);
+
+}  // namespace mrdfs::cli

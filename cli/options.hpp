@@ -1,0 +1,23 @@
+// Option values shared by several subcommands, parsed with messages that name
+// the option and what was expected.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "mrdfs/model/rules.hpp"
+#include "mrdfs/model/world.hpp"
+
+namespace mrdfs::cli {
+
+// Returns the rules for --variant and --algorithm; throws InputError naming
+// the unknown variant and listing the known ones.
+Rules parse_rules(const std::string& variant, int algorithm);
+
+// The --variant help text, from the table of rule variants.
+std::string variant_help();
+
+// Returns the graph of --graph FILE or --family SPEC (exactly one must be given).
+Graph load_instance(const std::string& graph_file, const std::string& family);
+
+}  // namespace mrdfs::cli

@@ -1,0 +1,157 @@
+// Shared output of the CLI (see output.hpp).
+#include "output.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <ostream>
+
+#include "mrdfs/model/bounds.hpp"
+#include "mrdfs/model/errors.hpp"
+
+namespace mrdfs::cli {
+
+AtomicFile::AtomicFile(std::string path)
+    : path_(std::move(path)), temporary_(path_ + ".partial." + std::to_string(::getpid())) {
+  out_.open(temporary_, std::ios::binary | std::ios::trunc);
+  if (!out_) throw InputError(path_ + ": cannot write this file");
+}
+
+AtomicFile::~AtomicFile() {
+  if (!committed_) {
+    out_.close();
+    std::remove(temporary_.c_str());
+  }
+}
+
+void AtomicFile::commit() {
+  out_.flush();
+  if (!out_) throw InputError(path_ + ": writing failed");
+  out_.close();
+  if (std::rename(temporary_.c_str(), path_.c_str()) != 0)
+    throw InputError(path_ + ": cannot move the finished file into place");
+  committed_ = true;
+}
+
+void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
+  AtomicFile file(path);
+  write(file.stream());
+  file.commit();
+}
+
+void make_directory(const std::string& path) {
+  std::error_code error;
+  std::filesystem::create_directories(path, error);
+  if (error || !std::filesystem::is_directory(path))
+    throw InputError(path + ": cannot create this directory (" + error.message() + ")");
+}
+
+void print_step_table_header(std::ostream& out, const Model& model) {
+  out << fmt::format("{:>5}", "t");
+  for (std::size_t i = 0; i < model.robots(); ++i) out << fmt::format("  {:<12}", fmt::format("robot {}", i));
+  out << "  new finished marks\n";
+}
+
+void print_step_table_row(std::ostream& out, const Model& model, const StepRecord& record,
+                          const std::uint8_t* w) {
+  const WorldLayout& L = model.layout();
+  const Graph& g = model.graph();
+  out << fmt::format("{:>5}", record.time);
+  for (std::size_t i = 0; i < model.robots(); ++i) {
+    Vertex v = L.vertex(w, i);
+    std::string cell;
+    if (L.status(w, i) == RobotStatus::terminated) {
+      cell = L.finish_time(w, i) == record.time ? fmt::format("{} done", v) : "-";
+    } else {
+      Port p = L.next_port(w, i);
+      char kind = 'e';
+      if (record.arrival[i] == Arrival::bounce)
+        kind = 'b';
+      else if (choice_kind(model, w, static_cast<RobotId>(i), p) == Choice::retreat)
+        kind = 'r';
+      cell = fmt::format("{}>{} p{} {}", v, g.target(v, p).neighbour, p, kind);
+    }
+    out << fmt::format("  {:<12}", cell);
+  }
+  std::string marks;
+  for (std::size_t i = 0; i < model.robots(); ++i) {
+    if (record.arrival[i] != Arrival::bounce && record.arrival[i] != Arrival::return_) continue;
+    Vertex v = L.vertex(w, i);
+    std::string mark = fmt::format("{}:{}-{}", v, v, g.target(v, record.arrival_port[i]).neighbour);
+    if (marks.find(mark) == std::string::npos) marks += (marks.empty() ? "" : " ") + mark;
+  }
+  out << "  " << marks << '\n';
+}
+
+namespace {
+
+std::string rational_text(const Rational& r) {
+  if (r.p % r.q == 0) return std::to_string(r.p / r.q);
+  return fmt::format("{}/{} ({:.2f})", r.p, r.q, r.value());
+}
+
+}  // namespace
+
+void print_summary(std::ostream& out, const Model& model, const RunSummary& s) {
+  const Graph& g = model.graph();
+  const std::size_t e = g.edge_count(), r = g.radius(), k = model.robots();
+  out << fmt::format("instance: {} vertices, e = {} edges, radius r = {}, {}; k = {} robots; rules: "
+                     "Algorithm {}, {}\n",
+                     g.vertex_count(), e, r, g.is_tree() ? "a tree" : "not a tree", k,
+                     static_cast<int>(model.rules().algorithm), model.rules().variant_name());
+  if (!s.complete) {
+    out << fmt::format("incomplete: stopped after {} steps with robots still active\n", s.steps);
+    return;
+  }
+  out << fmt::format("exploration time t_c = {}\n", s.exploration_time);
+  out << "finishing times:";
+  for (std::size_t i = 0; i < k; ++i) out << fmt::format(" r{}={}", i, s.finish_times[i]);
+  out << "\nmultiplicity (distinct robots per edge):";
+  for (EdgeId id = 0; id < e; ++id)
+    out << fmt::format(" {}-{}:{}", g.edge(id).u, g.edge(id).v, s.multiplicity[id]);
+  out << '\n';
+  Rational lower = lower_bound(e, r, k, g.is_tree());
+  out << fmt::format("lower bound max({}e/k, 2r) = {}\n", g.is_tree() ? "2" : "", rational_text(lower));
+  out << fmt::format("single-robot DFS 2e = {}\n", 2 * e);
+  if (g.is_tree()) {
+    if (auto t2 = theorem2_bound(e, r, k))
+      out << fmt::format("Theorem 2 min(2e, 2e/k + (2/k)C(k+r,k-1)) = {}\n", rational_text(*t2));
+    if (k == 2) out << fmt::format("Theorem 3 e + r = {}\n", theorem3_bound(e, r));
+  }
+}
+
+std::string summary_json(const Model& model, const RunSummary& s, const std::string& policy) {
+  const Graph& g = model.graph();
+  const std::size_t e = g.edge_count(), r = g.radius(), k = model.robots();
+  nlohmann::json bounds;
+  Rational lower = lower_bound(e, r, k, g.is_tree());
+  bounds["lower"] = lower.value();
+  bounds["single_robot_dfs"] = 2 * e;
+  if (g.is_tree()) {
+    if (auto t2 = theorem2_bound(e, r, k)) bounds["theorem2"] = t2->value();
+    if (k == 2) bounds["theorem3"] = theorem3_bound(e, r);
+  }
+  nlohmann::json j = {
+      {"complete", s.complete},
+      {"vertices", g.vertex_count()},
+      {"edges", e},
+      {"radius", r},
+      {"tree", g.is_tree()},
+      {"robots", k},
+      {"algorithm", static_cast<int>(model.rules().algorithm)},
+      {"variant", model.rules().variant_name()},
+      {"policy", policy},
+      {"exploration_time", s.complete ? nlohmann::json(s.exploration_time) : nlohmann::json(nullptr)},
+      {"finish_times", s.finish_times},
+      {"multiplicity", s.multiplicity},
+      {"moves", s.moves},
+      {"steps", s.steps},
+      {"bounds", bounds},
+  };
+  return j.dump(2);
+}
+
+}  // namespace mrdfs::cli

@@ -1,0 +1,84 @@
+// `mrdfs replay`: replays a trace through the model, verifying every step,
+// and prints the same table and summary as `mrdfs simulate`.
+#include <fmt/format.h>
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "mrdfs/checker/draw.hpp"
+#include "mrdfs/checker/trace.hpp"
+#include "mrdfs/model/errors.hpp"
+#include "mrdfs/model/simulate.hpp"
+#include "output.hpp"
+
+namespace mrdfs::cli {
+
+namespace {
+
+struct ReplayOptions {
+  std::string trace;
+  std::string dot_dir;
+  bool json = false, no_table = false;
+};
+
+int run_replay(const ReplayOptions& o) {
+  std::ifstream in(o.trace);
+  if (!in) throw InputError(o.trace + ": cannot read this file");
+  Trace trace = read_trace(in, o.trace);
+  Model model(trace.header.graph, trace.header.robots, trace.header.rules);
+  Replay replay = replay_trace(model, trace, o.trace);
+  if (!o.dot_dir.empty()) make_directory(o.dot_dir);
+
+  const bool table = !o.json && !o.no_table;
+  if (table) print_step_table_header(std::cout, model);
+  EdgeUsage usage(model);
+  std::uint64_t moves = 0, steps = 0;
+  for (std::size_t s = 0; s < replay.records.size(); ++s) {
+    const StepRecord& record = replay.records[s];
+    moves += usage.add(record);
+    if (s > 0) ++steps;
+    if (table) print_step_table_row(std::cout, model, record, replay.worlds[s].data());
+    if (!o.dot_dir.empty())
+      write_file_atomically(fmt::format("{}/step-{:05}.dot", o.dot_dir, record.time), [&](std::ostream& out) {
+        write_world_dot(out, model, replay.worlds[s].data(), fmt::format("t = {}", record.time));
+      });
+  }
+  World last = replay.worlds.empty() ? model.genesis() : replay.worlds.back();
+  RunSummary summary = summarize(model, last.data(), usage, moves, steps);
+  if (o.json)
+    std::cout << summary_json(model, summary, trace.header.policy) << '\n';
+  else {
+    print_summary(std::cout, model, summary);
+    if (replay.complete) std::cout << "replay: every step conforms to the model\n";
+  }
+  if (!replay.complete) {
+    std::cerr << fmt::format("mrdfs replay: incomplete: {} ends at t = {} before every robot has "
+                             "terminated\n",
+                             o.trace, replay.records.empty() ? 0 : replay.records.back().time);
+    return 3;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_replay(CLI::App& app) {
+  auto o = std::make_shared<ReplayOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "replay",
+      "Replay a JSON Lines trace (docs/trace-format.md) through the reference model, verifying\n"
+      "every step: with recorded announcements, each must follow the rules; without, each joint\n"
+      "move must be one the model allows. Prints the same table and summary as simulate.\n"
+      "Exit status: 0 the trace replays to termination, 2 it does not replay (the step and the\n"
+      "rule are named), 3 it ends before every robot has terminated.");
+  cmd->add_option("trace", o->trace, "The trace file")->required()->type_name("TRACE");
+  cmd->add_option("--dot-dir", o->dot_dir, "Write one Graphviz DOT drawing per time step into DIR")
+      ->type_name("DIR");
+  cmd->add_flag("--json", o->json, "Print only the summary, as one JSON object");
+  cmd->add_flag("--no-table", o->no_table, "Do not print the step table");
+  cmd->callback([o] { throw CommandResult{run_replay(*o)}; });
+}
+
+}  // namespace mrdfs::cli

@@ -1,0 +1,119 @@
+// `mrdfs simulate`: one execution under a deterministic policy, printed as a
+// step table and a summary, optionally written as a trace and drawn per step.
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "mrdfs/checker/draw.hpp"
+#include "mrdfs/checker/trace.hpp"
+#include "mrdfs/model/errors.hpp"
+#include "mrdfs/model/simulate.hpp"
+#include "options.hpp"
+#include "output.hpp"
+
+namespace mrdfs::cli {
+
+namespace {
+
+struct SimulateOptions {
+  std::string graph_file, family;
+  std::size_t robots = 0;
+  std::string policy = "first";
+  std::uint64_t seed = 1;
+  std::string variant = "canonical";
+  int algorithm = 1;
+  std::string trace, dot_dir;
+  bool json = false, no_table = false;
+  std::uint64_t max_steps = 0;
+};
+
+int run_simulate(const SimulateOptions& o) {
+  Graph graph = load_instance(o.graph_file, o.family);
+  Rules rules = parse_rules(o.variant, o.algorithm);
+  Model model(std::move(graph), o.robots, rules);
+  auto policy = make_policy(o.policy, o.seed);
+  if (!policy) throw InputError("--policy " + o.policy + ": expected first, random or homogeneous");
+  const std::uint64_t max_steps = o.max_steps ? o.max_steps : 8 * model.graph().edge_count() + 16;
+
+  std::unique_ptr<AtomicFile> trace;
+  if (!o.trace.empty()) {
+    trace = std::make_unique<AtomicFile>(o.trace);
+    write_trace_header(trace->stream(), TraceHeader{model.graph(), model.robots(), rules, policy->name()});
+  }
+  if (!o.dot_dir.empty()) make_directory(o.dot_dir);
+  const bool table = !o.json && !o.no_table;
+  if (table) print_step_table_header(std::cout, model);
+
+  World world;
+  RunSummary summary = run_policy(model, *policy, max_steps, world, [&](const StepRecord& record,
+                                                                        const std::uint8_t* w) {
+    if (table) print_step_table_row(std::cout, model, record, w);
+    if (trace) {
+      TraceStep step{record.time, {}, record.choices};
+      for (std::size_t i = 0; i < model.robots(); ++i)
+        step.moves.push_back(model.layout().status(w, i) == RobotStatus::active
+                                 ? model.layout().next_port(w, i)
+                                 : kNoPort);
+      write_trace_step(trace->stream(), step);
+    }
+    if (!o.dot_dir.empty()) {
+      std::string path = fmt::format("{}/step-{:05}.dot", o.dot_dir, record.time);
+      write_file_atomically(path, [&](std::ostream& out) {
+        write_world_dot(out, model, w, fmt::format("t = {}", record.time));
+      });
+    }
+  });
+  if (trace) {
+    if (summary.complete) write_trace_end(trace->stream(), summary.exploration_time, summary.finish_times);
+    trace->commit();
+  }
+  if (o.json)
+    std::cout << summary_json(model, summary, policy->name()) << '\n';
+  else
+    print_summary(std::cout, model, summary);
+  return summary.complete ? 0 : 3;
+}
+
+}  // namespace
+
+void register_simulate(CLI::App& app) {
+  auto o = std::make_shared<SimulateOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "simulate",
+      "Run MR-DFS once under a deterministic policy and print each step and a summary.\n"
+      "The step table shows, for each time t, every robot's vertex and the move it makes\n"
+      "(v>w pP k: from v to w through port P; k = e explore, r retreat by the original\n"
+      "entrance edge, b bounce; 'done' = terminates now) and the finished marks made at t\n"
+      "(v:v-w = edge v-w finished at v). The summary gives e, r, k, t_c, each robot's\n"
+      "finishing time, each edge's multiplicity and the paper's bounds for the instance.\n"
+      "Exit status: 0 the run finished, 2 bad input, 3 the step limit was hit.");
+  cmd->add_option("--graph", o->graph_file, "Graph file: Graphviz DOT (.dot, .gv) or edge list")
+      ->type_name("FILE");
+  cmd->add_option("--family", o->family,
+                  "One instance in the instance language, e.g. path:n=5, star:n=4, nary:N=2,r=3,\n"
+                  "cycle:n=6, complete:n=4, grid:w=3,h=2, trees:e=5,index=3 (mrdfs help instances)")
+      ->type_name("SPEC");
+  cmd->add_option("--robots,-k", o->robots, "Number of robots k >= 1")->required()->type_name("K");
+  cmd->add_option("--policy", o->policy,
+                  "How ties are broken: first (lowest robot id announces first, lowest port among\n"
+                  "ties), random (seeded), homogeneous (spread the robots of a step evenly)")
+      ->capture_default_str()
+      ->type_name("NAME");
+  cmd->add_option("--seed", o->seed, "Seed of the random policy")->capture_default_str();
+  cmd->add_option("--variant", o->variant, variant_help())->capture_default_str()->type_name("NAME");
+  cmd->add_option("--algorithm", o->algorithm, "1 = Algorithm 1 (graphs), 2 = Algorithm 2 (trees only)")
+      ->capture_default_str();
+  cmd->add_option("--trace", o->trace, "Write the execution as a JSON Lines trace (docs/trace-format.md)")
+      ->type_name("OUT.jsonl");
+  cmd->add_option("--dot-dir", o->dot_dir, "Write one Graphviz DOT drawing per time step into DIR")
+      ->type_name("DIR");
+  cmd->add_flag("--json", o->json, "Print only the summary, as one JSON object");
+  cmd->add_flag("--no-table", o->no_table, "Do not print the step table");
+  cmd->add_option("--max-steps", o->max_steps, "Stop after this many steps (default 8e + 16)");
+  cmd->callback([o] { throw CommandResult{run_simulate(*o)}; });
+}
+
+}  // namespace mrdfs::cli

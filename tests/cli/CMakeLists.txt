@@ -1,0 +1,7 @@
+# End-to-end tests of the `mrdfs` command: exit codes, messages, files.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME cli.end_to_end
+         COMMAND ${Python3_EXECUTABLE} -m unittest -v cli_test
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli.end_to_end PROPERTIES LABELS unit
+                     ENVIRONMENT "MRDFS=$<TARGET_FILE:mrdfs>;MRDFS_SOURCE=${PROJECT_SOURCE_DIR}")

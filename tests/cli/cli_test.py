@@ -1,0 +1,174 @@
+"""End-to-end tests of the mrdfs command: what a user sees.
+
+Each test runs the built binary ($MRDFS) and checks the exit code (README's
+contract: 0 done, 1 counterexample, 2 bad input, 3 incomplete), the message on
+bad input, and that no half-written file is left behind.
+"""
+import json
+import os
+import subprocess
+import tempfile
+import unittest
+
+MRDFS = os.environ.get("MRDFS", "mrdfs")
+SOURCE = os.environ.get("MRDFS_SOURCE", os.path.join(os.path.dirname(__file__), "..", ".."))
+
+
+def run(*args, cwd=None):
+    return subprocess.run([MRDFS, *args], capture_output=True, text=True, cwd=cwd, timeout=120)
+
+
+class Simulate(unittest.TestCase):
+    def test_path_with_three_robots_takes_2r(self):
+        r = run("simulate", "--family", "path:n=5", "--robots", "3", "--json")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        s = json.loads(r.stdout)
+        self.assertEqual(s["exploration_time"], 10)
+        self.assertEqual(s["finish_times"], [10, 10, 10])
+        self.assertEqual(s["edges"], 5)
+        self.assertEqual(s["radius"], 5)
+        self.assertEqual(s["multiplicity"], [3, 3, 3, 3, 3])
+        self.assertEqual(s["bounds"]["lower"], 10)
+
+    def test_step_table_and_summary(self):
+        r = run("simulate", "--family", "star:n=2", "--robots", "2")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("exploration time t_c = 2", r.stdout)
+        self.assertIn("Theorem 3 e + r = 3", r.stdout)
+        self.assertIn("0 done", r.stdout)
+
+    def test_trace_replays_and_dot_files_are_written(self):
+        with tempfile.TemporaryDirectory() as d:
+            trace = os.path.join(d, "run.jsonl")
+            r = run("simulate", "--family", "nary:N=2,r=2", "--robots", "2", "--policy", "random",
+                    "--seed", "7", "--trace", trace, "--dot-dir", os.path.join(d, "dots"))
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertTrue(os.path.exists(trace))
+            self.assertEqual(sorted(os.listdir(d)), ["dots", "run.jsonl"])
+            self.assertTrue(os.listdir(os.path.join(d, "dots")))
+            with open(trace) as f:
+                header = json.loads(f.readline())
+            self.assertEqual(header["format"], "mrdfs-trace")
+            self.assertEqual(header["robots"], 2)
+            replay = run("replay", trace, "--json")
+            self.assertEqual(replay.returncode, 0, replay.stderr)
+            sim = json.loads(run("simulate", "--family", "nary:N=2,r=2", "--robots", "2",
+                                 "--policy", "random", "--seed", "7", "--json").stdout)
+            rep = json.loads(replay.stdout)
+            self.assertEqual(rep["exploration_time"], sim["exploration_time"])
+            self.assertEqual(rep["multiplicity"], sim["multiplicity"])
+
+    def test_graph_file(self):
+        with tempfile.TemporaryDirectory() as d:
+            g = os.path.join(d, "triangle.txt")
+            with open(g, "w") as f:
+                f.write("# a triangle\nroot 0\n0 1\n1 2\n2 0\n")
+            r = run("simulate", "--graph", g, "--robots", "1", "--json")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertEqual(json.loads(r.stdout)["exploration_time"], 6)
+            lit = run("simulate", "--graph", g, "--robots", "1", "--variant", "literal-bounce", "--json")
+            self.assertEqual(json.loads(lit.stdout)["exploration_time"], 8)
+
+
+class BadInput(unittest.TestCase):
+    def assertBad(self, r, *fragments):
+        self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+        for fragment in fragments:
+            self.assertIn(fragment, r.stderr)
+
+    def test_zero_robots(self):
+        self.assertBad(run("simulate", "--family", "path:n=3", "--robots", "0"), "at least 1")
+
+    def test_unknown_variant(self):
+        self.assertBad(run("simulate", "--family", "path:n=3", "--robots", "1", "--variant", "bogus"),
+                       "--variant bogus", "literal-bounce")
+
+    def test_unknown_family(self):
+        self.assertBad(run("simulate", "--family", "spiral:n=3", "--robots", "1"), "spiral")
+
+    def test_disconnected_graph(self):
+        with tempfile.TemporaryDirectory() as d:
+            g = os.path.join(d, "two.txt")
+            with open(g, "w") as f:
+                f.write("0 1\n2 3\n")
+            self.assertBad(run("simulate", "--graph", g, "--robots", "1"), "disconnected")
+
+    def test_malformed_dot(self):
+        with tempfile.TemporaryDirectory() as d:
+            g = os.path.join(d, "bad.dot")
+            with open(g, "w") as f:
+                f.write("graph { 0 -- ; }\n")
+            self.assertBad(run("simulate", "--graph", g, "--robots", "1"), "bad.dot")
+
+    def test_missing_graph(self):
+        self.assertBad(run("simulate", "--robots", "1"), "exactly one of --graph")
+
+    def test_algorithm_two_on_a_graph(self):
+        self.assertBad(run("simulate", "--family", "cycle:n=4", "--robots", "1", "--algorithm", "2"),
+                       "trees only")
+
+    def test_trace_that_does_not_replay(self):
+        with tempfile.TemporaryDirectory() as d:
+            trace = os.path.join(d, "t.jsonl")
+            self.assertEqual(run("simulate", "--family", "star:n=3", "--robots", "2", "--trace", trace,
+                                 "--no-table").returncode, 0)
+            with open(trace) as f:
+                lines = f.readlines()
+            step0 = json.loads(lines[1])
+            # Both robots take port 0: the second breaks the least-used rule.
+            step0["moves"] = [0, 0]
+            step0["choices"] = [{"vertex": 0, "order": [0, 1], "ports": [0, 0]}]
+            lines[1] = json.dumps(step0) + "\n"
+            with open(trace, "w") as f:
+                f.writelines(lines)
+            self.assertBad(run("replay", trace), "step t = 0", "least-used rule, Algorithm 1 line 13")
+
+    def test_unreadable_trace(self):
+        self.assertBad(run("replay", "/nonexistent/trace.jsonl"), "/nonexistent/trace.jsonl")
+
+    def test_malformed_trace_line(self):
+        with tempfile.TemporaryDirectory() as d:
+            trace = os.path.join(d, "t.jsonl")
+            with open(trace, "w") as f:
+                f.write('{"format": "mrdfs-trace", "version": 1, "graph": {"vertices": 2, "edges": [[0, 1]]}, "robots": 1}\n')
+                f.write('{"t": 0, "moves": [0]\n')
+            self.assertBad(run("replay", trace), "t.jsonl:2", "not valid JSON")
+
+    def test_incomplete_trace_exits_3(self):
+        with tempfile.TemporaryDirectory() as d:
+            trace = os.path.join(d, "t.jsonl")
+            run("simulate", "--family", "path:n=2", "--robots", "1", "--trace", trace, "--no-table")
+            with open(trace) as f:
+                lines = f.readlines()
+            with open(trace, "w") as f:
+                f.writelines(lines[:3])
+            r = run("replay", trace)
+            self.assertEqual(r.returncode, 3, r.stderr)
+            self.assertIn("incomplete", r.stderr)
+
+    def test_unwritable_trace_leaves_nothing(self):
+        r = run("simulate", "--family", "path:n=2", "--robots", "1", "--trace", "/nonexistent/dir/t.jsonl")
+        self.assertBad(r, "/nonexistent/dir/t.jsonl")
+
+
+class Help(unittest.TestCase):
+    def test_help_lists_subcommands_and_exit_codes(self):
+        r = run("--help")
+        self.assertEqual(r.returncode, 0)
+        for word in ("simulate", "replay", "generate", "Exit status"):
+            self.assertIn(word, r.stdout)
+
+    def test_subcommand_help(self):
+        r = run("simulate", "--help")
+        self.assertEqual(r.returncode, 0)
+        self.assertIn("--policy", r.stdout)
+        self.assertIn("literal-bounce", r.stdout)
+
+    def test_help_topics(self):
+        self.assertEqual(run("help", "variants").returncode, 0)
+        self.assertEqual(run("help", "exit-codes").returncode, 0)
+        self.assertEqual(run("help", "nonsense").returncode, 2)
+
+
+if __name__ == "__main__":
+    unittest.main()
