@@ -1,0 +1,20 @@
+# The paper's claims, one per file, tabled in registry.cpp.
+add_library(mrdfs_properties
+  registry.cpp
+  tree_usage.cpp
+  lemma1_edge_use.cpp
+  lemma2_same_finish.cpp
+  theorem1_complete_in_2e.cpp
+  remark1_never_worse_than_dfs.cpp
+  lower_bound.cpp
+  lemma3_subtree.cpp
+  lemma3_statement.cpp
+  lemma3_proof.cpp
+  lemma4_exploration_time.cpp
+  theorem2_tree_bound.cpp
+  theorem2_excess_multiplicity.cpp
+  theorem3_two_robots.cpp
+)
+add_library(mrdfs::properties ALIAS mrdfs_properties)
+target_include_directories(mrdfs_properties PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(mrdfs_properties PUBLIC mrdfs::checker mrdfs::model PRIVATE fmt::fmt)

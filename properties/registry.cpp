@@ -1,0 +1,94 @@
+// The registry of claims: one row per claim of the paper (see registry.hpp).
+// The statements are the paper's words (Section IV); where a claim is a
+// reading of a proof rather than of a statement, the row says so.
+#include "mrdfs/properties/registry.hpp"
+
+#include <array>
+#include <string>
+
+#include "claims.hpp"
+#include "mrdfs/model/errors.hpp"
+
+namespace mrdfs::properties {
+namespace {
+
+using checker::Scope;
+
+constexpr std::string_view kPerStep = "per step";
+constexpr std::string_view kAtEnd = "at the end of each execution";
+constexpr std::string_view kStepAndEnd = "per step and at the end of each execution";
+
+const std::array<Claim, 12> kClaims{{
+    {"lemma1", "Each edge is used by each robot at most once in either direction.", Scope::graphs, kPerStep,
+     &lemma1_property},
+    {"lemma2", "All robots finish their exploration at the same time step.", Scope::graphs, kAtEnd,
+     &lemma2_property},
+    {"theorem1",
+     "MR-DFS explores any connected graph with e edges, traversing each edge, in at most 2e steps "
+     "(and every robot ends at the root).",
+     Scope::graphs, kStepAndEnd, &theorem1_property},
+    {"remark1", "MR-DFS explores any graph completely and is never worse than single-robot DFS (t_c <= 2e).",
+     Scope::graphs, kAtEnd, &remark1_property},
+    {"lower-bound", "t_c >= max(2e/k, 2r) on trees, t_c >= max(e/k, 2r) on graphs (Section IV-A).", Scope::graphs,
+     kAtEnd, &lower_bound_property},
+    {"lemma3-subtree", "The edges used by several robots form a subtree (containing the root).", Scope::trees,
+     kAtEnd, &lemma3_subtree_property},
+    {"lemma3-statement",
+     "At a vertex visited by j robots, at most i+1 outgoing edges are taken by at least j-i robots, "
+     "for i = 0..j-1 (read literally).",
+     Scope::trees, kAtEnd, &lemma3_statement_property},
+    {"lemma3-proof",
+     "Lemma 3's proof: sorted descending, the outgoing edges are used by at most j, j-1, ..., j-d+1 robots "
+     "(j >= d), or j, j-1, ..., 1, 1, ..., 1 (j < d).",
+     Scope::trees, kAtEnd, &lemma3_proof_property},
+    {"lemma4", "On a tree, t_c = (2e + 2 sum mu(e_i)) / k exactly (mu = robots using e_i, minus one).",
+     Scope::trees, kAtEnd, &lemma4_property},
+    {"theorem2", "On a tree, t_c <= min(2e, 2e/k + (2/k) C(k+r, k-1)).", Scope::trees, kAtEnd,
+     &theorem2_property},
+    {"theorem2-excess", "Theorem 2's proof: on a tree, sum mu(e_i) <= C(k+r, k-1) - k.", Scope::trees, kAtEnd,
+     &theorem2_excess_property},
+    {"theorem3", "On a tree with k = 2 robots, t_c <= e + r.", Scope::trees, kAtEnd, &theorem3_property},
+}};
+
+}  // namespace
+
+std::span<const Claim> claims() { return kClaims; }
+
+const Claim* find_claim(std::string_view id) {
+  for (const Claim& c : kClaims)
+    if (c.id == id) return &c;
+  return nullptr;
+}
+
+std::vector<const Claim*> parse_claims(std::string_view list) {
+  std::vector<const Claim*> out;
+  if (list == "all") {
+    for (const Claim& c : kClaims) out.push_back(&c);
+    return out;
+  }
+  while (true) {
+    std::size_t comma = list.find(',');
+    std::string_view id = list.substr(0, comma);
+    const Claim* c = find_claim(id);
+    if (c == nullptr) {
+      std::string known;
+      for (const Claim& k : kClaims) known += (known.empty() ? "" : ", ") + std::string(k.id);
+      throw InputError("--claims: unknown claim '" + std::string(id) + "'; expected 'all' or a comma-separated list of: " +
+                       known);
+    }
+    bool seen = false;
+    for (const Claim* o : out) seen |= o == c;
+    if (!seen) out.push_back(c);
+    if (comma == std::string_view::npos) break;
+    list.remove_prefix(comma + 1);
+  }
+  return out;
+}
+
+std::vector<const checker::Property*> properties_of(std::span<const Claim* const> chosen) {
+  std::vector<const checker::Property*> out;
+  for (const Claim* c : chosen) out.push_back(&c->property());
+  return out;
+}
+
+}  // namespace mrdfs::properties

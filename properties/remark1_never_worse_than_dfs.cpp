@@ -1,0 +1,52 @@
+// Remark 1 (Section IV-B): "An important consequence of Theorem 1 is that the
+// MR-DFS algorithm explores any graph completely, and is never worse than
+// classical single-robot DFS."
+//
+// Reading encoded: classical single-robot DFS traverses every edge twice, so
+// it takes 2e steps; every execution of MR-DFS must (a) visit every vertex
+// (some robot has been there) and (b) take t_c <= 2e.
+// Holds: every execution satisfies (a) and (b).
+#include <fmt/format.h>
+
+#include "claims.hpp"
+
+namespace mrdfs::properties {
+namespace {
+
+class Remark1 final : public checker::Property {
+ public:
+  std::string_view id() const override { return "remark1"; }
+  bool applies(const Model&) const override { return true; }
+
+  bool at_end(const Model& model, const std::uint8_t* world, checker::ConstMonitor) const override {
+    return problem(model, world).empty();
+  }
+  std::string explain_end(const Model& model, const std::uint8_t* world, checker::ConstMonitor) const override {
+    return problem(model, world);
+  }
+
+ private:
+  static std::string problem(const Model& model, const std::uint8_t* world) {
+    const WorldLayout& L = model.layout();
+    std::string out;
+    for (Vertex v = 0; v < model.graph().vertex_count(); ++v) {
+      bool visited = false;
+      for (std::size_t i = 0; i < model.robots() && !visited; ++i) visited = L.entrance(world, i, v) != kNotVisited;
+      if (!visited) out += fmt::format("{}vertex {} is never visited", out.empty() ? "" : "; ", v);
+    }
+    const std::uint64_t dfs_time = 2 * model.graph().edge_count();
+    if (model.exploration_time(world) > dfs_time)
+      out += fmt::format("{}t_c = {} is worse than single-robot DFS, 2e = {}", out.empty() ? "" : "; ",
+                         model.exploration_time(world), dfs_time);
+    return out;
+  }
+};
+
+}  // namespace
+
+const checker::Property& remark1_property() {
+  static const Remark1 property;
+  return property;
+}
+
+}  // namespace mrdfs::properties

@@ -1,0 +1,73 @@
+// Theorem 1 (Section IV-B): "The algorithm MR-DFS explores any connected graph
+// with e edges, traversing each edge, in at most 2e steps."
+//
+// Reading encoded: every execution ends with (a) every edge traversed by some
+// robot in some direction, (b) every robot terminated at the root, and
+// (c) t_c <= 2e. The monitor keeps one shared bit per edge, set when a robot
+// traverses it.
+// Holds: every execution satisfies (a), (b) and (c).
+#include <fmt/format.h>
+
+#include "claims.hpp"
+
+namespace mrdfs::properties {
+namespace {
+
+class Theorem1 final : public checker::Property {
+ public:
+  std::string_view id() const override { return "theorem1"; }
+  bool applies(const Model&) const override { return true; }
+  bool observes_steps() const override { return true; }
+  std::size_t shared_monitor_bytes(const Model& model) const override {
+    return (model.graph().edge_count() + 7) / 8;
+  }
+
+  bool step(const Model& model, const std::uint8_t* before, std::span<const Port>, const std::uint8_t*,
+            checker::Monitor monitor) const override {
+    const WorldLayout& L = model.layout();
+    if (L.phase(before) != Phase::running) return true;
+    for (std::size_t i = 0; i < model.robots(); ++i) {
+      if (L.status(before, i) != RobotStatus::active) continue;
+      EdgeId edge = model.graph().target(L.vertex(before, i), L.next_port(before, i)).edge;
+      monitor.shared[edge / 8] = static_cast<std::uint8_t>(monitor.shared[edge / 8] | (1u << (edge % 8)));
+    }
+    return true;
+  }
+
+  bool at_end(const Model& model, const std::uint8_t* world, checker::ConstMonitor monitor) const override {
+    return problem(model, world, monitor).empty();
+  }
+
+  std::string explain_end(const Model& model, const std::uint8_t* world,
+                          checker::ConstMonitor monitor) const override {
+    return problem(model, world, monitor);
+  }
+
+ private:
+  // Returns what is wrong with the final world, or "" if nothing.
+  static std::string problem(const Model& model, const std::uint8_t* world, checker::ConstMonitor monitor) {
+    const WorldLayout& L = model.layout();
+    const Graph& g = model.graph();
+    std::string out;
+    for (EdgeId edge = 0; edge < g.edge_count(); ++edge)
+      if (!(monitor.shared[edge / 8] & (1u << (edge % 8))))
+        out += fmt::format("{}edge {}-{} is never traversed", out.empty() ? "" : "; ", g.edge(edge).u,
+                           g.edge(edge).v);
+    for (std::size_t i = 0; i < model.robots(); ++i)
+      if (L.vertex(world, i) != g.root())
+        out += fmt::format("{}robot {} ends at {}, not at the root", out.empty() ? "" : "; ", i, L.vertex(world, i));
+    if (model.exploration_time(world) > 2 * g.edge_count())
+      out += fmt::format("{}t_c = {} > 2e = {}", out.empty() ? "" : "; ", model.exploration_time(world),
+                         2 * g.edge_count());
+    return out;
+  }
+};
+
+}  // namespace
+
+const checker::Property& theorem1_property() {
+  static const Theorem1 property;
+  return property;
+}
+
+}  // namespace mrdfs::properties
