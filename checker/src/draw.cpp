@@ -12,8 +12,10 @@ void write_world_dot(std::ostream& out, const Model& model, const std::uint8_t* 
   const Graph& g = model.graph();
   const WorldLayout& L = model.layout();
   out << "graph mrdfs {\n";
-  out << fmt::format("  label=\"{}\";\n  labelloc=t;\n  node [shape=circle, fontname=Helvetica];\n",
-                     title);
+  out << fmt::format(
+      "  label=\"{}\\nedge ends: departures from that vertex, F = finished there; r* = terminated\";\n"
+      "  labelloc=t;\n  node [shape=circle, fontname=Helvetica];\n",
+      title);
   out << "  edge [fontname=Helvetica, fontsize=10];\n";
   for (Vertex v = 0; v < g.vertex_count(); ++v) {
     std::string robots;

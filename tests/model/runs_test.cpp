@@ -131,10 +131,8 @@ TEST(Runs, PaperFigure3WorstCaseNeedsMoreThanTheLeastUsedRuleAllows) {
 
 // Lock-step over every joint-move sequence: Algorithm 1 and Algorithm 2 must
 // offer the same joint moves at every reachable pair of worlds.
-void expect_same_successor_sets(const Graph& g, std::size_t k) {
-  Rules two;
-  two.algorithm = Algorithm::tree;
-  Model a(g, k), b(g, k, two);
+void expect_same_successor_sets(const Graph& g, std::size_t k, Rules first, Rules second) {
+  Model a(g, k, first), b(g, k, second);
   SuccessorEnumerator ea(a), eb(b);
   std::set<std::pair<World, World>> seen;
   std::vector<std::pair<World, World>> stack{{a.genesis(), b.genesis()}};
@@ -161,7 +159,23 @@ void expect_same_successor_sets(const Graph& g, std::size_t k) {
 TEST(Runs, AlgorithmOneAndTwoGiveTheSameSuccessorSetsOnSmallTrees) {
   for (std::size_t n = 2; n <= 5; ++n)
     for (const Graph& g : test::all_labelled_trees(n))
-      for (std::size_t k = 1; k <= 3; ++k) expect_same_successor_sets(g, k);
+      for (std::size_t k = 1; k <= 3; ++k) {
+        Rules two;
+        two.algorithm = Algorithm::tree;
+        expect_same_successor_sets(g, k, Rules{}, two);
+      }
+}
+
+TEST(Runs, CompactDeviceGivesTheSameSuccessorSetsAsTheCanonicalDevice) {
+  Rules compact;
+  compact.compact_device = true;
+  std::vector<Graph> graphs = test::all_labelled_trees(4);
+  graphs.push_back(Graph::from_edges(3, {{0, 1}, {1, 2}, {2, 0}}));
+  graphs.push_back(Graph::from_edges(4, {{0, 1}, {1, 2}, {2, 3}, {3, 0}}));
+  graphs.push_back(Graph::from_edges(4, {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}));
+  graphs.push_back(Graph::from_edges(5, {{0, 1}, {1, 2}, {2, 0}, {2, 3}, {3, 4}, {4, 2}}));
+  for (const Graph& g : graphs)
+    for (std::size_t k = 1; k <= 3; ++k) expect_same_successor_sets(g, k, Rules{}, compact);
 }
 
 TEST(Runs, AlgorithmOneAndTwoDifferWhenTheTreeRuleIsBroken) {
