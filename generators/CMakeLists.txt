@@ -26,3 +26,12 @@ add_library(mrdfs::generators ALIAS mrdfs_generators)
 target_include_directories(mrdfs_generators PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(mrdfs_generators PUBLIC mrdfs::model PRIVATE PkgConfig::NAUTY)
+
+# RapidCheck generators of rooted trees and graphs, header-only, kept apart so
+# that the main library does not depend on RapidCheck.
+if(TARGET rapidcheck)
+  add_library(mrdfs_generators_rc INTERFACE)
+  add_library(mrdfs::generators_rc ALIAS mrdfs_generators_rc)
+  target_include_directories(mrdfs_generators_rc INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/rc/include)
+  target_link_libraries(mrdfs_generators_rc INTERFACE mrdfs::generators rapidcheck)
+endif()
