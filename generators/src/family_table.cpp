@@ -137,8 +137,8 @@ std::vector<FamilyInfo> make_table() {
       [](Values v) { return grid(at(v, 0), at(v, 1)); }});
   table.push_back(FamilyInfo{
       "long",
-      "random long tree (the paper's Section V): few branches from the root, radius about "
-      "7/8 · e / branches",
+      "random long tree (the paper's Section V): few branches from the root, radius close to "
+      "e / branches",
       "edges",
       {required("e", "edges", 1, kMaxTreeEdges),
        defaulted("branches", "branches at the root", 1, kMaxDegree, 3), seed()},

@@ -37,8 +37,9 @@ Graph grid(std::size_t width, std::size_t height);
 
 // Returns a random "long" tree (the paper's Section V): `branches` branches
 // leave the root; each further edge picks a branch uniformly and extends it at
-// its tip with probability 7/8, else hangs off a uniform vertex of the branch.
-// The radius is about 7/8 · edges / branches. Requires 1 <= branches <= edges.
+// its tip (its first deepest vertex) with probability 7/8, else hangs off a
+// uniform vertex of the branch (of degree < 254). The radius is close to
+// edges / branches. Requires 1 <= branches <= min(edges, 254).
 Graph long_tree(std::size_t edges, std::size_t branches, std::uint64_t seed);
 // Returns a random "wide" tree (the paper's Section V): a path of `radius`
 // edges from the root, then each further edge hangs off a uniform vertex of
