@@ -35,6 +35,7 @@ include(cmake/Dependencies.cmake)
 add_subdirectory(model)
 add_subdirectory(generators)
 add_subdirectory(checker)
+add_subdirectory(proofs)
 add_subdirectory(properties)
 add_subdirectory(cli)
 

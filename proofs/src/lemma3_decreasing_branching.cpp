@@ -1,0 +1,222 @@
+// Lemma 3, the decreasing branching property, at one vertex v of a tree.
+//
+// Paper (Section IV-C): "If a vertex is visited by j robots, then among the
+// outgoing edges there is at most one edge that is taken by all j robots, and
+// at most i+1 edges that are taken by at least j-i robots, for i = 0,...,j-1."
+// The proof ends: sorted descending, the d outgoing edges are used by at most
+// j, j-1, ..., j-d+1 robots (j >= d), or j, j-1, ..., 1, 1, ..., 1 (j < d).
+//
+// Encoding. Time is counted in units of two steps (every robot is at v only at
+// steps of the parity of v's depth, a tree being bipartite). Robot r reaches v
+// at time a_r (free; a_0 = 0 and a_0 <= a_1 <= ... break the robots' symmetry)
+// and then makes announcements m = 0..d at times s_{r,m}: s_{r,0} = a_r and
+// s_{r,m+1} = s_{r,m} + h_{r,m}, h >= 1 (an excursion into a child subtree is a
+// closed walk of even length >= 2). Announcement m takes outgoing edge
+// x_{r,m} in 1..d or leaves v upwards (x = 0; on a tree the robot never
+// returns); later announcements exist only while the robot keeps taking edges.
+// A rank key_{r,m} orders all announcements: earlier times first, and within a
+// time step the announcement order, which is free. The rules at v are exact
+// (SEMANTICS.md, step 3): edge c is finished at time s iff some robot came
+// back through it at a time <= s (arrivals are applied before choices); it is
+// eligible iff not finished (outgoing edges are nobody's entrance edge to v);
+// departures(c) seen by an announcement count the announcements of c ranked
+// before it (earlier steps, and earlier in the same step). A robot takes an
+// eligible edge if there is one - under least-used one with the fewest
+// departures - and leaves upwards otherwise. Each robot takes each edge at most
+// once (finished after its own return), so d+1 announcements per robot is no
+// bound on behaviour. The edges are numbered by their first departure
+// (symmetry breaking: edge c+1 is first taken after edge c).
+//
+// Abstraction of the subtrees: free_durations lets every excursion last any
+// h >= 1 on its own; synchronised_returns adds that all robots that took the
+// same edge come back at the same time, which holds on every tree
+// (docs/proofs.md proves it from the synchronous rules, like Lemma 2).
+// Either way every behaviour of every tree at v is a model of the encoding, so
+// unsat of the negated bound proves the bound for all trees with that j and d.
+// A model (sat) is a schedule; it is a real counterexample only once replayed.
+#include <algorithm>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "mrdfs/model/errors.hpp"
+#include "mrdfs/proofs/lemma3.hpp"
+
+namespace mrdfs::proofs {
+
+std::string Lemma3Schedule::text() const {
+  std::ostringstream out;
+  out << "arrivals (time unit = 2 steps):";
+  for (unsigned r = 0; r < robots; ++r) out << " r" << r << "@" << arrival[r];
+  out << "\n";
+  for (const Lemma3Announcement& a : announcements) {
+    if (a.edge == 0)
+      out << fmt::format("  t={:<3} #{:<3} r{} leaves v upwards (no edge eligible)\n", a.time, a.order, a.robot);
+    else
+      out << fmt::format("  t={:<3} #{:<3} r{} takes edge {} (back at t={})\n", a.time, a.order, a.robot, a.edge,
+                         a.return_time);
+  }
+  out << "counts:";
+  for (unsigned c = 0; c < edges; ++c) out << " e" << c + 1 << "=" << counts[c];
+  return out.str();
+}
+
+namespace {
+
+// The proof's bound on the a-th largest count (1-based).
+unsigned proof_bound(unsigned j, unsigned a) { return a <= j ? j - a + 1 : 1; }
+
+std::string query_text(const Lemma3Query& q) {
+  std::string s = fmt::format("j={} d={}", q.robots, q.edges);
+  if (q.reading == Lemma3Reading::statement) s += fmt::format(" i={}", q.statement_i);
+  return s;
+}
+
+}  // namespace
+
+Lemma3Outcome check_lemma3(const Lemma3Query& q) {
+  MRDFS_INVARIANT(q.robots >= 1 && q.edges >= 1, "Lemma 3 needs j >= 1 and d >= 1");
+  MRDFS_INVARIANT(q.reading == Lemma3Reading::proof || q.statement_i < q.robots, "statement needs i < j");
+  const unsigned j = q.robots, d = q.edges, per_robot = d + 1, n = j * per_robot;
+
+  z3::context ctx;
+  z3::solver solver(ctx);
+  solver.set(timeout_params(ctx, q.timeout_ms));
+  auto num = [&](unsigned v) { return ctx.int_val(v); };
+
+  std::vector<z3::expr> start, duration, edge, key, active;
+  for (unsigned r = 0; r < j; ++r) {
+    z3::expr arrival = ctx.int_const(fmt::format("a_{}", r).c_str());
+    solver.add(arrival >= 0);
+    if (r == 0 || q.arrivals_together) solver.add(arrival == 0);
+    if (r > 0) solver.add(start[(r - 1) * per_robot] <= arrival);
+    for (unsigned m = 0; m < per_robot; ++m) {
+      const unsigned e = r * per_robot + m;
+      duration.push_back(ctx.int_const(fmt::format("h_{}_{}", r, m).c_str()));
+      edge.push_back(ctx.int_const(fmt::format("x_{}_{}", r, m).c_str()));
+      key.push_back(ctx.int_const(fmt::format("key_{}_{}", r, m).c_str()));
+      if (m == 0) {
+        start.push_back(arrival);
+        active.push_back(ctx.bool_val(true));
+      } else {
+        start.push_back(start[e - 1] + duration[e - 1]);
+        active.push_back(active[e - 1] && edge[e - 1] != 0);
+      }
+      solver.add(duration[e] >= 1);
+      solver.add(edge[e] >= 0 && edge[e] <= static_cast<int>(d));
+    }
+  }
+  auto takes = [&](unsigned e, unsigned c) { return active[e] && edge[e] == static_cast<int>(c); };
+  auto back = [&](unsigned e) { return start[e] + duration[e]; };
+
+  // The rank: distinct, and consistent with time.
+  for (unsigned e = 0; e < n; ++e)
+    for (unsigned f = e + 1; f < n; ++f) {
+      solver.add(z3::implies(active[e] && active[f], key[e] != key[f]));
+      solver.add(z3::implies(active[e] && active[f] && start[e] < start[f], key[e] < key[f]));
+      solver.add(z3::implies(active[e] && active[f] && start[f] < start[e], key[f] < key[e]));
+    }
+
+  for (unsigned f = 0; f < n; ++f) {
+    std::vector<z3::expr> eligible, departures;
+    z3::expr any_eligible = ctx.bool_val(false);
+    for (unsigned c = 1; c <= d; ++c) {
+      z3::expr finished = ctx.bool_val(false);
+      z3::expr count = num(0);
+      for (unsigned e = 0; e < n; ++e) {
+        finished = finished || (takes(e, c) && back(e) <= start[f]);
+        if (e != f) count = count + z3::ite(takes(e, c) && key[e] < key[f], num(1), num(0));
+      }
+      eligible.push_back(!finished);
+      departures.push_back(count);
+      any_eligible = any_eligible || !finished;
+    }
+    z3::expr rule = z3::ite(any_eligible, edge[f] >= 1, edge[f] == 0);
+    for (unsigned c = 1; c <= d; ++c) {
+      rule = rule && z3::implies(edge[f] == static_cast<int>(c), eligible[c - 1]);
+      if (q.rule == ChoiceRule::least_used)
+        for (unsigned c2 = 1; c2 <= d; ++c2)
+          if (c2 != c)
+            rule = rule && z3::implies(edge[f] == static_cast<int>(c) && eligible[c2 - 1],
+                                       departures[c - 1] <= departures[c2 - 1]);
+    }
+    solver.add(z3::implies(active[f], rule));
+    // Symmetry of the edges: edge c (c >= 2) is first taken after edge c-1 was taken.
+    for (unsigned c = 2; c <= d; ++c) {
+      z3::expr earlier = ctx.bool_val(false);
+      for (unsigned e = 0; e < n; ++e)
+        if (e != f) earlier = earlier || (takes(e, c - 1) && key[e] < key[f]);
+      solver.add(z3::implies(takes(f, c), earlier));
+    }
+  }
+
+  if (q.abstraction == Abstraction::synchronised_returns)
+    for (unsigned e = 0; e < n; ++e)
+      for (unsigned f = e + 1; f < n; ++f)
+        for (unsigned c = 1; c <= d; ++c) solver.add(z3::implies(takes(e, c) && takes(f, c), back(e) == back(f)));
+
+  std::vector<z3::expr> counts;
+  for (unsigned c = 1; c <= d; ++c) {
+    z3::expr count = num(0);
+    for (unsigned e = 0; e < n; ++e) count = count + z3::ite(takes(e, c), num(1), num(0));
+    counts.push_back(count);
+  }
+  auto edges_with_at_least = [&](unsigned threshold) {
+    z3::expr k = num(0);
+    for (const z3::expr& c : counts) k = k + z3::ite(c >= static_cast<int>(threshold), num(1), num(0));
+    return k;
+  };
+  if (q.reading == Lemma3Reading::statement) {
+    solver.add(edges_with_at_least(j - q.statement_i) >= static_cast<int>(q.statement_i + 2));
+  } else {
+    z3::expr violated = ctx.bool_val(false);
+    for (unsigned a = 1; a <= d; ++a)
+      violated = violated || edges_with_at_least(proof_bound(j, a) + 1) >= static_cast<int>(a);
+    solver.add(violated);
+  }
+
+  Lemma3Outcome outcome;
+  outcome.result.parameters = query_text(q);
+  Stopwatch watch;
+  const z3::check_result answer = solver.check();
+  outcome.result.seconds = watch.seconds();
+  outcome.result.verdict = verdict_of(answer, answer == z3::unknown ? solver.reason_unknown() : "");
+  if (answer == z3::unknown) outcome.result.detail = "Z3: " + solver.reason_unknown();
+  if (answer != z3::sat) return outcome;
+
+  z3::model model = solver.get_model();
+  auto value = [&](const z3::expr& x) { return static_cast<unsigned>(model.eval(x, true).get_numeral_int()); };
+  Lemma3Schedule s;
+  s.robots = j;
+  s.edges = d;
+  s.counts.assign(d, 0);
+  for (unsigned r = 0; r < j; ++r) s.arrival.push_back(value(start[r * per_robot]));
+  for (unsigned e = 0; e < n; ++e) {
+    if (!model.eval(active[e], true).is_true()) continue;
+    Lemma3Announcement a;
+    a.robot = e / per_robot;
+    a.time = value(start[e]);
+    a.edge = value(edge[e]);
+    a.return_time = a.edge ? value(back(e)) : 0;
+    if (a.edge) ++s.counts[a.edge - 1];
+    s.announcements.push_back(a);
+  }
+  // Ranks are arbitrary integers; renumber them 0, 1, ... in order.
+  {
+    std::vector<std::pair<std::int64_t, std::size_t>> ranks;
+    std::vector<std::int64_t> raw;
+    for (unsigned e = 0; e < n; ++e)
+      if (model.eval(active[e], true).is_true()) raw.push_back(model.eval(key[e], true).get_numeral_int64());
+    for (std::size_t i = 0; i < raw.size(); ++i) ranks.emplace_back(raw[i], i);
+    std::sort(ranks.begin(), ranks.end());
+    for (std::size_t rank = 0; rank < ranks.size(); ++rank)
+      s.announcements[ranks[rank].second].order = static_cast<unsigned>(rank);
+    std::sort(s.announcements.begin(), s.announcements.end(),
+              [](const Lemma3Announcement& x, const Lemma3Announcement& y) { return x.order < y.order; });
+  }
+  outcome.result.detail = s.text();
+  outcome.schedule = std::move(s);
+  return outcome;
+}
+
+}  // namespace mrdfs::proofs
