@@ -67,7 +67,7 @@ std::vector<FamilyInfo> make_table() {
       "(OEIS A126100), from nauty's geng",
       "vertices",
       {required("n", "vertices", 1, 10),
-       ParameterInfo{"edges", "keep the graphs with this many edges", 0, 45, Range{0, 45}, false}},
+       ParameterInfo{"edges", "keep those with this many edges", 0, 45, Range{0, 45}, false}},
       {{"bipartite", "keep the bipartite graphs"},
        {"nonbipartite", "keep the graphs that are not bipartite"},
        {"nontree", "keep the graphs that are not trees"}},
@@ -128,7 +128,7 @@ std::vector<FamilyInfo> make_table() {
       [](Values) { return fine(); }, [](Values v) { return v[0]; },
       [](Values v) { return complete_graph(at(v, 0)); }});
   table.push_back(FamilyInfo{
-      "grid", "the w × h grid graph, rooted at a corner", "vertices",
+      "grid", "the w x h grid graph, rooted at a corner", "vertices",
       {required("w", "vertices per row", 1, kMaxVertices),
        required("h", "rows", 1, kMaxVertices)},
       {}, {"grid:w=3,h=2"}, open_family,

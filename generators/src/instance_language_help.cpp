@@ -29,6 +29,33 @@ std::string padded(std::string text, std::size_t width) {
   return text;
 }
 
+// Fills `text` into lines of at most 79 columns, the first after `first`, the
+// others indented to first's width.
+std::string wrapped(const std::string& first, std::string_view text) {
+  constexpr std::size_t kWidth = 79;
+  std::string out = first, line_start_indent(first.size(), ' ');
+  std::size_t column = first.size();
+  bool line_empty = true;
+  while (!text.empty()) {
+    const std::size_t space = text.find(' ');
+    const std::string_view word = text.substr(0, space);
+    text = space == std::string_view::npos ? std::string_view() : text.substr(space + 1);
+    if (!line_empty && column + 1 + word.size() > kWidth) {
+      out += "\n" + line_start_indent;
+      column = line_start_indent.size();
+      line_empty = true;
+    }
+    if (!line_empty) {
+      out += ' ';
+      ++column;
+    }
+    out += word;
+    column += word.size();
+    line_empty = false;
+  }
+  return out + "\n";
+}
+
 std::string make_help() {
   std::string help =
       "INSTANCE SPECS\n"
@@ -51,18 +78,16 @@ std::string make_help() {
       "\n"
       "FAMILIES\n";
   for (const FamilyInfo& family : family_table()) {
-    help += "  " + padded(std::string(family.name), 13) + std::string(family.summary) + "\n";
-    help += "  " + padded("", 13) + "size = " + std::string(family.size_measure) + "\n";
+    help += wrapped("  " + padded(std::string(family.name), 13),
+                    std::string(family.summary) + "; size = " + std::string(family.size_measure));
     for (const ParameterInfo& p : family.parameters)
-      help += "      " + padded(std::string(p.name) + "=N|A..B", 18) + std::string(p.meaning) + " (" +
-              range_text(p) + ")\n";
+      help += wrapped("      " + padded(std::string(p.name) + "=N|A..B", 18),
+                      std::string(p.meaning) + " (" + range_text(p) + ")");
     for (const FlagInfo& f : family.flags)
-      help += "      " + padded(std::string(f.name), 18) + std::string(f.meaning) + "\n";
-    if (family.name == "trees" || family.name == "graphs")
-      help += "      " + padded("index=I", 18) + "the instance at position I, from 0\n";
-    help += "      e.g.";
-    for (std::string_view example : family.examples) help += "  " + std::string(example);
-    help += "\n";
+      help += wrapped("      " + padded(std::string(f.name), 18), f.meaning);
+    std::string examples;
+    for (std::string_view example : family.examples) examples += std::string(examples.empty() ? "" : " ") + std::string(example);
+    help += wrapped("      e.g. ", examples);
   }
   help +=
       "\n"
