@@ -10,39 +10,37 @@
 
 namespace mrdfs::generators {
 
-namespace {
-
-// Lists the edges (parent, child) in breadth-first order from root, visiting
-// the children of each vertex in increasing label; `children[v]` is sorted.
-std::vector<Edge> breadth_first_edges(const std::vector<std::vector<Vertex>>& children,
-                                      Vertex root) {
-  std::vector<Edge> edges;
-  edges.reserve(children.size() - 1);
-  std::vector<Vertex> queue{root};
-  queue.reserve(children.size());
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const Vertex v = queue[head];
-    for (Vertex child : children[v]) {
-      edges.push_back(Edge{v, child});
-      queue.push_back(child);
-    }
-  }
-  MRDFS_INVARIANT(queue.size() == children.size(), "the parent relation is not a tree");
-  return edges;
-}
-
-}  // namespace
-
 Graph rooted_tree_from_parents(const std::vector<Vertex>& parent, Vertex root,
                                const std::string& source) {
-  MRDFS_INVARIANT(root < parent.size(), "root out of range");
-  std::vector<std::vector<Vertex>> children(parent.size());
-  for (Vertex v = 0; v < parent.size(); ++v) {
+  // The children of v, in increasing label, are child[first[v]] .. child[first[v+1]-1]:
+  // a counting sort by parent, whose pass in increasing v keeps every list sorted.
+  const std::size_t n = parent.size();
+  MRDFS_INVARIANT(root < n, "root out of range");
+  std::vector<std::size_t> first(n + 1, 0);
+  for (Vertex v = 0; v < n; ++v) {
     if (v == root) continue;
-    MRDFS_INVARIANT(parent[v] < parent.size() && parent[v] != v, "bad parent");
-    children[parent[v]].push_back(v);  // v increases, so every list is sorted
+    MRDFS_INVARIANT(parent[v] < n && parent[v] != v, "bad parent");
+    ++first[parent[v] + 1];
   }
-  return Graph::from_edges(parent.size(), breadth_first_edges(children, root), root, source);
+  for (std::size_t v = 0; v < n; ++v) first[v + 1] += first[v];
+  std::vector<Vertex> child(n - 1);
+  std::vector<std::size_t> filled(first.begin(), first.end() - 1);
+  for (Vertex v = 0; v < n; ++v)
+    if (v != root) child[filled[parent[v]]++] = v;
+  // Breadth-first from root, listing (parent, child) as each child is found.
+  std::vector<Edge> edges;
+  edges.reserve(n - 1);
+  std::vector<Vertex> queue{root};
+  queue.reserve(n);
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const Vertex v = queue[head];
+    for (std::size_t i = first[v]; i < first[v + 1]; ++i) {
+      edges.push_back(Edge{v, child[i]});
+      queue.push_back(child[i]);
+    }
+  }
+  MRDFS_INVARIANT(queue.size() == n, "the parent relation is not a tree");
+  return Graph::from_edges(n, std::move(edges), root, source);
 }
 
 Graph rooted_tree(std::size_t vertex_count, const std::vector<Edge>& edges, Vertex root,
