@@ -1,5 +1,6 @@
 # State-space search over the model, traces and replay. Knows no claim by name.
 add_library(mrdfs_checker
+  src/certify.cpp
   src/draw.cpp
   src/trace.cpp
   src/search.cpp

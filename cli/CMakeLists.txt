@@ -6,6 +6,7 @@ add_executable(mrdfs
   simulate_command.cpp
   replay_command.cpp
   generate_command.cpp
+  certify_command.cpp
 )
 target_compile_definitions(mrdfs PRIVATE MRDFS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(mrdfs PRIVATE mrdfs::checker mrdfs::generators mrdfs::model

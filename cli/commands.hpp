@@ -15,5 +15,6 @@ struct CommandResult {
 void register_simulate(CLI::App& app);
 void register_replay(CLI::App& app);
 void register_generate(CLI::App& app);
+void register_certify(CLI::App& app);
 
 }  // namespace mrdfs::cli

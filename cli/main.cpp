@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
   mrdfs::cli::register_simulate(app);
   mrdfs::cli::register_replay(app);
   mrdfs::cli::register_generate(app);
+  mrdfs::cli::register_certify(app);
   register_help(app);
   try {
     app.parse(argc, argv);

@@ -151,6 +151,85 @@ class BadInput(unittest.TestCase):
         self.assertBad(r, "/nonexistent/dir/t.jsonl")
 
 
+def write_minimal_trace(source, target, edit=None):
+    """Copies a trace keeping only the required subset (no choices); edit(lines) may change it."""
+    with open(source) as f:
+        lines = [json.loads(l) for l in f]
+    for line in lines:
+        line.pop("choices", None)
+    if edit:
+        edit(lines)
+    with open(target, "w") as f:
+        for line in lines:
+            f.write(json.dumps(line) + "\n")
+
+
+class Certify(unittest.TestCase):
+    def test_the_models_own_trace_conforms(self):
+        with tempfile.TemporaryDirectory() as d:
+            trace, minimal = os.path.join(d, "t.jsonl"), os.path.join(d, "min.jsonl")
+            run("simulate", "--family", "nary:N=3,r=2", "--robots", "3", "--policy", "random",
+                "--trace", trace, "--no-table")
+            write_minimal_trace(trace, minimal)
+            cert = os.path.join(d, "cert.json")
+            r = run("certify", trace, minimal, "--json", cert, "--implementation", "reference")
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            with open(cert) as f:
+                c = json.load(f)
+            self.assertEqual(c["verdict"], "conforms")
+            self.assertEqual(c["runs"], 2)
+            self.assertEqual(c["implementation"], "reference")
+            self.assertGreater(c["steps_checked"], 0)
+
+    def test_least_used_departure_is_explained(self):
+        with tempfile.TemporaryDirectory() as d:
+            trace, bad = os.path.join(d, "t.jsonl"), os.path.join(d, "bad.jsonl")
+            run("simulate", "--family", "star:n=3", "--robots", "2", "--trace", trace, "--no-table")
+
+            def both_take_port_0(lines):
+                lines[1]["moves"] = [0, 0]
+            write_minimal_trace(trace, bad, both_take_port_0)
+            junit = os.path.join(d, "cert.xml")
+            r = run("certify", bad, "--junit", junit)
+            self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+            self.assertIn("t = 0: robot 1 at vertex 0 took port 0 (the robots here took it from 0 to 2 "
+                          "departures) while port 1 was eligible and ends at 0: least-used rule, "
+                          "Algorithm 1 line 13", r.stdout)
+            self.assertIn("device at vertex 0", r.stdout)
+            with open(junit) as f:
+                self.assertIn("<failure", f.read())
+
+    def test_retreat_rule_departure_is_explained(self):
+        with tempfile.TemporaryDirectory() as d:
+            trace, bad = os.path.join(d, "t.jsonl"), os.path.join(d, "bad.jsonl")
+            run("simulate", "--family", "path:n=2", "--robots", "1", "--trace", trace, "--no-table")
+
+            def terminate_at_leaf(lines):
+                lines[3]["moves"] = [None]  # t = 2: at the leaf, the robot must go back
+            write_minimal_trace(trace, bad, terminate_at_leaf)
+            r = run("certify", bad)
+            self.assertEqual(r.returncode, 1, r.stdout)
+            self.assertIn("found no eligible edge but took terminate", r.stdout)
+            self.assertIn("original entrance edge (Algorithm 1 line 15)", r.stdout)
+
+    def test_incomplete_trace(self):
+        with tempfile.TemporaryDirectory() as d:
+            trace, short = os.path.join(d, "t.jsonl"), os.path.join(d, "short.jsonl")
+            run("simulate", "--family", "path:n=2", "--robots", "1", "--trace", trace, "--no-table")
+
+            def cut(lines):
+                del lines[3:]
+            write_minimal_trace(trace, short, cut)
+            r = run("certify", short)
+            self.assertEqual(r.returncode, 3, r.stdout)
+            self.assertIn("incomplete", r.stdout)
+
+    def test_unreadable_trace_is_bad_input(self):
+        r = run("certify", "/nonexistent.jsonl")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("/nonexistent.jsonl", r.stderr)
+
+
 class Help(unittest.TestCase):
     def test_help_lists_subcommands_and_exit_codes(self):
         r = run("--help")
