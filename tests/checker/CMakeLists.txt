@@ -1,0 +1,9 @@
+mrdfs_test(checker_search_tests LABEL unit
+  SOURCES search_test.cpp
+  LIBS mrdfs::checker mrdfs::properties mrdfs::model)
+mrdfs_test(checker_naive_tests LABEL exhaustive
+  SOURCES naive_test.cpp
+  LIBS mrdfs::checker mrdfs::properties mrdfs::model)
+mrdfs_test(checker_symmetry_tests LABEL exhaustive
+  SOURCES symmetry_test.cpp
+  LIBS mrdfs::checker mrdfs::properties mrdfs::model)
