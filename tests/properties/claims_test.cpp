@@ -1,0 +1,176 @@
+// Each claim holds on an instance where it must and fails on a broken model
+// (a rule variant, or a hand-broken final world where no variant breaks it).
+#include <gtest/gtest.h>
+
+#include "../checker/instances.hpp"
+#include "mrdfs/checker/search.hpp"
+#include "mrdfs/model/errors.hpp"
+#include "mrdfs/model/policy.hpp"
+#include "mrdfs/model/simulate.hpp"
+#include "mrdfs/properties/registry.hpp"
+
+namespace mrdfs::properties {
+namespace {
+
+using checker::Verdict;
+
+Graph triangle() { return Graph::from_edges(3, {{0, 1}, {1, 2}, {2, 0}}); }
+Graph cherry() { return test::tree_from_parents({0, 0}); }
+// The spider with legs of 1, 2, 3 and 4 edges.
+Graph spider() { return test::tree_from_parents({0, 0, 2, 0, 4, 5, 0, 7, 8, 9}); }
+
+// Returns the search result of one claim on one instance.
+checker::PropertyResult check(std::string_view id, const Graph& g, std::size_t k, Rules rules = {}) {
+  const Claim* c = find_claim(id);
+  EXPECT_NE(c, nullptr) << id;
+  std::vector<const checker::Property*> props{&c->property()};
+  checker::SearchResult r = checker::search(Model(g, k, rules), props);
+  EXPECT_TRUE(r.complete);
+  return r.properties[0];
+}
+
+Rules variant(const char* name) { return *parse_variant(name); }
+
+// The final world of the first-policy run, for hand-broken worlds.
+World final_world(const Model& model) {
+  auto policy = make_policy("first");
+  World w;
+  RunSummary s = run_policy(model, *policy, 1000, w);
+  EXPECT_TRUE(s.complete);
+  return w;
+}
+
+TEST(Claims, RegistryListsEveryClaimOnce) {
+  std::set<std::string_view> ids;
+  for (const Claim& c : claims()) {
+    EXPECT_TRUE(ids.insert(c.id).second) << c.id;
+    EXPECT_EQ(c.property().id(), c.id);
+    EXPECT_FALSE(c.statement.empty());
+  }
+  for (const char* id : {"lemma1", "lemma2", "theorem1", "remark1", "lower-bound", "lemma4", "theorem2",
+                         "theorem2-excess", "theorem3", "lemma3-subtree", "lemma3-statement", "lemma3-proof"})
+    EXPECT_TRUE(ids.count(id)) << id;
+  EXPECT_THROW(parse_claims("lemma1,lemma9"), InputError);
+  EXPECT_EQ(parse_claims("lemma1,lemma2,lemma1").size(), 2u);
+  EXPECT_EQ(parse_claims("all").size(), claims().size());
+}
+
+TEST(Claims, Lemma1) {
+  for (std::size_t k = 1; k <= 3; ++k) EXPECT_EQ(check("lemma1", triangle(), k).verdict, Verdict::holds);
+  checker::PropertyResult broken = check("lemma1", triangle(), 1, variant("literal-bounce"));
+  ASSERT_EQ(broken.verdict, Verdict::fails);
+  EXPECT_EQ(broken.counterexample->time, 7u);
+  EXPECT_NE(broken.counterexample->explanation.find("0->1"), std::string::npos);
+}
+
+TEST(Claims, Lemma2) {
+  EXPECT_EQ(check("lemma2", cherry(), 2).verdict, Verdict::holds);
+  EXPECT_EQ(check("lemma2", triangle(), 3).verdict, Verdict::holds);
+  // interleaved: back at the root at time 2, the robot processed first does not
+  // yet see the other's return mark, enters the other's finished leaf and ends
+  // at 4, while the other terminates at 2.
+  checker::PropertyResult broken = check("lemma2", cherry(), 2, variant("interleaved"));
+  ASSERT_EQ(broken.verdict, Verdict::fails);
+  EXPECT_NE(broken.counterexample->explanation.find("robot 0 at 4, robot 1 at 2"), std::string::npos)
+      << broken.counterexample->explanation;
+}
+
+TEST(Claims, Theorem1AndRemark1) {
+  for (const char* id : {"theorem1", "remark1"}) {
+    EXPECT_EQ(check(id, triangle(), 1).verdict, Verdict::holds) << id;
+    EXPECT_EQ(check(id, spider(), 3).verdict, Verdict::holds) << id;
+    checker::PropertyResult broken = check(id, triangle(), 1, variant("literal-bounce"));
+    ASSERT_EQ(broken.verdict, Verdict::fails) << id;
+    EXPECT_EQ(broken.counterexample->time, 8u) << id;
+  }
+}
+
+TEST(Claims, LowerBoundHoldsAndFailsOnAHandBrokenWorld) {
+  EXPECT_EQ(check("lower-bound", spider(), 3).verdict, Verdict::holds);
+  EXPECT_EQ(check("lower-bound", triangle(), 2).verdict, Verdict::holds);
+  // No rule variant is faster than the bound: break a final world instead.
+  Model model(test::path(3), 1);
+  World w = final_world(model);
+  const checker::Property& p = find_claim("lower-bound")->property();
+  EXPECT_TRUE(p.at_end(model, w.data(), {}));
+  model.layout().set_finish_time(w.data(), 0, 5);  // 5 < 2r = 6
+  EXPECT_FALSE(p.at_end(model, w.data(), {}));
+}
+
+TEST(Claims, Lemma3Subtree) {
+  EXPECT_EQ(check("lemma3-subtree", spider(), 4).verdict, Verdict::holds);
+  EXPECT_EQ(check("lemma3-subtree", spider(), 3, variant("no-preference")).verdict, Verdict::holds);
+  EXPECT_EQ(check("lemma3-subtree", triangle(), 2).verdict, Verdict::not_applicable);
+  // No rule variant breaks it: a world where two robots used 1-2 but one used 0-1.
+  Model model(test::path(2), 2);
+  World w = final_world(model);
+  const checker::Property& p = find_claim("lemma3-subtree")->property();
+  EXPECT_TRUE(p.at_end(model, w.data(), {}));
+  model.layout().entrance(w.data(), 1, 1) = kNotVisited;
+  EXPECT_FALSE(p.at_end(model, w.data(), {}));
+}
+
+// Finding: the statement read literally fails under the canonical rules on
+// the smallest branching tree, one robot at a root with two leaves: for
+// i = j-1 = 0 it allows at most one outgoing edge taken by at least one robot.
+TEST(Claims, Lemma3StatementFailsLiterallyOnTheCherry) {
+  for (std::size_t k = 1; k <= 3; ++k) EXPECT_EQ(check("lemma3-statement", test::path(4), k).verdict, Verdict::holds);
+  checker::PropertyResult r = check("lemma3-statement", cherry(), 1);
+  ASSERT_EQ(r.verdict, Verdict::fails);
+  EXPECT_EQ(r.counterexample->time, 4u);
+  EXPECT_NE(r.counterexample->explanation.find("for i = 0"), std::string::npos);
+}
+
+TEST(Claims, Lemma3Proof) {
+  for (std::size_t k = 1; k <= 4; ++k) EXPECT_EQ(check("lemma3-proof", spider(), k).verdict, Verdict::holds) << k;
+  // no-preference: two robots at the cherry's root may both take both edges (2,2 > 2,1).
+  checker::PropertyResult broken = check("lemma3-proof", cherry(), 2, variant("no-preference"));
+  ASSERT_EQ(broken.verdict, Verdict::fails);
+  EXPECT_NE(broken.counterexample->explanation.find("2,2"), std::string::npos);
+}
+
+TEST(Claims, Lemma4) {
+  for (std::size_t k = 1; k <= 3; ++k) EXPECT_EQ(check("lemma4", spider(), k).verdict, Verdict::holds);
+  EXPECT_EQ(check("lemma4", spider(), 3, variant("no-preference")).verdict, Verdict::holds);
+  checker::PropertyResult broken = check("lemma4", cherry(), 2, variant("interleaved"));
+  ASSERT_EQ(broken.verdict, Verdict::fails);
+  EXPECT_NE(broken.counterexample->explanation.find("k t_c = 2 * 4 = 8"), std::string::npos);
+}
+
+TEST(Claims, Theorem2) {
+  for (std::size_t k = 1; k <= 4; ++k) EXPECT_EQ(check("theorem2", spider(), k).verdict, Verdict::holds);
+  // no-preference: both robots walk the star's four edges together, t_c = 8 > 4 + C(3,1) = 7.
+  checker::PropertyResult broken = check("theorem2", test::tree_from_parents({0, 0, 0, 0}), 2, variant("no-preference"));
+  ASSERT_EQ(broken.verdict, Verdict::fails);
+  EXPECT_EQ(broken.counterexample->time, 8u);
+}
+
+TEST(Claims, Theorem2Excess) {
+  for (std::size_t k = 1; k <= 4; ++k) EXPECT_EQ(check("theorem2-excess", spider(), k).verdict, Verdict::holds);
+  checker::PropertyResult broken = check("theorem2-excess", cherry(), 2, variant("no-preference"));
+  ASSERT_EQ(broken.verdict, Verdict::fails);
+  EXPECT_NE(broken.counterexample->explanation.find("sum mu = 2 > C(k+r, k-1) - k = 1"), std::string::npos);
+}
+
+TEST(Claims, Theorem3) {
+  EXPECT_EQ(check("theorem3", spider(), 2).verdict, Verdict::holds);
+  EXPECT_EQ(check("theorem3", spider(), 3).verdict, Verdict::not_applicable);
+  checker::PropertyResult broken = check("theorem3", cherry(), 2, variant("no-preference"));
+  ASSERT_EQ(broken.verdict, Verdict::fails);
+  EXPECT_EQ(broken.counterexample->time, 4u);
+}
+
+// The spider with legs 1..4 and four robots under no-preference: root-edge
+// counts 4,3,2,1 would still meet the proof's bound j..j-d+1; what breaks it
+// is a robot entering a fourth leg that three others share the rest of:
+// the shortest violation has counts 3,2,2,2 at the root.
+TEST(Claims, SpiderUnderNoPreference) {
+  checker::PropertyResult r = check("lemma3-proof", spider(), 4, variant("no-preference"));
+  ASSERT_EQ(r.verdict, Verdict::fails);
+  EXPECT_NE(r.counterexample->explanation.find("vertex 0 is visited by j = 4 robots and has d = 4 outgoing edges used by 3,2,2,2"),
+            std::string::npos) << r.counterexample->explanation;
+  EXPECT_EQ(check("lemma3-proof", spider(), 4).verdict, Verdict::holds);
+}
+
+}  // namespace
+}  // namespace mrdfs::properties
