@@ -11,3 +11,4 @@ function(mrdfs_bench name)
 endfunction()
 
 mrdfs_bench(model_bench SOURCES model_bench.cpp LIBS mrdfs::model mrdfs::generators)
+mrdfs_bench(generators_bench SOURCES generators_bench.cpp LIBS mrdfs::generators)
