@@ -8,8 +8,9 @@
 //
 // Encoding. Time is counted in units of two steps (every robot is at v only at
 // steps of the parity of v's depth, a tree being bipartite). Robot r reaches v
-// at time a_r (free; a_0 = 0 and a_0 <= a_1 <= ... break the robots' symmetry)
-// and then makes announcements m = 0..d at times s_{r,m}: s_{r,0} = a_r and
+// at time a_r (free; a_0 = 0, a_0 <= a_1 <= ..., and robots arriving together
+// ordered by their first announcement, break the robots' symmetry)
+// and then makes announcements m = 0..d-1 at times s_{r,m}: s_{r,0} = a_r and
 // s_{r,m+1} = s_{r,m} + h_{r,m}, h >= 1 (an excursion into a child subtree is a
 // closed walk of even length >= 2). Announcement m takes outgoing edge
 // x_{r,m} in 1..d or leaves v upwards (x = 0; on a tree the robot never
@@ -23,8 +24,8 @@
 // before it (earlier steps, and earlier in the same step). A robot takes an
 // eligible edge if there is one - under least-used one with the fewest
 // departures - and leaves upwards otherwise. Each robot takes each edge at most
-// once (finished after its own return), so d+1 announcements per robot is no
-// bound on behaviour. The edges are numbered by their first departure
+// once (finished after its own return), so d announcements per robot bound
+// nothing (a (d+1)-th one can only leave v upwards). The edges are numbered by their first departure
 // (symmetry breaking: edge c+1 is first taken after edge c).
 //
 // Abstraction of the subtrees: free_durations lets every excursion last any
@@ -35,7 +36,9 @@
 // unsat of the negated bound proves the bound for all trees with that j and d.
 // A model (sat) is a schedule; it is a real counterexample only once replayed.
 #include <algorithm>
+#include <limits>
 #include <sstream>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -77,7 +80,9 @@ std::string query_text(const Lemma3Query& q) {
 Lemma3Outcome check_lemma3(const Lemma3Query& q) {
   MRDFS_INVARIANT(q.robots >= 1 && q.edges >= 1, "Lemma 3 needs j >= 1 and d >= 1");
   MRDFS_INVARIANT(q.reading == Lemma3Reading::proof || q.statement_i < q.robots, "statement needs i < j");
-  const unsigned j = q.robots, d = q.edges, per_robot = d + 1, n = j * per_robot;
+  // A robot's announcement after its d-th excursion is forced (all its edges are
+  // finished by its own returns) and moves nothing: it is left out.
+  const unsigned j = q.robots, d = q.edges, per_robot = d, n = j * per_robot;
 
   z3::context ctx;
   z3::solver solver(ctx);
@@ -108,6 +113,11 @@ Lemma3Outcome check_lemma3(const Lemma3Query& q) {
   }
   auto takes = [&](unsigned e, unsigned c) { return active[e] && edge[e] == static_cast<int>(c); };
   auto back = [&](unsigned e) { return start[e] + duration[e]; };
+
+  // Robots are interchangeable: order those arriving together by their first announcement.
+  for (unsigned r = 1; r < j; ++r)
+    solver.add(z3::implies(start[(r - 1) * per_robot] == start[r * per_robot],
+                           key[(r - 1) * per_robot] < key[r * per_robot]));
 
   // The rank: distinct, and consistent with time.
   for (unsigned e = 0; e < n; ++e)
@@ -191,6 +201,7 @@ Lemma3Outcome check_lemma3(const Lemma3Query& q) {
   s.edges = d;
   s.counts.assign(d, 0);
   for (unsigned r = 0; r < j; ++r) s.arrival.push_back(value(start[r * per_robot]));
+  std::vector<std::int64_t> raw_rank;  // parallel to s.announcements
   for (unsigned e = 0; e < n; ++e) {
     if (!model.eval(active[e], true).is_true()) continue;
     Lemma3Announcement a;
@@ -200,17 +211,20 @@ Lemma3Outcome check_lemma3(const Lemma3Query& q) {
     a.return_time = a.edge ? value(back(e)) : 0;
     if (a.edge) ++s.counts[a.edge - 1];
     s.announcements.push_back(a);
+    raw_rank.push_back(model.eval(key[e], true).get_numeral_int64());
+    if (e % per_robot == per_robot - 1 && a.edge) {
+      // The left-out last announcement: back from its d-th edge, the robot leaves v.
+      s.announcements.push_back({a.robot, a.return_time, 0, 0, 0});
+      raw_rank.push_back(std::numeric_limits<std::int64_t>::max());
+    }
   }
   // Ranks are arbitrary integers; renumber them 0, 1, ... in order.
   {
-    std::vector<std::pair<std::int64_t, std::size_t>> ranks;
-    std::vector<std::int64_t> raw;
-    for (unsigned e = 0; e < n; ++e)
-      if (model.eval(active[e], true).is_true()) raw.push_back(model.eval(key[e], true).get_numeral_int64());
-    for (std::size_t i = 0; i < raw.size(); ++i) ranks.emplace_back(raw[i], i);
+    std::vector<std::tuple<unsigned, std::int64_t, std::size_t>> ranks;
+    for (std::size_t i = 0; i < raw_rank.size(); ++i) ranks.emplace_back(s.announcements[i].time, raw_rank[i], i);
     std::sort(ranks.begin(), ranks.end());
     for (std::size_t rank = 0; rank < ranks.size(); ++rank)
-      s.announcements[ranks[rank].second].order = static_cast<unsigned>(rank);
+      s.announcements[std::get<2>(ranks[rank])].order = static_cast<unsigned>(rank);
     std::sort(s.announcements.begin(), s.announcements.end(),
               [](const Lemma3Announcement& x, const Lemma3Announcement& y) { return x.order < y.order; });
   }

@@ -1,0 +1,148 @@
+// `mrdfs prove`: proves the paper's claims with Z3 (proofs/, docs/proofs.md)
+// and prints one table row per proof attempt: claim, parameters, result, seconds.
+// The claims, their summaries and the help text come from proofs::claims().
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "mrdfs/model/errors.hpp"
+#include "mrdfs/proofs/claims.hpp"
+#include "output.hpp"
+
+namespace mrdfs::cli {
+
+namespace {
+
+struct ProveCommandOptions {
+  std::vector<std::string> claims;
+  proofs::ProveOptions prove;
+  std::string json;
+  bool details = false;
+};
+
+std::string claims_help() {
+  std::string text = "Claims (default: all of them, in this order):\n";
+  for (const proofs::Claim& c : proofs::claims())
+    text += fmt::format("  {:<21} {}\n  {:<21} (reads {})\n", c.id, c.summary, "", c.parameters);
+  return text;
+}
+
+void print_row(const proofs::ProofResult& r, bool details) {
+  std::cout << fmt::format("{:<21} {:<14} {:<15} {:>9.3f}\n", r.claim, r.parameters, proofs::verdict_name(r.verdict),
+                           r.seconds);
+  if (details || r.verdict != proofs::Verdict::proved) {
+    std::string text = r.detail;
+    std::string indented = "    ";
+    for (char c : text) {
+      indented += c;
+      if (c == '\n') indented += "    ";
+    }
+    std::cout << indented << "\n";
+  }
+  std::cout.flush();
+}
+
+int run_prove(ProveCommandOptions& o) {
+  std::vector<const proofs::Claim*> selected;
+  if (o.claims.empty()) {
+    for (const proofs::Claim& c : proofs::claims()) selected.push_back(&c);
+  } else {
+    for (const std::string& id : o.claims) {
+      const proofs::Claim* c = proofs::find_claim(id);
+      if (!c) throw InputError("prove: unknown claim '" + id + "' (mrdfs prove --help lists the claims)");
+      selected.push_back(c);
+    }
+  }
+  auto require = [](unsigned value, unsigned low, unsigned high, const char* name) {
+    if (value < low || value > high)
+      throw InputError(fmt::format("prove: {} {} is out of range (expected {}..{})", name, value, low, high));
+  };
+  require(o.prove.max_j, 1, 12, "--max-j");
+  require(o.prove.max_d, 1, 12, "--max-d");
+  require(o.prove.max_k, 1, 20, "--max-k");
+  require(o.prove.max_edges, 1, 7, "--max-edges");
+  require(o.prove.max_robots, 1, 4, "--max-robots");
+
+  std::cout << fmt::format("{:<21} {:<14} {:<15} {:>9}\n", "claim", "parameters", "result", "seconds");
+  std::vector<proofs::ProofResult> all;
+  o.prove.on_result = [&](const proofs::ProofResult& r) { print_row(r, o.details); };
+  for (const proofs::Claim* c : selected) {
+    std::vector<proofs::ProofResult> results = c->run(o.prove);
+    all.insert(all.end(), results.begin(), results.end());
+  }
+  std::vector<proofs::Verdict> verdicts;
+  std::size_t counts[4] = {0, 0, 0, 0};
+  for (const proofs::ProofResult& r : all) {
+    verdicts.push_back(r.verdict);
+    ++counts[static_cast<int>(r.verdict)];
+  }
+  const proofs::Verdict overall = proofs::combine(verdicts);
+  const int exit_code = overall == proofs::Verdict::proved ? 0 : overall == proofs::Verdict::counterexample ? 1 : 3;
+  std::cout << fmt::format("{} proved, {} counterexample, {} unknown, {} timeout\n", counts[0], counts[1], counts[2],
+                           counts[3]);
+  if (!o.json.empty()) {
+    nlohmann::json report;
+    report["timeout_seconds"] = o.prove.timeout_seconds;
+    report["max_j"] = o.prove.max_j;
+    report["max_d"] = o.prove.max_d;
+    report["max_k"] = o.prove.max_k;
+    report["exit_code"] = exit_code;
+    report["results"] = nlohmann::json::array();
+    for (const proofs::ProofResult& r : all)
+      report["results"].push_back({{"claim", r.claim},
+                                   {"parameters", r.parameters},
+                                   {"result", std::string(proofs::verdict_name(r.verdict))},
+                                   {"seconds", r.seconds},
+                                   {"detail", r.detail}});
+    write_file_atomically(o.json, [&](std::ostream& out) { out << report.dump(2) << '\n'; });
+  }
+  return exit_code;
+}
+
+}  // namespace
+
+void register_prove(CLI::App& app) {
+  auto o = std::make_shared<ProveCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "prove",
+      "Prove claims of the paper with Z3 and print one row per proof attempt.\n"
+      "Each claim is proved by asserting its negation: unsat = proved (for every instance\n"
+      "the parameters describe); sat = counterexample, printed (for Lemma 3 a schedule of\n"
+      "announcements at one vertex, replayed on a spider through the model before it is\n"
+      "called a counterexample); unknown or timeout = Z3 gave up, never counted as proved.\n"
+      "Columns: claim, parameters (j robots at a vertex with d outgoing edges; k robots;\n"
+      "a of the binomial sum), result, seconds. Details follow every row that is not\n"
+      "proved. Encodings, assumptions and measured ranges: docs/proofs.md.\n\n" +
+          claims_help() +
+          "\nExit status: 0 every attempt proved, 1 a counterexample, 2 bad input,\n"
+          "3 some attempt unknown or timed out and none is a counterexample.");
+  cmd->add_option("claims", o->claims, "Claim ids to prove (default: all)")->type_name("CLAIM...");
+  cmd->add_option("--max-j", o->prove.max_j, "Lemma 3: prove for j = 1..J robots reaching the vertex")
+      ->capture_default_str()
+      ->type_name("J");
+  cmd->add_option("--max-d", o->prove.max_d, "Lemma 3: prove for d = 1..D outgoing edges")
+      ->capture_default_str()
+      ->type_name("D");
+  cmd->add_option("--max-k", o->prove.max_k,
+                  "Lemma 5, Theorem 2: prove for k = 1..K robots (binomial sum: a = 0..K)")
+      ->capture_default_str()
+      ->type_name("K");
+  cmd->add_option("--max-edges", o->prove.max_edges, "offline-optimum: all trees with 1..E edges")
+      ->capture_default_str()
+      ->type_name("E");
+  cmd->add_option("--max-robots", o->prove.max_robots, "offline-optimum: k = 1..R robots")
+      ->capture_default_str()
+      ->type_name("R");
+  cmd->add_option("--timeout", o->prove.timeout_seconds, "Z3 timeout per query, in seconds (0 = none)")
+      ->capture_default_str()
+      ->type_name("S");
+  cmd->add_option("--json", o->json, "Also write every result, with its detail, as one JSON object")
+      ->type_name("OUT");
+  cmd->add_flag("--details", o->details, "Print the detail of proved rows too (the abstraction that proved it)");
+  cmd->callback([o] { throw CommandResult{run_prove(*o)}; });
+}
+
+}  // namespace mrdfs::cli
