@@ -97,6 +97,7 @@ class GraphStream : public SpecStream {
       if (!current_) {
         current_.emplace(static_cast<std::size_t>(level_));
         position_ = static_cast<std::uint64_t>(-1);  // the first advance makes it 0
+        judged_ = false;  // graph numbers start again at 0
       }
       if (!current_->advance()) {
         current_.reset();
@@ -104,7 +105,7 @@ class GraphStream : public SpecStream {
         continue;
       }
       ++position_;
-      if (current_->graph_number() != judged_graph_ || !judged_) {
+      if (!judged_ || current_->graph_number() != judged_graph_) {
         judged_graph_ = current_->graph_number();
         judged_ = true;
         accepted_ = filter_.accepts(current_->connected_graph());

@@ -120,6 +120,25 @@ TEST(RootedGraphs, FiltersAgreeWithBruteForceUpToFiveVertices) {
   }
 }
 
+std::vector<std::string> streamed_names(const std::string& spec) {
+  std::vector<std::string> names;
+  InstanceSource source = InstanceSource::parse({spec});
+  for (Instance instance; source.next(instance);) names.push_back(instance.name);
+  return names;
+}
+
+TEST(RootedGraphs, AFilterOverARangeOfVerticesStreamsEachVertexCountInTurn) {
+  // The filter's verdict is kept per connected graph; it must not leak from the
+  // last graph of one n to the first of the next (both may be graph 0).
+  for (const std::string filter : {",edges=1", ",edges=2..4", ",nontree", ",nonbipartite", ",bipartite"}) {
+    std::vector<std::string> each;
+    for (int n = 1; n <= 5; ++n)
+      for (const std::string& name : streamed_names("graphs:n=" + std::to_string(n) + filter)) each.push_back(name);
+    EXPECT_EQ(streamed_names("graphs:n=1..5" + filter), each) << filter;
+  }
+  EXPECT_EQ(streamed_names("graphs:n=2..3,edges=1"), (std::vector<std::string>{"graphs:n=2,index=0"}));
+}
+
 TEST(RootedGraphs, EdgeCountFiltersPartitionSixAndSevenVertices) {
   for (std::size_t n = 6; n <= 7; ++n) {
     std::uint64_t total = 0;
