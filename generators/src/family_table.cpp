@@ -76,12 +76,12 @@ std::vector<FamilyInfo> make_table() {
   table.push_back(FamilyInfo{
       "path", "the path with n edges, rooted at one end", "edges",
       {required("n", "edges", 0, kMaxTreeEdges)}, {}, {"path:n=5"}, open_family,
-      [](Values) { return fine(); }, [](Values v) { return v[0]; },
+      nullptr, [](Values v) { return v[0]; },
       [](Values v) { return path(at(v, 0)); }});
   table.push_back(FamilyInfo{
       "star", "the star with n leaves, rooted at the centre", "edges",
       {required("n", "leaves", 0, kMaxDegree)}, {}, {"star:n=4"}, open_family,
-      [](Values) { return fine(); }, [](Values v) { return v[0]; },
+      nullptr, [](Values v) { return v[0]; },
       [](Values v) { return star(at(v, 0)); }});
   table.push_back(FamilyInfo{
       "spider", "legs paths of length edges each, joined at the root", "edges",
@@ -120,12 +120,12 @@ std::vector<FamilyInfo> make_table() {
   table.push_back(FamilyInfo{
       "cycle", "the cycle on n vertices, rooted at 0", "vertices",
       {required("n", "vertices", 3, kMaxVertices)}, {}, {"cycle:n=6"}, open_family,
-      [](Values) { return fine(); }, [](Values v) { return v[0]; },
+      nullptr, [](Values v) { return v[0]; },
       [](Values v) { return cycle(at(v, 0)); }});
   table.push_back(FamilyInfo{
       "complete", "the complete graph on n vertices, rooted at 0", "vertices",
       {required("n", "vertices", 1, kMaxDegree + 1)}, {}, {"complete:n=4"}, open_family,
-      [](Values) { return fine(); }, [](Values v) { return v[0]; },
+      nullptr, [](Values v) { return v[0]; },
       [](Values v) { return complete_graph(at(v, 0)); }});
   table.push_back(FamilyInfo{
       "grid", "the w x h grid graph, rooted at a corner", "vertices",
@@ -169,7 +169,7 @@ std::vector<FamilyInfo> make_table() {
   table.push_back(FamilyInfo{
       "random-tree", "uniformly random labelled tree with e edges (Prüfer sequence), rooted at 0",
       "edges", {required("e", "edges", 0, kMaxTreeEdges), seed()}, {},
-      {"random-tree:e=30,seed=1..20"}, open_family, [](Values) { return fine(); },
+      {"random-tree:e=30,seed=1..20"}, open_family, nullptr,
       [](Values v) { return v[0]; },
       [](Values v) { return random_labelled_tree(at(v, 0), v[1]); }});
   table.push_back(FamilyInfo{

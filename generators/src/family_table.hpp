@@ -60,7 +60,8 @@ struct FamilyInfo {
   // Opens the stream of a parsed spec of this family. Throws InputError.
   std::unique_ptr<SpecStream> (*open)(const ParsedSpec&);
   // For the families of one instance per tuple (null for trees, graphs, file):
-  // what is wrong with a tuple, or "" if it is fine; its size; its graph.
+  // what is wrong with a tuple beyond its parameters' ranges, or "" if it is
+  // fine (null: nothing can be); its size; its graph.
   std::string (*check)(Values) = nullptr;
   std::uint64_t (*size)(Values) = nullptr;
   Graph (*build)(Values) = nullptr;

@@ -16,12 +16,6 @@ namespace mrdfs::generators {
 
 namespace {
 
-// Returns a + b, or nullopt if either is unknown or the sum exceeds 2^64-1.
-std::optional<std::uint64_t> add(std::optional<std::uint64_t> a, std::optional<std::uint64_t> b) {
-  if (!a || !b || *a > UINT64_MAX - *b) return std::nullopt;
-  return *a + *b;
-}
-
 // Trees level by level: for e = first..last, Beyer–Hedetniemi order within e.
 class TreeStream : public SpecStream {
  public:
@@ -39,7 +33,7 @@ class TreeStream : public SpecStream {
   std::optional<std::uint64_t> count() const override {
     std::optional<std::uint64_t> total = 0;
     for (std::uint64_t e = edges_.first; e <= edges_.last; ++e)
-      total = add(total, rooted_tree_count(static_cast<std::size_t>(e)));
+      total = add_counts(total, rooted_tree_count(static_cast<std::size_t>(e)));
     return total;
   }
 
@@ -86,7 +80,7 @@ class GraphStream : public SpecStream {
   std::optional<std::uint64_t> count() const override {
     std::optional<std::uint64_t> total = 0;
     for (std::uint64_t n = vertices_.first; n <= vertices_.last; ++n)
-      total = add(total, rooted_graph_count(static_cast<std::size_t>(n), filter_));
+      total = add_counts(total, rooted_graph_count(static_cast<std::size_t>(n), filter_));
     return total;
   }
 
@@ -226,6 +220,11 @@ constexpr std::uint64_t kMaxTuples = 1'000'000;
 
 }  // namespace
 
+std::optional<std::uint64_t> add_counts(std::optional<std::uint64_t> a, std::optional<std::uint64_t> b) {
+  if (!a || !b || *a > UINT64_MAX - *b) return std::nullopt;
+  return *a + *b;
+}
+
 std::unique_ptr<SpecStream> open_trees(const ParsedSpec& spec) {
   return std::make_unique<TreeStream>(spec.values[0]);
 }
@@ -267,7 +266,8 @@ std::unique_ptr<SpecStream> open_family(const ParsedSpec& spec) {
   for (std::size_t i = 0; i < parameters; ++i) values[i] = spec.values[i].first;
   const bool several = combinations > 1;
   for (std::uint64_t made = 0; made < combinations; ++made) {
-    if (const std::string problem = family.check(values); !problem.empty()) {
+    if (const std::string problem = family.check ? family.check(values) : std::string();
+        !problem.empty()) {
       std::string tuple;
       for (std::size_t i = 0; i < parameters; ++i)
         if (!family.parameters[i].is_seed)

@@ -23,6 +23,9 @@ class SpecStream {
   virtual std::optional<std::uint64_t> count() const = 0;
 };
 
+// Returns a + b, or nullopt if either is unknown or the sum exceeds 2^64-1.
+std::optional<std::uint64_t> add_counts(std::optional<std::uint64_t> a, std::optional<std::uint64_t> b);
+
 // Every rooted tree with e edges for each e of the spec (rooted_trees.hpp).
 std::unique_ptr<SpecStream> open_trees(const ParsedSpec& spec);
 // Every rooted connected graph on n vertices for each n, filtered (rooted_graphs.hpp).

@@ -30,12 +30,8 @@ bool InstanceSource::next(Instance& out) {
 }
 
 std::optional<std::uint64_t> InstanceSource::count() const {
-  std::uint64_t total = 0;
-  for (const auto& stream : streams_) {
-    const std::optional<std::uint64_t> count = stream->count();
-    if (!count || *count > UINT64_MAX - total) return std::nullopt;
-    total += *count;
-  }
+  std::optional<std::uint64_t> total = 0;
+  for (const auto& stream : streams_) total = add_counts(total, stream->count());
   return total;
 }
 

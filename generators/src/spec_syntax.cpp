@@ -54,10 +54,10 @@ SpecSyntax split_spec(std::string_view spec) {
 }
 
 std::uint64_t parse_number(std::string_view spec, std::string_view word, std::string_view expected) {
+  if (word.empty()) spec_error(spec, "a number is missing", expected);
   std::uint64_t value = 0;
   const char* end = word.data() + word.size();
   const auto [stop, error] = std::from_chars(word.data(), end, value);
-  if (word.empty()) spec_error(spec, "a number is missing", expected);
   if (error == std::errc::result_out_of_range)
     spec_error(spec, "'" + std::string(word) + "' is too large a number", expected);
   if (error != std::errc() || stop != end)

@@ -114,7 +114,8 @@ inline std::vector<Vertex> non_root_vertices_by_depth(const Graph& g) {
 // the root first, the tree without that vertex's subtree; then, for each
 // non-root vertex that is not a leaf, the tree with its parent edge contracted.
 inline rc::Seq<Graph> tree_shrinks(const Graph& tree) {
-  auto without_subtree = rc::seq::map(rc::seq::fromContainer(detail::non_root_vertices_by_depth(tree)),
+  const std::vector<Vertex> non_root = detail::non_root_vertices_by_depth(tree);
+  auto without_subtree = rc::seq::map(rc::seq::fromContainer(non_root),
                       [tree](Vertex top) {
                         std::vector<bool> removed(tree.vertex_count(), false);
                         // In a tree a vertex is in top's subtree iff its path to the root meets top.
@@ -127,7 +128,7 @@ inline rc::Seq<Graph> tree_shrinks(const Graph& tree) {
                         return *detail::without(tree, removed, std::nullopt);
                       });
   std::vector<Vertex> inner;
-  for (Vertex v : detail::non_root_vertices_by_depth(tree))
+  for (Vertex v : non_root)
     if (tree.degree(v) > 1) inner.push_back(v);
   auto contract = rc::seq::map(rc::seq::fromContainer(std::move(inner)), [tree](Vertex v) {
     return detail::contracted(tree, tree.target(v, tree.parent_port(v)).edge);
