@@ -98,6 +98,12 @@ std::vector<ProofResult> run_lemma3_proof(const ProveOptions& o) {
 std::vector<ProofResult> run_lemma3_no_preference(const ProveOptions& o) {
   return run_lemma3(o, Lemma3Reading::proof, ChoiceRule::no_preference, "lemma3-no-preference");
 }
+std::vector<ProofResult> run_lemma3_worst_case(const ProveOptions& o) {
+  return run_lemma3(o, Lemma3Reading::worst_case, ChoiceRule::least_used, "lemma3-worst-case");
+}
+std::vector<ProofResult> run_lemma3_worst_case_no_preference(const ProveOptions& o) {
+  return run_lemma3(o, Lemma3Reading::worst_case, ChoiceRule::no_preference, "lemma3-worst-case-no-preference");
+}
 
 template <ProofResult (*Check)(unsigned, unsigned)>
 std::vector<ProofResult> per_k(const ProveOptions& o, unsigned first) {
@@ -133,6 +139,13 @@ constexpr Claim kClaims[] = {
     {"lemma3-no-preference",
      "Lemma 3's proof bound under the no-preference variant (any eligible edge, no least-used rule)",
      "--max-j, --max-d", run_lemma3_no_preference},
+    {"lemma3-worst-case",
+     "Lemma 3's proof: its worst case (sorted counts exactly j, j-1, ..., e.g. 4,3,2,1 at d = j = 4, Fig. 3) is "
+     "never attained under least-used (proved = unreachable)",
+     "--max-j, --max-d", run_lemma3_worst_case},
+    {"lemma3-worst-case-no-preference",
+     "The same under no-preference (a counterexample = the worst case is reached, replayed in the model)",
+     "--max-j, --max-d", run_lemma3_worst_case_no_preference},
     {"lemma5", "Lemma 5: f(k,1) = C(k,2), f(k,r) = C(k,2) + sum_{i=2..k} f(i,r-1) is C(k+r,k-1) - k, all r >= 1",
      "--max-k", run_lemma5},
     {"lemma5-binomial-sum", "Lemma 5 (4): C(a,a) + C(a+1,a) + ... + C(b,a) = C(b+1,a+1), all b >= a (a = 0..max-k)",

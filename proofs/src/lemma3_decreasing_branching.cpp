@@ -178,6 +178,13 @@ Lemma3Outcome check_lemma3(const Lemma3Query& q) {
   };
   if (q.reading == Lemma3Reading::statement) {
     solver.add(edges_with_at_least(j - q.statement_i) >= static_cast<int>(q.statement_i + 2));
+  } else if (q.reading == Lemma3Reading::worst_case) {
+    // Equal multisets: for every threshold, as many counts reach it as in the proof's list.
+    for (unsigned t = 1; t <= j; ++t) {
+      unsigned listed = 0;
+      for (unsigned a = 1; a <= d; ++a) listed += proof_bound(j, a) >= t;
+      solver.add(edges_with_at_least(t) == static_cast<int>(listed));
+    }
   } else {
     z3::expr violated = ctx.bool_val(false);
     for (unsigned a = 1; a <= d; ++a)

@@ -1,6 +1,7 @@
 // The long tier of Lemma 3 (label slow): the proof's bound and the statement's
-// multiply-used part for j, d <= 4, and the no-preference counterexample at
-// d = j = 4, with the model replaying it.
+// multiply-used part for j, d <= 4, Fig. 3's worst case 4,3,2,1 (unreachable
+// under least-used, reached without preference), and the no-preference
+// counterexample at d = j = 4, with the model replaying it.
 #include <gtest/gtest.h>
 
 #include "mrdfs/proofs/claims.hpp"
@@ -31,6 +32,20 @@ TEST(Lemma3Slow, StatementForSeveralRobotsProvedAtFour) {
     q.timeout_ms = 600000;
     EXPECT_EQ(settle_lemma3(q, "lemma3-statement").result.verdict, Verdict::proved) << "i=" << i;
   }
+}
+
+TEST(Lemma3Slow, WorstCaseFourThreeTwoOneNeverAttained) {
+  // Fig. 3's worst case for d = j = 4 is unreachable under least-used on every tree.
+  Lemma3Query q;
+  q.robots = 4;
+  q.edges = 4;
+  q.reading = Lemma3Reading::worst_case;
+  q.timeout_ms = 600000;
+  EXPECT_EQ(check_lemma3(q).result.verdict, Verdict::proved);
+  q.rule = ChoiceRule::no_preference;
+  const Lemma3Outcome o = settle_lemma3(q, "lemma3-worst-case-no-preference");
+  ASSERT_EQ(o.result.verdict, Verdict::counterexample) << o.result.detail;
+  EXPECT_TRUE(replay_on_spider(*o.schedule, ChoiceRule::no_preference).realised);
 }
 
 TEST(Lemma3Slow, NoPreferenceCounterexampleAtFourReplays) {

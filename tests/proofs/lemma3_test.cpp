@@ -4,6 +4,8 @@
 // realises the schedule.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "mrdfs/proofs/claims.hpp"
 #include "mrdfs/proofs/lemma3.hpp"
 
@@ -82,6 +84,27 @@ TEST(Lemma3, NoPreferenceWithOneEdgeOrOneRobotStillHolds) {
             Verdict::proved);
   EXPECT_EQ(check_lemma3(query(1, 3, Lemma3Reading::proof, ChoiceRule::no_preference)).result.verdict,
             Verdict::proved);
+}
+
+TEST(Lemma3, WorstCaseAtThreeIsReachedUnderLeastUsed) {
+  // d = j = 3: counts 3,2,1 are attained (on a spider with legs 1,2,3 or similar).
+  const Lemma3Outcome o =
+      settle_lemma3(query(3, 3, Lemma3Reading::worst_case, ChoiceRule::least_used), "lemma3-worst-case");
+  ASSERT_EQ(o.result.verdict, Verdict::counterexample) << o.result.detail;
+  std::vector<unsigned> counts = o.schedule->counts;
+  std::sort(counts.rbegin(), counts.rend());
+  EXPECT_EQ(counts, (std::vector<unsigned>{3, 2, 1}));
+}
+
+TEST(Lemma3, WorstCaseUnreachableForFourRobotsOnTwoEdges) {
+  // j = 4, d = 2: the list 4,3 is never attained under least-used, on any tree.
+  EXPECT_EQ(check_lemma3(query(4, 2, Lemma3Reading::worst_case, ChoiceRule::least_used)).result.verdict,
+            Verdict::proved);
+  // Without the preference it is, and the model replays it.
+  const Lemma3Outcome o = settle_lemma3(query(4, 2, Lemma3Reading::worst_case, ChoiceRule::no_preference),
+                                        "lemma3-worst-case-no-preference");
+  ASSERT_EQ(o.result.verdict, Verdict::counterexample) << o.result.detail;
+  EXPECT_TRUE(replay_on_spider(*o.schedule, ChoiceRule::no_preference).realised);
 }
 
 TEST(Lemma3, ClaimTableRunsLemma3WithinTheLimits) {

@@ -36,6 +36,9 @@ enum class Abstraction {
 enum class Lemma3Reading {
   statement,  // at most i+1 edges taken by >= j-i robots, for one given i
   proof,      // sorted counts <= max(j-a+1, 1), a = 1..d
+  // The proof's worst case is not attained: sorted counts != (max(j-a+1, 1))_a.
+  // Negated: the counts are exactly the proof's list (e.g. 4,3,2,1 for d = j = 4).
+  worst_case,
 };
 
 struct Lemma3Query {
