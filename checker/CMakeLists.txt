@@ -2,8 +2,11 @@
 add_library(mrdfs_checker
   src/certify.cpp
   src/draw.cpp
+  src/live.cpp
   src/trace.cpp
   src/search.cpp
+  src/sweep.cpp
+  src/report.cpp
 )
 add_library(mrdfs::checker ALIAS mrdfs_checker)
 target_include_directories(mrdfs_checker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

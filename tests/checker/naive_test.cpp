@@ -89,5 +89,12 @@ TEST(NaiveAgreement, NaiveCountsByHand) {
   EXPECT_EQ(compare(test::path(3), 3, Rules{}), Uint128{1});
 }
 
+// The smallest instance on which Lemma 2 fails (tests/properties): K4 with a
+// pendant edge at the root; the naive enumerator must find the same verdicts.
+TEST(NaiveAgreement, Lemma2CounterexampleInstance) {
+  Graph g = Graph::from_edges(5, {{0, 1}, {0, 2}, {0, 3}, {0, 4}, {1, 2}, {1, 3}, {2, 3}});
+  EXPECT_EQ(compare(g, 2, Rules{}), Uint128{120});
+}
+
 }  // namespace
 }  // namespace mrdfs::checker

@@ -174,3 +174,26 @@ TEST(Claims, SpiderUnderNoPreference) {
 
 }  // namespace
 }  // namespace mrdfs::properties
+
+namespace mrdfs::properties {
+namespace {
+
+// Finding: Lemma 2 fails under the canonical rules. The smallest instance
+// (fewest vertices, then edges; nothing on <= 4 vertices or 6 edges) is K4
+// on {0,1,2,3} with a pendant edge 0-4 at the root 0, k = 2: in some
+// execution one robot terminates at the root at time 10 while the other is
+// still out and finishes at 12. The naive enumerator (perform_step only)
+// agrees.
+TEST(Claims, Lemma2FailsOnK4WithAPendantEdgeAtTheRoot) {
+  Graph g = Graph::from_edges(5, {{0, 1}, {0, 2}, {0, 3}, {0, 4}, {1, 2}, {1, 3}, {2, 3}});
+  checker::PropertyResult r = check("lemma2", g, 2);
+  ASSERT_EQ(r.verdict, Verdict::fails);
+  EXPECT_EQ(r.counterexample->time, 12u);
+  EXPECT_NE(r.counterexample->explanation.find(" at 10"), std::string::npos) << r.counterexample->explanation;
+  EXPECT_NE(r.counterexample->explanation.find(" at 12"), std::string::npos) << r.counterexample->explanation;
+  EXPECT_EQ(check("theorem1", g, 2).verdict, Verdict::holds);
+  EXPECT_EQ(check("lemma2", g, 1).verdict, Verdict::holds);
+}
+
+}  // namespace
+}  // namespace mrdfs::properties

@@ -1,0 +1,43 @@
+// The report of a sweep: the claims table for people (stdout) and the JSON
+// report for programs (docs/report-format.md). Both are computed from a
+// SweepReport only; claim scopes and statements come from the caller (the
+// checker knows no claim by name).
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "mrdfs/checker/sweep.hpp"
+
+namespace mrdfs::checker {
+
+inline constexpr int kReportVersion = 1;
+
+// What the report says about a claim besides its results.
+struct ClaimLabel {
+  std::string_view id;
+  std::string_view scope;      // "trees" or "graphs"
+  std::string_view statement;
+};
+
+// Prints the claims table: claim | scope | instances | executions | verdict |
+// smallest counterexample, one line per claim, then a one-line summary.
+// `labels` is parallel to report.claims.
+void print_claims_table(std::ostream& out, const SweepReport& report, const std::vector<ClaimLabel>& labels);
+
+// Returns the JSON report: version, settings, rows, claims (see docs/report-format.md).
+nlohmann::json report_json(const SweepReport& report, const std::vector<ClaimLabel>& labels,
+                           const std::vector<std::string>& specs);
+
+// Returns the joint moves of a counterexample as JSON: a list, per time, of
+// per-robot ports (null for none).
+nlohmann::json joint_moves_json(const Counterexample& counterexample);
+
+// Returns "trees:e=2,index=0, k=1, canonical, t=4" for the table.
+std::string counterexample_summary(const FoundCounterexample& found);
+
+}  // namespace mrdfs::checker

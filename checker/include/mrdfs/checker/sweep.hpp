@@ -1,0 +1,120 @@
+// A sweep: the exhaustive search of many instances, each with several robot
+// counts and rule variants, in parallel, streaming.
+//
+// Instances come from a feed (the CLI wires the generators' InstanceSource to
+// it; the checker does not depend on the generators). Worker threads take one
+// instance at a time from the feed, search it for every (robots, variant)
+// combination and fold the results into rows, one per (family, size, robots,
+// variant), and per-claim totals; no instance is held after it is searched.
+// The smallest counterexample of each claim is kept: the least (edges,
+// vertices, robots, counterexample time, position in the feed).
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "mrdfs/checker/property.hpp"
+#include "mrdfs/checker/search.hpp"
+#include "mrdfs/model/graph.hpp"
+#include "mrdfs/model/rules.hpp"
+
+namespace mrdfs::checker {
+
+// One instance of the feed.
+struct SweepInstance {
+  std::string family;  // "trees", "graphs" or a family name
+  std::size_t size = 0;
+  std::string name;    // a spec naming exactly this instance
+  Graph graph = Graph::from_edges(1, {});
+};
+
+// Stores the next instance and returns true, or returns false at the end.
+// Called by one thread at a time.
+using InstanceFeed = std::function<bool(SweepInstance&)>;
+
+struct SweepOptions {
+  std::vector<std::size_t> robots{1, 2, 3};
+  std::vector<Rules> variants{Rules{}};
+  Reductions reductions;
+  std::uint64_t max_states = 0;  // per search; 0: no limit
+  std::optional<std::chrono::steady_clock::time_point> deadline;  // for the whole sweep
+  std::size_t jobs = 1;
+  // Only instances whose position p in the feed has p % shard_count == shard_index.
+  std::size_t shard_index = 0;
+  std::size_t shard_count = 1;
+  // Called now and then from a worker (under the sweep's lock) with the
+  // number of instances searched so far; may be empty.
+  std::function<void(std::uint64_t instances, std::uint64_t states)> progress;
+};
+
+// The totals of one row: (family, size, robots, variant).
+struct RowKey {
+  std::string family;
+  std::size_t size = 0;
+  std::size_t robots = 0;
+  std::string variant;
+  friend auto operator<=>(const RowKey&, const RowKey&) = default;
+};
+
+struct Row {
+  std::uint64_t instances = 0;
+  std::uint64_t incomplete = 0;  // searches stopped by a limit
+  Uint128 executions = 0;
+  std::uint64_t states = 0;
+  std::uint64_t sum_min_time = 0;
+  std::uint64_t sum_max_time = 0;
+  std::map<std::string, std::uint64_t> violations;  // claim id -> instances where it fails
+};
+
+// Where a claim failed first (smallest).
+struct FoundCounterexample {
+  std::string instance;  // the instance's name (a spec)
+  std::string family;
+  std::size_t size = 0;
+  Graph graph = Graph::from_edges(1, {});
+  std::size_t robots = 0;
+  Rules rules;
+  Counterexample counterexample;
+  std::uint64_t position = 0;  // in the feed
+};
+
+struct ClaimTotals {
+  std::string id;
+  std::uint64_t instances = 0;       // searches where the claim applies
+  std::uint64_t holds = 0, fails = 0, unknown = 0;
+  Uint128 executions = 0;            // over the searches where it applies
+  std::optional<FoundCounterexample> smallest;
+
+  // Returns fails if any search failed, else unknown if any was undecided,
+  // else holds if it applied anywhere, else not_applicable.
+  Verdict verdict() const;
+};
+
+struct SweepReport {
+  std::vector<ClaimTotals> claims;  // in the order of the properties given
+  std::map<RowKey, Row> rows;
+  std::uint64_t instances = 0;      // instances taken from the feed (this shard)
+  std::uint64_t searches = 0;       // (instance, robots, variant) searches
+  Uint128 executions = 0;
+  std::uint64_t states = 0;
+  bool complete = true;             // no limit was hit
+  std::string stopped_by;           // "max-states" and/or "time-limit"
+  double seconds = 0;
+  Reductions reductions;
+  std::size_t jobs = 1;
+};
+
+// Searches every instance of the feed with every robot count and variant and
+// evaluates every property. Requires properties to be thread-safe (they are
+// stateless). Rethrows the first exception a worker hit (e.g. ModelLimit).
+SweepReport sweep(const InstanceFeed& feed, std::span<const Property* const> properties,
+                  const SweepOptions& options);
+
+}  // namespace mrdfs::checker

@@ -1,0 +1,137 @@
+// The claims table and the JSON report of a sweep (see report.hpp).
+#include "mrdfs/checker/report.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <ostream>
+
+namespace mrdfs::checker {
+
+std::string counterexample_summary(const FoundCounterexample& found) {
+  return fmt::format("{}, k={}, {}, t={}", found.instance, found.robots, found.rules.variant_name(),
+                     found.counterexample.time);
+}
+
+void print_claims_table(std::ostream& out, const SweepReport& report, const std::vector<ClaimLabel>& labels) {
+  std::vector<std::vector<std::string>> cells;
+  cells.push_back({"claim", "scope", "instances", "executions", "verdict", "smallest counterexample"});
+  for (std::size_t c = 0; c < report.claims.size(); ++c) {
+    const ClaimTotals& t = report.claims[c];
+    cells.push_back({t.id, std::string(labels.at(c).scope), std::to_string(t.instances), to_string(t.executions),
+                     std::string(verdict_name(t.verdict())),
+                     t.smallest ? counterexample_summary(*t.smallest) : std::string("-")});
+  }
+  std::vector<std::size_t> width(cells[0].size(), 0);
+  for (const auto& row : cells)
+    for (std::size_t i = 0; i < row.size(); ++i) width[i] = std::max(width[i], row[i].size());
+  for (std::size_t r = 0; r < cells.size(); ++r) {
+    std::string line;
+    for (std::size_t i = 0; i < cells[r].size(); ++i) {
+      const bool last = i + 1 == cells[r].size();
+      const bool number = i == 2 || i == 3;
+      std::string cell = cells[r][i];
+      std::string padding(width[i] - cell.size(), ' ');
+      line += (number && r > 0 ? padding + cell : cell + (last ? "" : padding));
+      if (!last) line += " | ";
+    }
+    out << line << '\n';
+    if (r == 0) {
+      std::string rule;
+      for (std::size_t i = 0; i < width.size(); ++i) rule += std::string(width[i], '-') + (i + 1 < width.size() ? "-+-" : "");
+      out << rule << '\n';
+    }
+  }
+  out << fmt::format("{} instances, {} searches, {} executions, {} states, {:.2f} s, reductions: {}, jobs: {}{}\n",
+                     report.instances, report.searches, to_string(report.executions), report.states, report.seconds,
+                     report.reductions.names(), report.jobs,
+                     report.complete ? "" : ", INCOMPLETE (stopped by " + report.stopped_by + ")");
+  for (const ClaimTotals& t : report.claims)
+    if (t.smallest)
+      out << fmt::format("{} fails on {}: {}\n", t.id, counterexample_summary(*t.smallest),
+                         t.smallest->counterexample.explanation);
+}
+
+nlohmann::json joint_moves_json(const Counterexample& counterexample) {
+  nlohmann::json moves = nlohmann::json::array();
+  for (const std::vector<Port>& move : counterexample.joint_moves) {
+    nlohmann::json m = nlohmann::json::array();
+    for (Port p : move) {
+      if (p == kNoPort)
+        m.push_back(nullptr);
+      else
+        m.push_back(static_cast<int>(p));
+    }
+    moves.push_back(m);
+  }
+  return moves;
+}
+
+nlohmann::json report_json(const SweepReport& report, const std::vector<ClaimLabel>& labels,
+                           const std::vector<std::string>& specs) {
+  nlohmann::json j;
+  j["version"] = kReportVersion;
+  j["specs"] = specs;
+  j["reductions"] = report.reductions.names();
+  j["jobs"] = report.jobs;
+  j["complete"] = report.complete;
+  if (!report.complete) j["stopped_by"] = report.stopped_by;
+  j["instances"] = report.instances;
+  j["searches"] = report.searches;
+  j["executions"] = to_string(report.executions);
+  j["states"] = report.states;
+  j["seconds"] = report.seconds;
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& [key, row] : report.rows) {
+    nlohmann::json r;
+    r["family"] = key.family;
+    r["size"] = key.size;
+    r["robots"] = key.robots;
+    r["variant"] = key.variant;
+    r["instances"] = row.instances;
+    r["incomplete"] = row.incomplete;
+    r["executions"] = to_string(row.executions);
+    r["states"] = row.states;
+    r["sum_min_time"] = row.sum_min_time;
+    r["sum_max_time"] = row.sum_max_time;
+    nlohmann::json violations = nlohmann::json::object();
+    for (const auto& [claim, count] : row.violations) violations[claim] = count;
+    r["violations"] = violations;
+    rows.push_back(r);
+  }
+  j["rows"] = rows;
+  nlohmann::json claims = nlohmann::json::array();
+  for (std::size_t c = 0; c < report.claims.size(); ++c) {
+    const ClaimTotals& t = report.claims[c];
+    nlohmann::json cj;
+    cj["id"] = t.id;
+    cj["scope"] = std::string(labels.at(c).scope);
+    cj["statement"] = std::string(labels.at(c).statement);
+    cj["verdict"] = std::string(verdict_name(t.verdict()));
+    cj["instances"] = t.instances;
+    cj["holds"] = t.holds;
+    cj["fails"] = t.fails;
+    cj["unknown"] = t.unknown;
+    cj["executions"] = to_string(t.executions);
+    if (t.smallest) {
+      const FoundCounterexample& f = *t.smallest;
+      nlohmann::json cx;
+      cx["instance"] = f.instance;
+      cx["family"] = f.family;
+      cx["size"] = f.size;
+      cx["robots"] = f.robots;
+      cx["variant"] = f.rules.variant_name();
+      cx["time"] = f.counterexample.time;
+      cx["explanation"] = f.counterexample.explanation;
+      cx["joint_moves"] = joint_moves_json(f.counterexample);
+      cj["smallest_counterexample"] = cx;
+    } else {
+      cj["smallest_counterexample"] = nullptr;
+    }
+    claims.push_back(cj);
+  }
+  j["claims"] = claims;
+  return j;
+}
+
+}  // namespace mrdfs::checker

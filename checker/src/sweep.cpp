@@ -1,0 +1,166 @@
+// The parallel sweep over instances (see sweep.hpp). Workers share one lock,
+// taken to pull an instance from the feed and to fold a finished instance
+// into the report; the searches themselves run without it.
+#include "mrdfs/checker/sweep.hpp"
+
+#include <exception>
+#include <mutex>
+#include <thread>
+
+namespace mrdfs::checker {
+
+Verdict ClaimTotals::verdict() const {
+  if (fails > 0) return Verdict::fails;
+  if (unknown > 0) return Verdict::unknown;
+  if (holds > 0) return Verdict::holds;
+  return Verdict::not_applicable;
+}
+
+namespace {
+
+// Returns true iff a is a smaller counterexample than b.
+bool smaller(const FoundCounterexample& a, const FoundCounterexample& b) {
+  auto key = [](const FoundCounterexample& c) {
+    return std::make_tuple(c.graph.edge_count(), c.graph.vertex_count(), c.robots, c.counterexample.time, c.position);
+  };
+  return key(a) < key(b);
+}
+
+// The results of one instance, folded into the report at once.
+struct InstanceResults {
+  std::uint64_t position = 0;
+  SweepInstance instance;
+  std::vector<std::pair<std::size_t, Rules>> combinations;
+  std::vector<SearchResult> results;
+};
+
+class Sweep {
+ public:
+  Sweep(const InstanceFeed& feed, std::span<const Property* const> properties, const SweepOptions& options)
+      : feed_(feed), properties_(properties), options_(options) {
+    for (const Property* p : properties) {
+      ClaimTotals t;
+      t.id = std::string(p->id());
+      report_.claims.push_back(t);
+    }
+    report_.reductions = options.reductions;
+    report_.jobs = options.jobs;
+  }
+
+  SweepReport run() {
+    const auto start = std::chrono::steady_clock::now();
+    const std::size_t jobs = std::max<std::size_t>(1, options_.jobs);
+    std::vector<std::thread> workers;
+    for (std::size_t j = 0; j < jobs; ++j) workers.emplace_back([this] { work(); });
+    for (std::thread& w : workers) w.join();
+    if (error_) std::rethrow_exception(error_);
+    report_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return std::move(report_);
+  }
+
+ private:
+  // Takes the next instance of this shard; false at the end or past the deadline.
+  bool take(InstanceResults& out) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    while (true) {
+      if (stop_ || error_) return false;
+      if (options_.deadline && std::chrono::steady_clock::now() > *options_.deadline) {
+        mark_incomplete("time-limit");
+        stop_ = true;
+        return false;
+      }
+      if (!feed_(out.instance)) return false;
+      const std::uint64_t position = next_position_++;
+      if (position % options_.shard_count != options_.shard_index) continue;
+      out.position = position;
+      ++report_.instances;
+      return true;
+    }
+  }
+
+  void mark_incomplete(const std::string& why) {
+    report_.complete = false;
+    if (report_.stopped_by.find(why) == std::string::npos)
+      report_.stopped_by += (report_.stopped_by.empty() ? "" : ",") + why;
+  }
+
+  void work() {
+    try {
+      InstanceResults item;
+      while (take(item)) {
+        item.combinations.clear();
+        item.results.clear();
+        for (const Rules& rules : options_.variants)
+          for (std::size_t k : options_.robots) {
+            Model model(item.instance.graph, k, rules);
+            SearchOptions search_options;
+            search_options.reductions = options_.reductions;
+            search_options.limits.max_states = options_.max_states;
+            search_options.limits.deadline = options_.deadline;
+            item.combinations.emplace_back(k, rules);
+            item.results.push_back(search(model, properties_, search_options));
+          }
+        fold(item);
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!error_) error_ = std::current_exception();
+    }
+  }
+
+  void fold(InstanceResults& item) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (std::size_t c = 0; c < item.results.size(); ++c) {
+      const SearchResult& r = item.results[c];
+      const auto& [k, rules] = item.combinations[c];
+      Row& row = report_.rows[RowKey{item.instance.family, item.instance.size, k, rules.variant_name()}];
+      ++row.instances;
+      ++report_.searches;
+      if (!r.complete) {
+        ++row.incomplete;
+        mark_incomplete(r.stopped_by);
+      }
+      row.executions += r.summary.executions;
+      row.states += r.summary.states;
+      row.sum_min_time += r.summary.min_exploration_time;
+      row.sum_max_time += r.summary.max_exploration_time;
+      report_.executions += r.summary.executions;
+      report_.states += r.summary.states;
+      for (std::size_t p = 0; p < r.properties.size(); ++p) {
+        const PropertyResult& pr = r.properties[p];
+        ClaimTotals& totals = report_.claims[p];
+        if (pr.verdict == Verdict::not_applicable) continue;
+        ++totals.instances;
+        totals.executions += r.summary.executions;
+        if (pr.verdict == Verdict::holds) ++totals.holds;
+        if (pr.verdict == Verdict::unknown) ++totals.unknown;
+        if (pr.verdict != Verdict::fails) continue;
+        ++totals.fails;
+        ++row.violations[totals.id];
+        FoundCounterexample found{item.instance.name, item.instance.family, item.instance.size,
+                                  item.instance.graph, k, rules, *pr.counterexample, item.position};
+        if (!totals.smallest || smaller(found, *totals.smallest)) totals.smallest = std::move(found);
+      }
+    }
+    if (options_.progress) options_.progress(report_.instances, report_.states);
+  }
+
+  const InstanceFeed& feed_;
+  std::span<const Property* const> properties_;
+  const SweepOptions& options_;
+  std::mutex mutex_;
+  SweepReport report_;
+  std::uint64_t next_position_ = 0;
+  bool stop_ = false;
+  std::exception_ptr error_;
+};
+
+}  // namespace
+
+SweepReport sweep(const InstanceFeed& feed, std::span<const Property* const> properties,
+                  const SweepOptions& options) {
+  Sweep s(feed, properties, options);
+  return s.run();
+}
+
+}  // namespace mrdfs::checker

@@ -1,0 +1,242 @@
+// `mrdfs verify`: the exhaustive checker over many instances (issue 4).
+//
+// Every instance of the specs is searched exhaustively (every announcement
+// order and tie, SEMANTICS.md) for every robot count and rule variant given,
+// and every chosen claim of the paper is evaluated on every execution. The
+// claims table goes to stdout, the JSON report (docs/report-format.md) to
+// --json, the smallest counterexample of each failing claim as a trace
+// (docs/trace-format.md) to --counterexamples. Exit status: 0 every claim
+// holds, 1 a counterexample, 2 bad usage or input, 3 incomplete (a limit was
+// hit; the partial report is still written).
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "commands.hpp"
+#include "mrdfs/checker/report.hpp"
+#include "mrdfs/checker/search.hpp"
+#include "mrdfs/checker/sweep.hpp"
+#include "mrdfs/checker/trace.hpp"
+#include "mrdfs/generators/instances.hpp"
+#include "mrdfs/model/errors.hpp"
+#include "mrdfs/model/successors.hpp"
+#include "mrdfs/properties/registry.hpp"
+#include "output.hpp"
+
+namespace mrdfs::cli {
+namespace {
+
+struct VerifyOptions {
+  std::vector<std::string> specs;
+  std::string robots = "1..3";
+  std::string variants = "canonical";
+  std::string claims = "all";
+  std::size_t jobs = 0;
+  std::string json_out;
+  std::string reductions = "robot-symmetry";
+  std::uint64_t max_states = 0;
+  double time_limit = 0;
+  std::string counterexamples_dir;
+  std::string shard = "0/1";
+};
+
+// Parses a non-negative integer of `option`, or throws InputError.
+std::size_t parse_count(const std::string& option, std::string_view text) {
+  std::size_t value = 0;
+  auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() || text.empty())
+    throw InputError(fmt::format("{} {}: expected a non-negative integer", option, text));
+  return value;
+}
+
+// Parses --robots: K, A..B or a comma-separated list of those.
+std::vector<std::size_t> parse_robots(const std::string& text) {
+  std::vector<std::size_t> out;
+  std::string_view rest = text;
+  while (true) {
+    std::size_t comma = rest.find(',');
+    std::string_view item = rest.substr(0, comma);
+    std::size_t dots = item.find("..");
+    std::size_t from = parse_count("--robots", item.substr(0, dots));
+    std::size_t to = dots == std::string_view::npos ? from : parse_count("--robots", item.substr(dots + 2));
+    if (from < 1 || to < from || to > kMaxRobots)
+      throw InputError(fmt::format("--robots {}: expected K or A..B with 1 <= A <= B <= {}", text, kMaxRobots));
+    for (std::size_t k = from; k <= to; ++k)
+      if (std::find(out.begin(), out.end(), k) == out.end()) out.push_back(k);
+    if (comma == std::string_view::npos) break;
+    rest.remove_prefix(comma + 1);
+  }
+  return out;
+}
+
+// Parses --variant: a comma-separated list of variants ('+' joins flags).
+std::vector<Rules> parse_variants(const std::string& text) {
+  std::vector<Rules> out;
+  std::string_view rest = text;
+  while (true) {
+    std::size_t comma = rest.find(',');
+    std::string name(rest.substr(0, comma));
+    std::optional<Rules> rules = parse_variant(name);
+    if (!rules) {
+      std::string names;
+      for (const RuleVariant& v : rule_variants()) names += (names.empty() ? "" : ", ") + std::string(v.name);
+      throw InputError(fmt::format("--variant {}: unknown rule variant '{}' (expected a comma-separated list of "
+                                   "{}, or several joined by '+')",
+                                   text, name, names));
+    }
+    out.push_back(*rules);
+    if (comma == std::string_view::npos) break;
+    rest.remove_prefix(comma + 1);
+  }
+  return out;
+}
+
+// Writes one counterexample as a trace file; the end line only if it ends in a final world.
+void write_counterexample(const std::string& path, const checker::FoundCounterexample& found) {
+  Model model(found.graph, found.robots, found.rules);
+  SuccessorEnumerator enumerator(model);
+  World world = model.genesis();
+  for (const std::vector<Port>& move : found.counterexample.joint_moves) {
+    World next;
+    enumerator.for_each(world.data(), [&](std::span<const Port> m, std::span<const std::uint8_t> s) {
+      if (std::equal(m.begin(), m.end(), move.begin(), move.end())) next.assign(s.begin(), s.end());
+    });
+    MRDFS_INVARIANT(!next.empty(), "a counterexample's joint move is not a successor");
+    world.swap(next);
+  }
+  write_file_atomically(path, [&](std::ostream& out) {
+    TraceHeader header;
+    header.graph = found.graph;
+    header.robots = found.robots;
+    header.rules = found.rules;
+    header.policy = "mrdfs verify: counterexample to " + found.instance;
+    write_trace_header(out, header);
+    for (std::size_t t = 0; t < found.counterexample.joint_moves.size(); ++t) {
+      TraceStep step;
+      step.time = static_cast<std::uint32_t>(t);
+      step.moves = found.counterexample.joint_moves[t];
+      write_trace_step(out, step);
+    }
+    if (model.is_final(world.data())) {
+      std::vector<std::uint32_t> finish;
+      for (std::size_t i = 0; i < found.robots; ++i) finish.push_back(model.layout().finish_time(world.data(), i));
+      write_trace_end(out, model.exploration_time(world.data()), finish);
+    }
+  });
+}
+
+void run_verify(const VerifyOptions& o) {
+  std::vector<std::string> specs = o.specs;
+  if (specs.empty()) specs = {"trees:e=1..8", "graphs:n=2..5"};
+  std::vector<const properties::Claim*> claims = properties::parse_claims(o.claims);
+  std::vector<const checker::Property*> props = properties::properties_of(claims);
+  std::vector<checker::ClaimLabel> labels;
+  for (const properties::Claim* c : claims) labels.push_back({c->id, checker::scope_name(c->scope), c->statement});
+
+  checker::SweepOptions options;
+  options.robots = parse_robots(o.robots);
+  options.variants = parse_variants(o.variants);
+  std::optional<checker::Reductions> reductions = checker::parse_reductions(o.reductions);
+  if (!reductions) {
+    std::string names;
+    for (std::string_view n : checker::reduction_names()) names += (names.empty() ? "" : ", ") + std::string(n);
+    throw InputError(fmt::format("--reductions {}: expected 'none' or a comma-separated list of {}", o.reductions,
+                                 names));
+  }
+  options.reductions = *reductions;
+  options.max_states = o.max_states;
+  if (o.time_limit < 0) throw InputError(fmt::format("--time-limit {}: expected seconds >= 0", o.time_limit));
+  if (o.time_limit > 0)
+    options.deadline = std::chrono::steady_clock::now() +
+                       std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                           std::chrono::duration<double>(o.time_limit));
+  options.jobs = o.jobs != 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  {
+    std::size_t slash = o.shard.find('/');
+    if (slash == std::string::npos) throw InputError("--shard " + o.shard + ": expected i/N with 0 <= i < N");
+    options.shard_index = parse_count("--shard", std::string_view(o.shard).substr(0, slash));
+    options.shard_count = parse_count("--shard", std::string_view(o.shard).substr(slash + 1));
+    if (options.shard_count == 0 || options.shard_index >= options.shard_count)
+      throw InputError("--shard " + o.shard + ": expected i/N with 0 <= i < N");
+  }
+  if (!o.counterexamples_dir.empty()) make_directory(o.counterexamples_dir);
+
+  auto source = std::make_shared<generators::InstanceSource>(generators::InstanceSource::parse(specs));
+  checker::InstanceFeed feed = [source](checker::SweepInstance& out) {
+    generators::Instance instance{"", 0, "", Graph::from_edges(1, {})};
+    if (!source->next(instance)) return false;
+    out.family = std::move(instance.family);
+    out.size = instance.size;
+    out.name = std::move(instance.name);
+    out.graph = std::move(instance.graph);
+    return true;
+  };
+  if (isatty(STDERR_FILENO)) {
+    auto last = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
+    options.progress = [last](std::uint64_t instances, std::uint64_t states) {
+      auto now = std::chrono::steady_clock::now();
+      if (now - *last < std::chrono::milliseconds(200)) return;
+      *last = now;
+      std::cerr << fmt::format("\rverify: {} instances, {} states", instances, states) << std::flush;
+    };
+  }
+
+  checker::SweepReport report = checker::sweep(feed, props, options);
+  if (isatty(STDERR_FILENO)) std::cerr << "\r\033[K" << std::flush;
+
+  checker::print_claims_table(std::cout, report, labels);
+  if (!o.json_out.empty()) {
+    nlohmann::json j = checker::report_json(report, labels, specs);
+    write_file_atomically(o.json_out, [&](std::ostream& out) { out << j.dump(2) << '\n'; });
+  }
+  bool any_fails = false;
+  for (const checker::ClaimTotals& t : report.claims) {
+    if (!t.smallest) continue;
+    any_fails = true;
+    if (!o.counterexamples_dir.empty())
+      write_counterexample(o.counterexamples_dir + "/" + t.id + ".trace.jsonl", *t.smallest);
+  }
+  if (any_fails) throw CommandResult{1};
+  if (!report.complete) {
+    std::cout << "incomplete: " << report.stopped_by << " was hit; the verdicts above cover what was searched\n";
+    throw CommandResult{3};
+  }
+  throw CommandResult{0};
+}
+
+}  // namespace
+
+void register_verify(CLI::App& app) {
+  auto o = std::make_shared<VerifyOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "verify", "Check the paper's claims exhaustively over every execution of every instance");
+  std::string claim_help = "Claims to check: 'all' or a comma-separated list of:";
+  for (const properties::Claim& c : properties::claims())
+    claim_help += fmt::format("\n  {:<17} [{}] {}", c.id, checker::scope_name(c.scope), c.statement);
+  std::string variant_help_text = "Rule variants, comma-separated ('+' joins flags):";
+  for (const RuleVariant& v : rule_variants()) variant_help_text += fmt::format("\n  {:<15} {}", v.name, v.summary);
+  cmd->add_option("spec", o->specs,
+                  "Instance specs (mrdfs help instances); default: trees:e=1..8 graphs:n=2..5");
+  cmd->add_option("--robots", o->robots, "Robot counts: K, A..B or a comma-separated list")->capture_default_str();
+  cmd->add_option("--variant", o->variants, variant_help_text)->capture_default_str();
+  cmd->add_option("--claims", o->claims, claim_help)->capture_default_str();
+  cmd->add_option("--jobs", o->jobs, "Worker threads (default: the number of cores)");
+  cmd->add_option("--json", o->json_out, "Write the JSON report (docs/report-format.md) to this file");
+  cmd->add_option("--reductions", o->reductions, "Reductions: 'none' or robot-symmetry")->capture_default_str();
+  cmd->add_option("--max-states", o->max_states, "Stop a search after this many states (0: no limit)");
+  cmd->add_option("--time-limit", o->time_limit, "Stop the sweep after this many seconds (0: no limit)");
+  cmd->add_option("--counterexamples", o->counterexamples_dir,
+                  "Write each failing claim's smallest counterexample as a trace into this directory");
+  cmd->add_option("--shard", o->shard, "Check only instances i, i+N, i+2N, ... of the feed (i/N)")
+      ->capture_default_str();
+  cmd->callback([o] { run_verify(*o); });
+}
+
+}  // namespace mrdfs::cli
