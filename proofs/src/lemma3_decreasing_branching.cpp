@@ -137,8 +137,11 @@ Lemma3Outcome check_lemma3(const Lemma3Query& q) {
         finished = finished || (takes(e, c) && back(e) <= start[f]);
         if (e != f) count = count + z3::ite(takes(e, c) && key[e] < key[f], num(1), num(0));
       }
+      // Named, so that the least-used comparisons are atoms over two variables.
+      z3::expr named = ctx.int_const(fmt::format("departures_{}_{}", f, c).c_str());
+      solver.add(named == count);
       eligible.push_back(!finished);
-      departures.push_back(count);
+      departures.push_back(named);
       any_eligible = any_eligible || !finished;
     }
     z3::expr rule = z3::ite(any_eligible, edge[f] >= 1, edge[f] == 0);
