@@ -38,9 +38,14 @@ ProofResult check_theorem2_strict(unsigned k, unsigned timeout_ms) {
     check_negation(solver, result);
     if (result.verdict == Verdict::counterexample) {
       const z3::model m = solver.get_model();
-      result.detail += fmt::format("; fails at r = {}: left = {}, right = {} (equal: the inequality is not strict)",
-                                   m.eval(r, true).to_string(), m.eval(left, true).to_string(),
-                                   m.eval(right, true).to_string());
+      result.detail += fmt::format("; fails at r = {}: left = {}, right = {}", m.eval(r, true).to_string(),
+                                   m.eval(left, true).to_string(), m.eval(right, true).to_string());
+      // Are the two sides the same polynomial? Then "<" fails at every r.
+      z3::solver differ(ctx);
+      differ.set(timeout_params(ctx, timeout_ms));
+      differ.add(r >= 1);
+      differ.add(left != right);
+      if (differ.check() == z3::unsat) result.detail += "; the two sides are equal for every real r >= 1";
     }
   }
   if (k <= 2) {
