@@ -7,6 +7,7 @@ add_executable(mrdfs
   replay_command.cpp
   generate_command.cpp
   certify_command.cpp
+  subprocess_implementation.cpp
 )
 target_compile_definitions(mrdfs PRIVATE MRDFS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(mrdfs PRIVATE mrdfs::checker mrdfs::generators mrdfs::model

@@ -35,4 +35,21 @@ Graph load_instance(const std::string& graph_file, const std::string& family) {
   return generators::single_instance(family);
 }
 
+std::pair<std::size_t, std::size_t> parse_robot_range(const std::string& text) {
+  auto number = [&](const std::string& part) -> std::size_t {
+    if (part.empty() || part.find_first_not_of("0123456789") != std::string::npos || part.size() > 4)
+      throw InputError(fmt::format("--robots {}: '{}' is not a number (expected K or A..B, e.g. 1..3)", text,
+                                   part));
+    return std::stoul(part);
+  };
+  std::size_t dots = text.find("..");
+  std::size_t a = number(dots == std::string::npos ? text : text.substr(0, dots));
+  std::size_t b = dots == std::string::npos ? a : number(text.substr(dots + 2));
+  if (a < 1) throw InputError(fmt::format("--robots {}: the number of robots k must be at least 1", text));
+  if (b < a) throw InputError(fmt::format("--robots {}: empty range ({} > {})", text, a, b));
+  if (b > kMaxRobots)
+    throw InputError(fmt::format("--robots {}: at most {} robots are supported", text, kMaxRobots));
+  return {a, b};
+}
+
 }  // namespace mrdfs::cli

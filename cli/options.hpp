@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <string>
+#include <utility>
 
 #include "mrdfs/model/rules.hpp"
 #include "mrdfs/model/world.hpp"
@@ -19,5 +20,8 @@ std::string variant_help();
 
 // Returns the graph of --graph FILE or --family SPEC (exactly one must be given).
 Graph load_instance(const std::string& graph_file, const std::string& family);
+
+// Parses --robots "K" or "A..B" (1 <= A <= B <= 254); throws InputError otherwise.
+std::pair<std::size_t, std::size_t> parse_robot_range(const std::string& text);
 
 }  // namespace mrdfs::cli

@@ -216,6 +216,14 @@ std::string explain_refusal(const Model& model, const std::uint8_t* w, RobotId i
 
 }  // namespace
 
+std::optional<std::string> check_announcement(const Model& model, const std::uint8_t* world,
+                                              RobotId i, Port p) {
+  Port allowed[256];
+  std::size_t n = allowed_ports(model, world, i, allowed);
+  if (std::find(allowed, allowed + n, p) != allowed + n) return std::nullopt;
+  return explain_refusal(model, world, i, p, allowed, n);
+}
+
 std::optional<StepViolation> perform_step(const Model& model, std::uint8_t* out,
                                           const StepChoices& choices,
                                           std::vector<Arrival>* arrivals) {
@@ -236,7 +244,6 @@ std::optional<StepViolation> perform_step(const Model& model, std::uint8_t* out,
     bool moved = L.status(out, i) == RobotStatus::active;
     pending[i] = interleaved ? moved : announces(kind[i]);
   }
-  std::vector<Port> allowed(256);
   for (const VertexChoices& vc : choices) {
     if (vc.order.size() != vc.ports.size())
       return StepViolation{0, vc.vertex, "the announcements at vertex " + std::to_string(vc.vertex) +
@@ -269,10 +276,8 @@ std::optional<StepViolation> perform_step(const Model& model, std::uint8_t* out,
                                    " (Algorithm 1 line 3)"};
         continue;
       }
-      std::size_t n = allowed_ports(model, out, i, allowed.data());
-      if (std::find(allowed.begin(), allowed.begin() + static_cast<std::ptrdiff_t>(n), p) ==
-          allowed.begin() + static_cast<std::ptrdiff_t>(n))
-        return StepViolation{i, vc.vertex, explain_refusal(model, out, i, p, allowed.data(), n)};
+      if (auto refusal = check_announcement(model, out, i, p))
+        return StepViolation{i, vc.vertex, *refusal};
       announce(model, out, i, p);
     }
   }

@@ -230,6 +230,52 @@ class Certify(unittest.TestCase):
         self.assertIn("/nonexistent.jsonl", r.stderr)
 
 
+EXAMPLES = os.path.join(SOURCE, "examples", "python")
+
+
+class CertifyLive(unittest.TestCase):
+    def test_python_example_conforms_on_every_small_tree_and_graph(self):
+        # The bar: every tree up to 8 edges and every rooted graph up to
+        # 5 vertices, k up to 3 (announcement orders sampled: 4 runs each).
+        with tempfile.TemporaryDirectory() as d:
+            cert = os.path.join(d, "cert.json")
+            r = run("certify", "--exec", "python3 " + os.path.join(EXAMPLES, "mrdfs_robots.py"),
+                    "trees:e=1..8", "graphs:n=1..5", "--robots", "1..3", "--orders", "sample",
+                    "--max-runs", "4", "--json", cert)
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            with open(cert) as f:
+                c = json.load(f)
+            self.assertEqual(c["verdict"], "conforms")
+            # 485 trees and 74 rooted graphs, k = 1..3.
+            self.assertEqual(c["checks"], (485 + 74) * 3)
+            self.assertEqual(c["runs"], 4 * c["checks"])
+
+    def test_every_order_on_small_trees(self):
+        r = run("certify", "--exec", "python3 " + os.path.join(EXAMPLES, "mrdfs_robots.py"),
+                "trees:e=1..4", "--robots", "2", "--max-runs", "100000")
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertIn("every announcement order tried", r.stdout)
+        self.assertIn("conforms on 16 instance x k checks (948 runs", r.stdout)
+
+    def test_faulty_example_is_rejected_with_the_rule_named(self):
+        r = run("certify", "--exec", "python3 " + os.path.join(EXAMPLES, "mrdfs_robots_faulty.py"),
+                "trees:e=1..4", "--robots", "1..2")
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertIn("robot 1 at vertex 0 at t = 0 took port 1 with 1 departure while port 0 "
+                      "(0 departures) was eligible: least-used rule, Algorithm 1 line 13", r.stdout)
+
+    def test_crash_timeout_and_garbage_are_reported(self):
+        cases = [
+            ("sleep 30", "no answer within 1 s"),
+            ("echo 1", "the first answer must be"),
+            ("python3 -c 'print(\"{\\\"type\\\": \\\"hello\\\"}\", flush=True)'", "closed its output"),
+        ]
+        for command, message in cases:
+            r = run("certify", "--exec", command, "trees:e=1", "--robots", "1", "--timeout", "1")
+            self.assertEqual(r.returncode, 1, command + ": " + r.stdout + r.stderr)
+            self.assertIn(message, r.stdout, command)
+
+
 class Help(unittest.TestCase):
     def test_help_lists_subcommands_and_exit_codes(self):
         r = run("--help")

@@ -63,6 +63,11 @@ Choice choice_kind(const Model& model, const std::uint8_t* world, RobotId i, Por
 // would exceed 255.
 void announce(const Model& model, std::uint8_t* world, RobotId i, Port p);
 
+// Returns nullopt if robot i may announce port p now (p among allowed_ports),
+// else a sentence naming the rule it breaks and the paper's line.
+std::optional<std::string> check_announcement(const Model& model, const std::uint8_t* world,
+                                              RobotId i, Port p);
+
 // The announcements made at one vertex in one step: robots in announcement
 // order and the port each took (kNoPort = terminated). Under `interleaved`
 // the order also lists the robots that bounced (their port is the bounce edge).
