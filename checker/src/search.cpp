@@ -12,6 +12,7 @@
 #include <array>
 #include <cstring>
 #include <limits>
+#include <memory>
 
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/step.hpp"
@@ -130,7 +131,6 @@ class Search {
     layout_.bytes = L.bytes + shared + stride * L.robots;
     current_.resize(layout_.bytes);
     next_.resize(layout_.bytes);
-    scratch_.resize(layout_.bytes);
     order_.resize(L.robots);
     failure_.resize(properties.size());
   }
@@ -146,16 +146,31 @@ class Search {
     std::string explanation;
   };
 
-  const std::uint8_t* state(std::uint32_t index) const { return arena_.data() + std::size_t{index} * layout_.bytes; }
+  static constexpr std::size_t kChunkShift = 10;  // 1024 states per arena chunk
+  static constexpr std::size_t kChunkMask = (std::size_t{1} << kChunkShift) - 1;
+
+  const std::uint8_t* state(std::uint32_t index) const {
+    return chunks_[index >> kChunkShift].get() + (index & kChunkMask) * layout_.bytes;
+  }
+  // Returns the arena slot of the next new state; chunks never move, so
+  // pointers to stored states stay valid while states are added.
+  std::uint8_t* tail() {
+    const std::size_t index = parent_.size();
+    if ((index >> kChunkShift) >= chunks_.size())
+      chunks_.push_back(std::make_unique_for_overwrite<std::uint8_t[]>((kChunkMask + 1) * layout_.bytes));
+    return chunks_[index >> kChunkShift].get() + (index & kChunkMask) * layout_.bytes;
+  }
   void genesis_state(std::uint8_t* out) const;
   // Copies the monitors of `from` into `to`, whose world is already written.
   void carry_monitors(const std::uint8_t* from, std::uint8_t* to) const {
     std::memcpy(to + layout_.world_bytes, from + layout_.world_bytes, layout_.bytes - layout_.world_bytes);
   }
-  // Replaces `s` by its canonical representative under the active reductions.
-  void canonicalize(std::uint8_t* s);
-  // Inserts `s` into the next layer; returns its index.
-  std::uint32_t insert(const std::uint8_t* s, std::uint32_t parent, Uint128 paths);
+  // Writes into `to` the canonical representative of `from` under the active
+  // reductions (`to` and `from` do not overlap).
+  void canonicalize(const std::uint8_t* from, std::uint8_t* to);
+  // Inserts the state written at tail() into the next layer, or merges it
+  // with an equal one; returns its index.
+  std::uint32_t insert_tail(std::uint32_t parent, Uint128 paths);
   void grow_table();
   bool limit_hit(std::uint64_t expanded);
   // Returns the joint moves of a concrete execution prefix reaching the class
@@ -177,7 +192,7 @@ class Search {
   std::vector<std::size_t> step_properties_;
   std::vector<std::uint8_t> failed_now_;
 
-  std::vector<std::uint8_t> arena_;
+  std::vector<std::unique_ptr<std::uint8_t[]>> chunks_;
   std::vector<std::uint32_t> parent_;
   std::vector<Uint128> current_paths_, next_paths_;
   std::uint32_t next_begin_ = 0;
@@ -185,7 +200,7 @@ class Search {
   std::size_t table_mask_ = 0;
   std::size_t next_count_ = 0;
 
-  std::vector<std::uint8_t> current_, next_, scratch_;
+  std::vector<std::uint8_t> current_, next_;
   std::vector<std::uint32_t> order_;
   std::vector<Failure> failure_;
   std::string stopped_by_;
@@ -199,21 +214,45 @@ void Search::genesis_state(std::uint8_t* out) const {
     if (applies_[p]) properties_[p]->start(model_, out, layout_.monitor(out, p));
 }
 
-void Search::canonicalize(std::uint8_t* s) {
-  if (!options_.reductions.robot_symmetry || layout_.robots < 2) return;
+// Returns true iff block a orders before block b: words compared as
+// integers, a total order that is equality exactly when the bytes are equal
+// (any such order gives a canonical representative; it need not be memcmp's).
+inline bool block_less(const std::uint8_t* a, const std::uint8_t* b, std::size_t bytes) {
+  std::size_t i = 0;
+  for (; i + 8 <= bytes; i += 8) {
+    std::uint64_t x, y;
+    std::memcpy(&x, a + i, 8);
+    std::memcpy(&y, b + i, 8);
+    if (x != y) return x < y;
+  }
+  for (; i < bytes; ++i)
+    if (a[i] != b[i]) return a[i] < b[i];
+  return false;
+}
+
+void Search::canonicalize(const std::uint8_t* from, std::uint8_t* to) {
   const std::size_t k = layout_.robots;
+  if (!options_.reductions.robot_symmetry || k < 2) {
+    std::memcpy(to, from, layout_.bytes);
+    return;
+  }
   const std::size_t block = layout_.block_bytes, stride = layout_.robot_stride;
-  const std::uint8_t* blocks = s + layout_.robots_offset;
-  const std::uint8_t* monitors = s + layout_.robot_monitor_offset;
+  const std::uint8_t* blocks = from + layout_.robots_offset;
+  const std::uint8_t* monitors = from + layout_.robot_monitor_offset;
   auto less = [&](std::uint32_t a, std::uint32_t b) {
-    int c = std::memcmp(blocks + a * block, blocks + b * block, block);
-    if (c != 0) return c < 0;
-    return stride != 0 && std::memcmp(monitors + a * stride, monitors + b * stride, stride) < 0;
+    const std::uint8_t* x = blocks + a * block;
+    const std::uint8_t* y = blocks + b * block;
+    if (block_less(x, y, block)) return true;
+    if (block_less(y, x, block)) return false;
+    return stride != 0 && block_less(monitors + a * stride, monitors + b * stride, stride);
   };
   bool sorted = true;
   for (std::uint32_t i = 1; i < k && sorted; ++i)
     if (less(i, i - 1)) sorted = false;
-  if (sorted) return;
+  if (sorted) {
+    std::memcpy(to, from, layout_.bytes);
+    return;
+  }
   for (std::uint32_t i = 0; i < k; ++i) order_[i] = i;
   // Insertion sort: k is small.
   for (std::size_t i = 1; i < k; ++i) {
@@ -225,18 +264,16 @@ void Search::canonicalize(std::uint8_t* s) {
     }
     order_[j] = x;
   }
-  std::memcpy(scratch_.data(), s, layout_.bytes);
-  for (std::size_t i = 0; i < k; ++i) {
-    std::memcpy(s + layout_.robots_offset + i * block, scratch_.data() + layout_.robots_offset + order_[i] * block,
-                block);
-    if (stride != 0)
-      std::memcpy(s + layout_.robot_monitor_offset + i * stride,
-                  scratch_.data() + layout_.robot_monitor_offset + order_[i] * stride, stride);
-  }
+  const std::size_t blocks_end = layout_.robots_offset + k * block;
+  std::memcpy(to, from, layout_.robots_offset);
+  for (std::size_t i = 0; i < k; ++i) std::memcpy(to + layout_.robots_offset + i * block, blocks + order_[i] * block, block);
+  std::memcpy(to + blocks_end, from + blocks_end, layout_.robot_monitor_offset - blocks_end);
+  for (std::size_t i = 0; i < k; ++i)
+    std::memcpy(to + layout_.robot_monitor_offset + i * stride, monitors + order_[i] * stride, stride);
 }
 
 void Search::grow_table() {
-  std::size_t capacity = table_.empty() ? 1024 : table_.size() * 2;
+  std::size_t capacity = table_.empty() ? 256 : table_.size() * 2;
   table_.assign(capacity, kNoState);
   table_mask_ = capacity - 1;
   for (std::uint32_t i = next_begin_; i < parent_.size(); ++i) {
@@ -246,10 +283,13 @@ void Search::grow_table() {
   }
 }
 
-std::uint32_t Search::insert(const std::uint8_t* s, std::uint32_t parent, Uint128 paths) {
+std::uint32_t Search::insert_tail(std::uint32_t parent, Uint128 paths) {
   if (2 * (next_count_ + 1) > table_.size()) grow_table();
+  const std::uint8_t* s = tail();
   std::size_t h = hash_bytes(s, layout_.bytes) & table_mask_;
-  while (table_[h] != kNoState) {
+  // A slot holding a state of an earlier layer is free: indices only grow,
+  // so the table needs no clearing between layers.
+  while (table_[h] != kNoState && table_[h] >= next_begin_) {
     std::uint32_t i = table_[h];
     if (std::memcmp(state(i), s, layout_.bytes) == 0) {
       next_paths_[i - next_begin_] += paths;
@@ -259,7 +299,6 @@ std::uint32_t Search::insert(const std::uint8_t* s, std::uint32_t parent, Uint12
   }
   MRDFS_INVARIANT(parent_.size() < kNoState, "more than 2^32-1 states");
   std::uint32_t index = static_cast<std::uint32_t>(parent_.size());
-  arena_.insert(arena_.end(), s, s + layout_.bytes);
   parent_.push_back(parent);
   next_paths_.push_back(paths);
   table_[h] = index;
@@ -315,8 +354,7 @@ std::vector<std::vector<Port>> Search::path_to(std::uint32_t target, std::uint32
         if (!properties_[p]->step(model_, concrete.data(), move, candidate.data(), layout_.monitor(candidate.data(), p)))
           violates |= p == violating;
       if (last_step && via != kNoState && !violates) return;
-      canonical = candidate;
-      canonicalize(canonical.data());
+      canonicalize(candidate.data(), canonical.data());
       if (std::memcmp(canonical.data(), want, layout_.bytes) != 0) return;
       ok = true;
       found = candidate;
@@ -339,10 +377,10 @@ SearchResult Search::run() {
   bool any_final = false;
 
   genesis_state(current_.data());
-  canonicalize(current_.data());
   next_begin_ = 0;
   next_paths_.clear();
-  insert(current_.data(), kNoState, 1);
+  canonicalize(current_.data(), tail());
+  insert_tail(kNoState, 1);
 
   bool stopped = false;
   std::uint64_t expanded = 0;
@@ -355,7 +393,6 @@ SearchResult Search::run() {
     next_paths_.clear();
     next_begin_ = end;
     next_count_ = 0;
-    std::fill(table_.begin(), table_.end(), kNoState);
 
     for (std::uint32_t s = begin; s < end; ++s) {
       if (limit_hit(expanded)) {
@@ -363,11 +400,11 @@ SearchResult Search::run() {
         break;
       }
       ++expanded;
-      std::memcpy(current_.data(), state(s), layout_.bytes);
+      const std::uint8_t* const current = state(s);
       const Uint128 paths = current_paths_[s - begin];
-      if (model_.is_final(current_.data())) {
+      if (model_.is_final(current)) {
         summary.executions += paths;
-        const std::uint32_t t = model_.exploration_time(current_.data());
+        const std::uint32_t t = model_.exploration_time(current);
         if (!any_final || t < summary.min_exploration_time) {
           summary.min_exploration_time = t;
         }
@@ -378,19 +415,24 @@ SearchResult Search::run() {
         any_final = true;
         for (std::size_t p = 0; p < properties_.size(); ++p) {
           if (!applies_[p] || failure_[p].found) continue;
-          if (!properties_[p]->at_end(model_, current_.data(), layout_.monitor(current_.data(), p))) {
+          if (!properties_[p]->at_end(model_, current, layout_.monitor(current, p))) {
             failure_[p].found = true;
             failure_[p].state = s;
           }
         }
         continue;
       }
-      enumerator_.for_each(current_.data(), [&](std::span<const Port> move, std::span<const std::uint8_t> succ) {
-        std::memcpy(next_.data(), succ.data(), succ.size());
-        carry_monitors(current_.data(), next_.data());
-        if (!step_properties_.empty()) apply_steps(current_.data(), move, next_.data());
-        canonicalize(next_.data());
-        std::uint32_t child = insert(next_.data(), s, paths);
+      const bool monitors = layout_.bytes != layout_.world_bytes;
+      enumerator_.for_each(current, [&](std::span<const Port> move, std::span<const std::uint8_t> succ) {
+        if (monitors) {
+          std::memcpy(next_.data(), succ.data(), succ.size());
+          carry_monitors(current, next_.data());
+          if (!step_properties_.empty()) apply_steps(current, move, next_.data());
+          canonicalize(next_.data(), tail());
+        } else {
+          canonicalize(succ.data(), tail());
+        }
+        std::uint32_t child = insert_tail(s, paths);
         for (std::uint8_t p : failed_now_)
           if (!failure_[p].found) {
             failure_[p].found = true;
