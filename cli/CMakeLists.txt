@@ -1,6 +1,8 @@
 # The `mrdfs` command.
 add_executable(mrdfs
   main.cpp
+  verify_command.cpp
+  prove_command.cpp
   options.cpp
   output.cpp
   simulate_command.cpp
@@ -10,5 +12,5 @@ add_executable(mrdfs
   subprocess_implementation.cpp
 )
 target_compile_definitions(mrdfs PRIVATE MRDFS_VERSION="${PROJECT_VERSION}")
-target_link_libraries(mrdfs PRIVATE mrdfs::checker mrdfs::generators mrdfs::model
-                      CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(mrdfs PRIVATE mrdfs::properties mrdfs::proofs mrdfs::checker mrdfs::generators mrdfs::model
+                      CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)

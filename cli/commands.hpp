@@ -16,5 +16,7 @@ void register_simulate(CLI::App& app);
 void register_replay(CLI::App& app);
 void register_generate(CLI::App& app);
 void register_certify(CLI::App& app);
+void register_verify(CLI::App& app);
+void register_prove(CLI::App& app);
 
 }  // namespace mrdfs::cli
