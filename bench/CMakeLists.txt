@@ -12,3 +12,4 @@ endfunction()
 
 mrdfs_bench(model_bench SOURCES model_bench.cpp LIBS mrdfs::model mrdfs::generators)
 mrdfs_bench(generators_bench SOURCES generators_bench.cpp LIBS mrdfs::generators)
+mrdfs_bench(checker_bench SOURCES checker_bench.cpp LIBS mrdfs::checker mrdfs::properties mrdfs::generators)

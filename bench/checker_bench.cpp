@@ -1,0 +1,73 @@
+// Expanded states per second of the exhaustive checker (issue 4) on sweeps
+// of all rooted trees of e edges with k robots, with and without the
+// robot-symmetry reduction, with no claims (the bare search) and with every
+// claim of properties/ (their monitors enlarge the states). One core.
+// Results: docs/performance.md, "Checker".
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <vector>
+
+#include "mrdfs/checker/search.hpp"
+#include "mrdfs/generators/instances.hpp"
+#include "mrdfs/properties/registry.hpp"
+
+namespace {
+
+// Returns every rooted tree with `edges` edges, from the generators.
+const std::vector<mrdfs::Graph>& trees(std::size_t edges) {
+  static std::vector<std::vector<mrdfs::Graph>> cache(16);
+  if (cache[edges].empty()) {
+    auto source = mrdfs::generators::InstanceSource::parse({"trees:e=" + std::to_string(edges)});
+    mrdfs::generators::Instance instance{"", 0, "", mrdfs::Graph::from_edges(1, {})};
+    while (source.next(instance)) cache[edges].push_back(instance.graph);
+  }
+  return cache[edges];
+}
+
+// Arguments: edges, robots, robot symmetry (0/1), claims (0 none / 1 all).
+void tree_sweep(benchmark::State& state) {
+  const auto edges = static_cast<std::size_t>(state.range(0));
+  const auto robots = static_cast<std::size_t>(state.range(1));
+  mrdfs::checker::SearchOptions options;
+  options.reductions.robot_symmetry = state.range(2) != 0;
+  std::vector<const mrdfs::checker::Property*> properties;
+  if (state.range(3) != 0) {
+    auto claims = mrdfs::properties::parse_claims("all");
+    properties = mrdfs::properties::properties_of(claims);
+  }
+  std::vector<mrdfs::Model> models;
+  for (const mrdfs::Graph& g : trees(edges)) models.emplace_back(g, robots);
+  std::uint64_t states = 0;
+  mrdfs::Uint128 executions = 0;
+  for (auto _ : state) {
+    for (const mrdfs::Model& model : models) {
+      mrdfs::checker::SearchResult r = mrdfs::checker::search(model, properties, options);
+      states += r.summary.states;
+      executions += r.summary.executions;
+    }
+  }
+  state.counters["states/s"] = benchmark::Counter(static_cast<double>(states), benchmark::Counter::kIsRate);
+  state.counters["instances"] = static_cast<double>(models.size());
+  state.counters["states"] =
+      benchmark::Counter(static_cast<double>(states), benchmark::Counter::kAvgIterations);
+  state.counters["executions"] =
+      benchmark::Counter(static_cast<double>(executions), benchmark::Counter::kAvgIterations);
+}
+
+BENCHMARK(tree_sweep)
+    ->ArgNames({"e", "k", "symmetry", "claims"})
+    ->Args({8, 3, 1, 0})
+    ->Args({8, 3, 0, 0})
+    ->Args({8, 3, 1, 1})
+    ->Args({9, 3, 1, 0})
+    ->Args({9, 3, 0, 0})
+    ->Args({10, 3, 1, 0})
+    ->Args({10, 3, 1, 1})
+    ->Args({10, 3, 0, 0})
+    ->Args({8, 4, 1, 0})
+    ->Args({8, 4, 0, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(0.5);
+
+}  // namespace
