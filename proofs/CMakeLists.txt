@@ -4,6 +4,7 @@ add_library(mrdfs_proofs
   src/verdict.cpp
   src/polynomials.cpp
   src/lemma3_decreasing_branching.cpp
+  src/lemma3_sequence_encoding.cpp
   src/lemma3_replay.cpp
   src/lemma5_recursion.cpp
   src/lemma5_binomial_sum.cpp
@@ -15,4 +16,4 @@ add_library(mrdfs_proofs
 )
 add_library(mrdfs::proofs ALIAS mrdfs_proofs)
 target_include_directories(mrdfs_proofs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mrdfs_proofs PUBLIC mrdfs::model mrdfs::z3 PRIVATE fmt::fmt)
+target_link_libraries(mrdfs_proofs PUBLIC mrdfs::model mrdfs::z3 PRIVATE fmt::fmt Threads::Threads)

@@ -36,8 +36,11 @@
 // unsat of the negated bound proves the bound for all trees with that j and d.
 // A model (sat) is a schedule; it is a real counterexample only once replayed.
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <limits>
 #include <sstream>
+#include <thread>
 #include <tuple>
 
 #include <fmt/format.h>
@@ -77,7 +80,89 @@ std::string query_text(const Lemma3Query& q) {
 
 }  // namespace
 
+void Lemma3Interrupter::attach(z3::context* context) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  contexts_.push_back(context);
+  if (interrupted_) context->interrupt();
+}
+
+void Lemma3Interrupter::detach(z3::context* context) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  contexts_.erase(std::remove(contexts_.begin(), contexts_.end(), context), contexts_.end());
+}
+
+void Lemma3Interrupter::interrupt_all() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  interrupted_ = true;
+  for (z3::context* c : contexts_) c->interrupt();
+}
+
 Lemma3Outcome check_lemma3(const Lemma3Query& q) {
+  if (q.encoding == Lemma3Encoding::sequence) return check_lemma3_sequence(q);
+  if (q.encoding == Lemma3Encoding::ranked) return check_lemma3_ranked(q);
+  // Portfolio: the first definite answer (sat or unsat) wins and stops the other.
+  Lemma3Interrupter interrupter;
+  Lemma3Query ranked = q, sequence = q;
+  ranked.encoding = Lemma3Encoding::ranked;
+  sequence.encoding = Lemma3Encoding::sequence;
+  ranked.interrupter = sequence.interrupter = &interrupter;
+  // An interrupted context may throw from any call; that run then simply lost.
+  auto guarded = [](Lemma3Outcome (*check)(const Lemma3Query&), const Lemma3Query& query) {
+    try {
+      return check(query);
+    } catch (const z3::exception& e) {
+      Lemma3Outcome lost;
+      lost.result.verdict = Verdict::unknown;
+      lost.result.detail = std::string("Z3: ") + e.msg();
+      return lost;
+    }
+  };
+  Lemma3Outcome from_ranked;
+  std::atomic<bool> ranked_done{false}, sequence_done{false};
+  auto definite = [](const Lemma3Outcome& o) {
+    return o.result.verdict == Verdict::proved || o.result.verdict == Verdict::counterexample;
+  };
+  std::thread other([&] {
+    from_ranked = guarded(check_lemma3_ranked, ranked);
+    ranked_done = true;
+    while (definite(from_ranked) && !sequence_done) {
+      interrupter.interrupt_all();
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  });
+  Lemma3Outcome from_sequence = guarded(check_lemma3_sequence, sequence);
+  sequence_done = true;
+  // An interrupt that arrives while the other encoding is still being built may
+  // be missed by the check that follows, so it is repeated until that one ends.
+  while (definite(from_sequence) && !ranked_done) {
+    interrupter.interrupt_all();
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  other.join();
+  const double seconds = std::max(from_ranked.result.seconds, from_sequence.result.seconds);
+  Lemma3Outcome chosen;
+  if (definite(from_sequence) && (!definite(from_ranked) || from_sequence.result.seconds <= from_ranked.result.seconds))
+    chosen = std::move(from_sequence);
+  else if (definite(from_ranked))
+    chosen = std::move(from_ranked);
+  else
+    chosen = std::move(from_sequence);
+  if (definite(chosen)) chosen.result.seconds = std::min(chosen.result.seconds, seconds);
+  else chosen.result.seconds = seconds;
+  return chosen;
+}
+
+// Attaches a context to the query's interrupter for the lifetime of the guard.
+Lemma3ContextGuard::Lemma3ContextGuard(const Lemma3Query& q, z3::context& context)
+    : interrupter_(q.interrupter), context_(&context) {
+  if (interrupter_) interrupter_->attach(context_);
+}
+
+Lemma3ContextGuard::~Lemma3ContextGuard() {
+  if (interrupter_) interrupter_->detach(context_);
+}
+
+Lemma3Outcome check_lemma3_ranked(const Lemma3Query& q) {
   MRDFS_INVARIANT(q.robots >= 1 && q.edges >= 1, "Lemma 3 needs j >= 1 and d >= 1");
   MRDFS_INVARIANT(q.reading == Lemma3Reading::proof || q.statement_i < q.robots, "statement needs i < j");
   // A robot's announcement after its d-th excursion is forced (all its edges are
@@ -85,6 +170,7 @@ Lemma3Outcome check_lemma3(const Lemma3Query& q) {
   const unsigned j = q.robots, d = q.edges, per_robot = d, n = j * per_robot;
 
   z3::context ctx;
+  const Lemma3ContextGuard guard(q, ctx);
   z3::solver solver(ctx);
   solver.set(timeout_params(ctx, q.timeout_ms));
   auto num = [&](unsigned v) { return ctx.int_val(v); };

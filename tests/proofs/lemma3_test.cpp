@@ -107,6 +107,24 @@ TEST(Lemma3, WorstCaseUnreachableForFourRobotsOnTwoEdges) {
   EXPECT_TRUE(replay_on_spider(*o.schedule, ChoiceRule::no_preference).realised);
 }
 
+TEST(Lemma3, RankedAndSequenceEncodingsAgree) {
+  for (ChoiceRule rule : {ChoiceRule::least_used, ChoiceRule::no_preference})
+    for (Abstraction abstraction : {Abstraction::free_durations, Abstraction::synchronised_returns})
+      for (Lemma3Reading reading : {Lemma3Reading::statement, Lemma3Reading::proof, Lemma3Reading::worst_case})
+        for (unsigned j = 1; j <= 3; ++j)
+          for (unsigned d = 1; d <= 2; ++d) {
+            Lemma3Query q = query(j, d, reading, rule, reading == Lemma3Reading::statement ? j - 1 : 0);
+            q.abstraction = abstraction;
+            q.encoding = Lemma3Encoding::ranked;
+            const Verdict ranked = check_lemma3(q).result.verdict;
+            q.encoding = Lemma3Encoding::sequence;
+            const Verdict sequence = check_lemma3(q).result.verdict;
+            EXPECT_EQ(ranked, sequence) << "j=" << j << " d=" << d << " reading " << static_cast<int>(reading)
+                                        << " rule " << static_cast<int>(rule);
+            EXPECT_NE(ranked, Verdict::unknown);
+          }
+}
+
 TEST(Lemma3, ClaimTableRunsLemma3WithinTheLimits) {
   ProveOptions o;
   o.max_j = 2;

@@ -12,6 +12,7 @@
 // turns a schedule into a spider and runs it through the model.
 #pragma once
 
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,6 +42,24 @@ enum class Lemma3Reading {
   worst_case,
 };
 
+// Two encodings of the same abstraction (cross-checked in the tests), and
+// both at once on two threads, the first definite answer winning.
+enum class Lemma3Encoding { portfolio, sequence, ranked };
+
+// Lets one thread interrupt the Z3 contexts of another (thread-safe).
+class Lemma3Interrupter {
+ public:
+  void attach(z3::context* context);
+  void detach(z3::context* context);
+  // Interrupts every attached context, and every one attached later.
+  void interrupt_all();
+
+ private:
+  std::mutex mutex_;
+  std::vector<z3::context*> contexts_;
+  bool interrupted_ = false;
+};
+
 struct Lemma3Query {
   unsigned robots = 1;  // j
   unsigned edges = 1;   // d, the outgoing edges of v
@@ -51,6 +70,8 @@ struct Lemma3Query {
   // All j robots reach v at the same step (e.g. v is the root), so a schedule replays on a spider.
   bool arrivals_together = false;
   unsigned timeout_ms = 0;  // 0 = no timeout
+  Lemma3Encoding encoding = Lemma3Encoding::portfolio;
+  Lemma3Interrupter* interrupter = nullptr;  // set by the portfolio
 };
 
 // One announcement at v. Times are in units of two steps: every robot is at v
@@ -83,7 +104,26 @@ struct Lemma3Outcome {
 // Asserts the rules at v and the negation of the chosen bound; unsat = the
 // bound holds at every vertex with j robots and d outgoing edges of every tree
 // (under the query's abstraction and rule). Requires robots, edges >= 1.
+// Dispatches on query.encoding; the portfolio runs both encodings on two threads.
 Lemma3Outcome check_lemma3(const Lemma3Query& query);
+
+// Attaches a Z3 context to a query's interrupter (if any) while it lives.
+class Lemma3ContextGuard {
+ public:
+  Lemma3ContextGuard(const Lemma3Query& query, z3::context& context);
+  ~Lemma3ContextGuard();
+  Lemma3ContextGuard(const Lemma3ContextGuard&) = delete;
+  Lemma3ContextGuard& operator=(const Lemma3ContextGuard&) = delete;
+
+ private:
+  Lemma3Interrupter* interrupter_;
+  z3::context* context_;
+};
+
+// The two encodings behind check_lemma3: ranked (every pair of announcements
+// compared by a rank) and sequence (one slot per announcement, prefix sums).
+Lemma3Outcome check_lemma3_ranked(const Lemma3Query& query);
+Lemma3Outcome check_lemma3_sequence(const Lemma3Query& query);
 
 // The outcome of running a schedule through the model.
 struct Lemma3Replay {
