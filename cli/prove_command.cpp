@@ -62,7 +62,7 @@ int run_prove(ProveCommandOptions& o) {
   };
   require(o.prove.max_j, 1, 12, "--max-j");
   require(o.prove.max_d, 1, 12, "--max-d");
-  require(o.prove.max_k, 1, 20, "--max-k");
+  require(o.prove.max_k, 1, 19, "--max-k");  // the binomial sum at a = K needs (K+1)! in 64 bits
   require(o.prove.max_edges, 1, 7, "--max-edges");
   require(o.prove.max_robots, 1, 4, "--max-robots");
 
