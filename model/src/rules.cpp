@@ -29,7 +29,24 @@ constexpr std::array kVariants{
                 &Rules::compact_device},
 };
 
+constexpr std::array kMutations{
+    MutationInfo{Mutation::no_least_used, "no-least-used",
+                 "any eligible edge may be taken (Algorithm 1 line 13's preference dropped)"},
+    MutationInfo{Mutation::bounce_not_finished, "bounce-not-finished",
+                 "a bounce does not mark its edge finished (Algorithm 1 line 3)"},
+    MutationInfo{Mutation::return_not_finished, "return-not-finished",
+                 "a return does not mark its edge finished (Algorithm 1 line 10)"},
+    MutationInfo{Mutation::others_entrances_eligible, "others-entrances-eligible",
+                 "other robots' original entrance edges count as eligible (Algorithm 1 line 12)"},
+    MutationInfo{Mutation::most_used, "most-used",
+                 "robots prefer the eligible edge with the most departures (Algorithm 1 line 13 reversed)"},
+    MutationInfo{Mutation::terminate_anywhere, "terminate-anywhere",
+                 "a robot with no eligible edge terminates even away from the root (Algorithm 1 line 15)"},
+};
+
 }  // namespace
+
+std::span<const MutationInfo> mutations() { return kMutations; }
 
 std::span<const RuleVariant> rule_variants() { return kVariants; }
 
@@ -40,6 +57,13 @@ std::string Rules::variant_name() const {
     if (!name.empty()) name += '+';
     name += v.name;
   }
+  if (mutation != Mutation::none)
+    for (const MutationInfo& m : kMutations)
+      if (m.mutation == mutation) {
+        if (!name.empty()) name += '+';
+        name += "mutant:";
+        name += m.name;
+      }
   return name.empty() ? std::string("canonical") : name;
 }
 

@@ -79,19 +79,21 @@ Arrival arrive(const Model& model, std::uint8_t* w, RobotId i, Port x) {
     return Arrival::first_visit;
   }
   Port& last_left = L.last_left(w, i, v);
-  flags |= kFinished;
+  const Mutation mutation = model.rules().mutation;
   if (x != last_left) {
+    if (mutation != Mutation::bounce_not_finished) flags |= kFinished;
     if (model.rules().literal_bounce) last_left = x;
     L.set_next_port(w, i, x);
     return Arrival::bounce;
   }
+  if (mutation != Mutation::return_not_finished) flags |= kFinished;
   return Arrival::return_;
 }
 
 Port retreat_port(const Model& model, const std::uint8_t* w, RobotId i) {
   const WorldLayout& L = model.layout();
   Vertex v = L.vertex(w, i);
-  if (v == model.graph().root()) return kNoPort;
+  if (v == model.graph().root() || model.rules().mutation == Mutation::terminate_anywhere) return kNoPort;
   if (model.rules().algorithm == Algorithm::tree) return vertex_entrance(model, w, v);
   return L.entrance(w, i, v);
 }
@@ -101,19 +103,24 @@ std::size_t allowed_ports(const Model& model, const std::uint8_t* w, RobotId i, 
   const Graph& g = model.graph();
   Vertex v = L.vertex(w, i);
   std::size_t n = 0;
-  unsigned fewest = 0x100;
+  const Mutation mutation = model.rules().mutation;
+  const bool any = model.rules().no_preference || mutation == Mutation::no_least_used;
+  const bool most = mutation == Mutation::most_used;
+  int best = -1;
   for (Port p = 0; p < g.degree(v); ++p) {
-    if (!model.eligible(w, v, p)) continue;
-    if (model.rules().no_preference) {
+    if (!model.eligible_for(w, v, p, i)) continue;
+    if (any) {
       out[n++] = p;
       continue;
     }
-    unsigned d = L.departures(w, slot_of(g, v, p));
-    if (d < fewest) {
-      fewest = d;
+    // Score: fewer departures is better (more, under the most-used fault).
+    int d = L.departures(w, slot_of(g, v, p));
+    int score = most ? d : 0x100 - d;
+    if (score > best) {
+      best = score;
       n = 0;
     }
-    if (d == fewest) out[n++] = p;
+    if (score == best) out[n++] = p;
   }
   if (n == 0) out[n++] = retreat_port(model, w, i);
   return n;

@@ -8,7 +8,9 @@
 namespace mrdfs {
 
 SuccessorEnumerator::SuccessorEnumerator(const Model& model, Enumeration how)
-    : model_(model), how_(model.rules().interleaved ? Enumeration::literal : how), k_(model.robots()) {
+    : model_(model),
+      how_(model.rules().interleaved || model.rules().mutation != Mutation::none ? Enumeration::literal : how),
+      k_(model.robots()) {
   const std::size_t bytes = model.layout().bytes;
   post_.resize(bytes);
   out_.resize(bytes);

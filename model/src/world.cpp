@@ -70,3 +70,14 @@ bool Model::eligible(const std::uint8_t* world, Vertex v, Port p) const {
 }
 
 }  // namespace mrdfs
+
+namespace mrdfs {
+
+bool Model::eligible_for(const std::uint8_t* world, Vertex v, Port p, std::size_t robot) const {
+  if (rules_.mutation != Mutation::others_entrances_eligible || rules_.algorithm == Algorithm::tree)
+    return eligible(world, v, p);
+  std::uint8_t f = layout_.flags(world, graph_.first_slot(v) + p);
+  return (f & kFinished) == 0 && layout_.entrance(world, robot, v) != p;
+}
+
+}  // namespace mrdfs

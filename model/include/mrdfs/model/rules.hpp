@@ -16,6 +16,28 @@ enum class Algorithm : unsigned char {
   tree = 2,   // Algorithm 2, trees (one original entrance edge per vertex)
 };
 
+// Seeded faults for mutation analysis (issue 8): each breaks one rule of
+// SEMANTICS.md on purpose, so that the suite can show it notices. Never part
+// of a variant a user verifies against.
+enum class Mutation : unsigned char {
+  none,
+  no_least_used,              // Alg. 1 line 13 dropped: any eligible edge
+  bounce_not_finished,        // a bounce does not mark its edge finished
+  return_not_finished,        // a return does not mark its edge finished
+  others_entrances_eligible,  // other robots' original entrance edges count as eligible
+  most_used,                  // prefer the edge with the most departures
+  terminate_anywhere,         // with no eligible edge, terminate even away from the root
+};
+
+struct MutationInfo {
+  Mutation mutation;
+  std::string_view name;
+  std::string_view summary;
+};
+
+// The table of seeded faults (none excluded).
+std::span<const MutationInfo> mutations();
+
 struct Rules {
   Algorithm algorithm = Algorithm::graph;
   // literal-bounce: a bounce sets "last left v" := the bounce edge (Alg. 1 line 2, literally).
@@ -28,6 +50,8 @@ struct Rules {
   // compact-device: the device keeps per exit only "entered through" or the
   // departure count; robots remember their own entrance and last-left edges.
   bool compact_device = false;
+  // A seeded fault (mutation analysis only).
+  Mutation mutation = Mutation::none;
   // Room for the fault models (crash, erase-finished) and async: later issues.
 
   friend bool operator==(const Rules&, const Rules&) = default;

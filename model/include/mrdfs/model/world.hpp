@@ -144,6 +144,11 @@ class Model {
   // its "entered" mark).
   bool eligible(const std::uint8_t* world, Vertex v, Port p) const;
 
+  // Returns true iff port p is eligible at v for robot i: eligible(), except
+  // under the seeded fault others-entrances-eligible, where only robot i's own
+  // original entrance is excluded.
+  bool eligible_for(const std::uint8_t* world, Vertex v, Port p, std::size_t robot) const;
+
  private:
   Graph graph_;
   Rules rules_;
