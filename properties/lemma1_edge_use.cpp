@@ -40,19 +40,18 @@ class Lemma1 final : public checker::Property {
   }
 
   std::string explain_step(const Model& model, const std::uint8_t* before, std::span<const Port>,
-                           const std::uint8_t* after, checker::ConstMonitor) const override {
-    // The monitor after the step no longer tells which traversal was the
-    // second one; the explanation names the step and every moving robot.
+                           const std::uint8_t* after, checker::ConstMonitor monitor) const override {
     const WorldLayout& L = model.layout();
-    std::string moves;
+    std::string repeated;
     for (std::size_t i = 0; i < model.robots(); ++i) {
       if (L.status(before, i) != RobotStatus::active) continue;
-      Vertex u = L.vertex(before, i);
-      Vertex v = model.graph().target(u, L.next_port(before, i)).neighbour;
-      moves += fmt::format("{}robot {} {}->{}", moves.empty() ? "" : ", ", i, u, v);
+      const Vertex u = L.vertex(before, i);
+      const std::size_t slot = model.graph().first_slot(u) + L.next_port(before, i);
+      if (!(monitor.robot(i)[slot / 8] & (1u << (slot % 8)))) continue;
+      const Vertex v = model.graph().target(u, L.next_port(before, i)).neighbour;
+      repeated += fmt::format("{}robot {} traverses {}->{} a second time", repeated.empty() ? "" : ", ", i, u, v);
     }
-    return fmt::format("in the step to time {} a robot traverses a directed edge it has traversed before ({})",
-                       L.time(after), moves);
+    return fmt::format("{} (in the step to time {})", repeated, L.time(after));
   }
 };
 

@@ -473,7 +473,7 @@ SearchResult Search::run() {
       std::vector<std::uint8_t> before;
       cx.joint_moves = path_to(f.state, f.parent, p, last, before);
       f.explanation = property.explain_step(model_, before.data(), cx.joint_moves.back(), last.data(),
-                                            layout_.monitor(last.data(), p));
+                                            layout_.monitor(before.data(), p));
     } else {
       std::vector<std::uint8_t> before;
       cx.joint_moves = path_to(f.state, kNoState, p, last, before);

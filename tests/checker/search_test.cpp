@@ -108,7 +108,7 @@ TEST(Search, LiteralBounceTriangleCounterexamples) {
     ASSERT_EQ(r.properties[1].verdict, Verdict::fails);
     const Counterexample& lemma1 = *r.properties[1].counterexample;
     EXPECT_EQ(lemma1.time, 7u);
-    EXPECT_NE(lemma1.explanation.find("robot 0 0->1"), std::string::npos) << lemma1.explanation;
+    EXPECT_EQ(lemma1.explanation, "robot 0 traverses 0->1 a second time (in the step to time 7)");
     EXPECT_EQ(replay(model, lemma1.joint_moves), replay(model, lemma1.joint_moves));
     EXPECT_EQ(r.properties[2].verdict, Verdict::holds);
   }

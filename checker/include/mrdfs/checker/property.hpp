@@ -117,7 +117,7 @@ class Property {
     return "the execution violates the claim";
   }
   // Returns a sentence saying why the step violates the claim (after step() returned false;
-  // `monitor` is the monitor after the step).
+  // `monitor` is the monitor before the step, as step() received it).
   virtual std::string explain_step(const Model&, const std::uint8_t* /*before*/,
                                    std::span<const Port> /*joint_move*/, const std::uint8_t* /*after*/,
                                    ConstMonitor) const {
