@@ -65,6 +65,7 @@ int run_prove(ProveCommandOptions& o) {
   require(o.prove.max_k, 1, 19, "--max-k");  // the binomial sum at a = K needs (K+1)! in 64 bits
   require(o.prove.max_edges, 1, 7, "--max-edges");
   require(o.prove.max_robots, 1, 4, "--max-robots");
+  require(o.prove.max_vertices, 2, 12, "--max-vertices");
 
   std::cout << fmt::format("{:<21} {:<14} {:<15} {:>9}\n", "claim", "parameters", "result", "seconds");
   std::vector<proofs::ProofResult> all;
@@ -136,6 +137,10 @@ void register_prove(CLI::App& app) {
   cmd->add_option("--max-robots", o->prove.max_robots, "offline-optimum: k = 1..R robots")
       ->capture_default_str()
       ->type_name("R");
+  cmd->add_option("--max-vertices", o->prove.max_vertices,
+                  "bmc-theorem1, bmc-theorem3: all trees with 2..N vertices, every execution")
+      ->capture_default_str()
+      ->type_name("N");
   cmd->add_option("--timeout", o->prove.timeout_seconds, "Z3 timeout per query, in seconds (0 = none)")
       ->capture_default_str()
       ->type_name("S");

@@ -12,6 +12,7 @@ add_library(mrdfs_proofs
   src/theorem2_abstract.cpp
   src/theorem3_arithmetic.cpp
   src/offline_optimum.cpp
+  src/bounded_model_check.cpp
   src/claims.cpp
 )
 add_library(mrdfs::proofs ALIAS mrdfs_proofs)

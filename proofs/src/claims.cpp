@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "mrdfs/proofs/arithmetic.hpp"
+#include "mrdfs/proofs/bounded_model_check.hpp"
 #include "mrdfs/proofs/claims.hpp"
 #include "mrdfs/proofs/offline_optimum.hpp"
 
@@ -127,6 +128,19 @@ std::vector<ProofResult> run_offline(const ProveOptions& o) {
   return out;
 }
 
+std::vector<ProofResult> run_bmc_theorem1(const ProveOptions& o) {
+  std::vector<ProofResult> out;
+  for (unsigned n = 2; n <= o.max_vertices; ++n)
+    for (unsigned k = 1; k <= 3; ++k) emit(o, out, check_bounded(BoundedProperty::theorem1, n, k, timeout_ms(o)));
+  return out;
+}
+std::vector<ProofResult> run_bmc_theorem3(const ProveOptions& o) {
+  std::vector<ProofResult> out;
+  for (unsigned n = 2; n <= o.max_vertices; ++n)
+    emit(o, out, check_bounded(BoundedProperty::theorem3, n, 2, timeout_ms(o)));
+  return out;
+}
+
 constexpr Claim kClaims[] = {
     {"lemma3-statement",
      "Lemma 3 as stated: at a vertex visited by j robots, at most i+1 outgoing edges are taken by >= j-i robots, "
@@ -158,6 +172,12 @@ constexpr Claim kClaims[] = {
     {"offline-optimum",
      "Section IV-A: on small trees Z3 Optimize's OPT_k equals brute force and is >= max(2e/k, 2r)",
      "--max-edges, --max-robots", run_offline},
+    {"bmc-theorem1",
+     "Theorem 1 by bounded model checking on a symbolic tree: every robot terminates by step 2e (k = 1..3)",
+     "--max-vertices", run_bmc_theorem1},
+    {"bmc-theorem3",
+     "Theorem 3 by bounded model checking on a symbolic tree: two robots terminate by step e + r",
+     "--max-vertices", run_bmc_theorem3},
 };
 
 }  // namespace

@@ -18,6 +18,7 @@ struct ProveOptions {
   unsigned max_k = 12;             // Lemma 5, Theorem 2: robots (for the binomial sum: a)
   unsigned max_edges = 5;          // offline optimum: tree size
   unsigned max_robots = 3;         // offline optimum: robots
+  unsigned max_vertices = 6;       // bounded model checking: tree size n
   unsigned timeout_seconds = 60;   // per Z3 query
   // Called after every result, as soon as it is known (for live output).
   std::function<void(const ProofResult&)> on_result;
