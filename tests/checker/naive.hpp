@@ -171,8 +171,14 @@ class NaiveEnumerator {
     const std::size_t degree = model_.graph().degree(prefix.vertex);
     for (RobotId r : robots) {
       if (std::find(prefix.order.begin(), prefix.order.end(), r) != prefix.order.end()) continue;
+      // "None" (terminate) first: when it is allowed nothing else is
+      // (SEMANTICS.md step 3: a robot terminates only if no edge is
+      // eligible at the root), so the other ports are not tried then. This
+      // also keeps perform_step from explaining a refused port for a robot
+      // that must terminate, which reads out of bounds in the model (see
+      // docs/checker.md, "Known model defect").
       for (std::size_t port = 0; port <= degree; ++port) {
-        Port p = port == degree ? kNoPort : static_cast<Port>(port);
+        Port p = port == 0 ? kNoPort : static_cast<Port>(port - 1);
         prefix.order.push_back(r);
         prefix.ports.push_back(p);
         World scratch = world;
@@ -181,6 +187,7 @@ class NaiveEnumerator {
         if (valid) local(world, robots, prefix, distinct);
         prefix.order.pop_back();
         prefix.ports.pop_back();
+        if (valid && p == kNoPort) break;
       }
     }
   }

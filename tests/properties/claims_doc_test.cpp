@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <regex>
 #include <map>
 #include <sstream>
 
@@ -17,17 +16,22 @@ TEST(ClaimsDoc, TableListsExactlyTheRegisteredClaims) {
   std::ifstream in(std::string(MRDFS_DOCS_DIR) + "/claims.md");
   ASSERT_TRUE(in) << "cannot read docs/claims.md";
   std::map<std::string, std::string> documented;  // id -> scope
+  // Rows of the first table look like "| `id` | scope ... | ...".
   std::string line;
-  const std::regex row(R"(^\| `([a-z0-9-]+)` \| (trees|graphs)[^|]*\| )");
-  std::smatch m;
-  bool in_first_table = false, done = false;
-  while (std::getline(in, line) && !done) {
-    if (std::regex_search(line, m, row)) {
-      in_first_table = true;
-      documented[m[1]] = m[2];
-    } else if (in_first_table && line.rfind("|", 0) != 0) {
-      done = true;
+  bool in_table = false;
+  while (std::getline(in, line)) {
+    const bool row = line.rfind("| `", 0) == 0;
+    if (!row) {
+      if (in_table) break;
+      continue;
     }
+    in_table = true;
+    const std::size_t id_end = line.find('`', 3);
+    ASSERT_NE(id_end, std::string::npos) << line;
+    const std::string id = line.substr(3, id_end - 3);
+    const std::size_t scope_begin = line.find("| ", id_end) + 2;
+    const std::string scope = line.substr(scope_begin, line.find_first_of(",| ", scope_begin) - scope_begin);
+    documented[id] = scope;
   }
   std::map<std::string, std::string> registered;
   for (const Claim& c : claims()) registered[std::string(c.id)] = std::string(checker::scope_name(c.scope));
