@@ -5,9 +5,11 @@
 // and every chosen claim of the paper is evaluated on every execution. The
 // claims table goes to stdout, the JSON report (docs/report-format.md) to
 // --json, the smallest counterexample of each failing claim as a trace
-// (docs/trace-format.md) to --counterexamples. Exit status: 0 every claim
-// holds, 1 a counterexample, 2 bad usage or input, 3 incomplete (a limit was
-// hit; the partial report is still written).
+// (docs/trace-format.md) to --counterexamples, JUnit XML to --junit; with
+// --baseline the rows are compared with an earlier report. Exit status: 0
+// every claim holds, 1 a counterexample (or a difference from the baseline),
+// 2 bad usage or input, 3 incomplete (a limit was hit; the partial report is
+// still written).
 #include <unistd.h>
 
 #include <fmt/format.h>
@@ -45,7 +47,27 @@ struct VerifyOptions {
   double time_limit = 0;
   std::string counterexamples_dir;
   std::string shard = "0/1";
+  std::string junit_out;
+  std::string baseline;
 };
+
+// Reads a JSON report written by --json, or throws InputError naming the file.
+nlohmann::json read_report(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("--baseline " + path + ": cannot read the file");
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError("--baseline " + path + ": not JSON (" + e.what() + ")");
+  }
+  if (!j.is_object() || !j.contains("version") || !j.contains("rows") || !j["rows"].is_array())
+    throw InputError("--baseline " + path + ": expected a report of mrdfs verify --json (version, rows)");
+  if (j["version"] != checker::kReportVersion)
+    throw InputError(fmt::format("--baseline {}: report version {}, expected {}", path, j["version"].dump(),
+                                 checker::kReportVersion));
+  return j;
+}
 
 // Parses a non-negative integer of `option`, or throws InputError.
 std::size_t parse_count(const std::string& option, std::string_view text) {
@@ -167,6 +189,8 @@ void run_verify(const VerifyOptions& o) {
       throw InputError("--shard " + o.shard + ": expected i/N with 0 <= i < N");
   }
   if (!o.counterexamples_dir.empty()) make_directory(o.counterexamples_dir);
+  std::optional<nlohmann::json> baseline;
+  if (!o.baseline.empty()) baseline = read_report(o.baseline);
 
   auto source = std::make_shared<generators::InstanceSource>(generators::InstanceSource::parse(specs));
   checker::InstanceFeed feed = [source](checker::SweepInstance& out) {
@@ -192,9 +216,19 @@ void run_verify(const VerifyOptions& o) {
   if (isatty(STDERR_FILENO)) std::cerr << "\r\033[K" << std::flush;
 
   checker::print_claims_table(std::cout, report, labels);
-  if (!o.json_out.empty()) {
-    nlohmann::json j = checker::report_json(report, labels, specs);
+  nlohmann::json j = checker::report_json(report, labels, specs);
+  if (!o.json_out.empty())
     write_file_atomically(o.json_out, [&](std::ostream& out) { out << j.dump(2) << '\n'; });
+  if (!o.junit_out.empty())
+    write_file_atomically(o.junit_out, [&](std::ostream& out) { checker::write_junit(out, report, labels); });
+  bool baseline_differs = false;
+  if (baseline) {
+    std::vector<std::string> differences = checker::compare_rows(*baseline, j);
+    baseline_differs = !differences.empty();
+    std::cout << fmt::format("baseline {}: {}\n", o.baseline,
+                             differences.empty() ? "every row agrees"
+                                                 : std::to_string(differences.size()) + " differences");
+    for (std::size_t i = 0; i < differences.size() && i < 20; ++i) std::cout << "  " << differences[i] << '\n';
   }
   bool any_fails = false;
   for (const checker::ClaimTotals& t : report.claims) {
@@ -203,7 +237,7 @@ void run_verify(const VerifyOptions& o) {
     if (!o.counterexamples_dir.empty())
       write_counterexample(o.counterexamples_dir + "/" + t.id + ".trace.jsonl", *t.smallest);
   }
-  if (any_fails) throw CommandResult{1};
+  if (any_fails || baseline_differs) throw CommandResult{1};
   if (!report.complete) {
     std::cout << "incomplete: " << report.stopped_by << " was hit; the verdicts above cover what was searched\n";
     throw CommandResult{3};
@@ -236,6 +270,9 @@ void register_verify(CLI::App& app) {
                   "Write each failing claim's smallest counterexample as a trace into this directory");
   cmd->add_option("--shard", o->shard, "Check only instances i, i+N, i+2N, ... of the feed (i/N)")
       ->capture_default_str();
+  cmd->add_option("--junit", o->junit_out, "Write a JUnit XML report (one test case per claim) to this file");
+  cmd->add_option("--baseline", o->baseline,
+                  "Compare the rows with an earlier --json report; any difference exits with 1");
   cmd->callback([o] { run_verify(*o); });
 }
 

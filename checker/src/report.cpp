@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <map>
 #include <ostream>
 
 namespace mrdfs::checker {
@@ -50,6 +51,79 @@ void print_claims_table(std::ostream& out, const SweepReport& report, const std:
     if (t.smallest)
       out << fmt::format("{} fails on {}: {}\n", t.id, counterexample_summary(*t.smallest),
                          t.smallest->counterexample.explanation);
+}
+
+namespace {
+
+// Returns text with the five XML special characters escaped.
+std::string xml_escape(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+void write_junit(std::ostream& out, const SweepReport& report, const std::vector<ClaimLabel>& labels) {
+  std::size_t failures = 0, skipped = 0;
+  for (const ClaimTotals& t : report.claims) {
+    if (t.verdict() == Verdict::fails) ++failures;
+    if (t.verdict() == Verdict::not_applicable || t.verdict() == Verdict::unknown) ++skipped;
+  }
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out << fmt::format("<testsuites><testsuite name=\"mrdfs verify\" tests=\"{}\" failures=\"{}\" skipped=\"{}\" "
+                     "time=\"{:.3f}\">\n",
+                     report.claims.size(), failures, skipped, report.seconds);
+  for (std::size_t c = 0; c < report.claims.size(); ++c) {
+    const ClaimTotals& t = report.claims[c];
+    out << fmt::format("  <testcase classname=\"claims.{}\" name=\"{}\">", xml_escape(labels.at(c).scope),
+                       xml_escape(t.id));
+    switch (t.verdict()) {
+      case Verdict::fails:
+        out << fmt::format("<failure message=\"{}\">{}</failure>",
+                           xml_escape(counterexample_summary(*t.smallest)),
+                           xml_escape(t.smallest->counterexample.explanation));
+        break;
+      case Verdict::not_applicable: out << "<skipped message=\"not applicable to any instance\"/>"; break;
+      case Verdict::unknown: out << "<skipped message=\"incomplete: a limit was hit\"/>"; break;
+      case Verdict::holds: break;
+    }
+    out << "</testcase>\n";
+  }
+  out << "</testsuite></testsuites>\n";
+}
+
+std::vector<std::string> compare_rows(const nlohmann::json& baseline, const nlohmann::json& current) {
+  auto key = [](const nlohmann::json& row) {
+    return fmt::format("{} size {} k={} {}", row.at("family").get<std::string>(), row.at("size").get<std::size_t>(),
+                       row.at("robots").get<std::size_t>(), row.at("variant").get<std::string>());
+  };
+  std::map<std::string, const nlohmann::json*> before, after;
+  for (const nlohmann::json& row : baseline.at("rows")) before[key(row)] = &row;
+  for (const nlohmann::json& row : current.at("rows")) after[key(row)] = &row;
+  std::vector<std::string> out;
+  for (const auto& [k, row] : before)
+    if (!after.count(k)) out.push_back(k + ": in the baseline only");
+  for (const auto& [k, row] : after) {
+    auto it = before.find(k);
+    if (it == before.end()) {
+      out.push_back(k + ": not in the baseline");
+      continue;
+    }
+    for (const char* field : {"instances", "executions", "sum_min_time", "sum_max_time", "violations"})
+      if (row->at(field) != it->second->at(field))
+        out.push_back(fmt::format("{}: {} {} -> {}", k, field, it->second->at(field).dump(), row->at(field).dump()));
+  }
+  return out;
 }
 
 nlohmann::json joint_moves_json(const Counterexample& counterexample) {

@@ -166,5 +166,24 @@ TEST(Sweep, JsonRowsAndTable) {
   EXPECT_NE(table.str().find("lemma3-statement | trees"), std::string::npos) << table.str();
 }
 
+TEST(Sweep, JunitAndBaseline) {
+  AllClaims s;
+  std::vector<SweepInstance> all = instances();
+  SweepReport r = sweep(feed_of(all), s.props, SweepOptions{});
+  std::ostringstream xml;
+  write_junit(xml, r, s.labels);
+  EXPECT_NE(xml.str().find("tests=\"12\" failures=\"1\""), std::string::npos) << xml.str();
+  EXPECT_NE(xml.str().find("name=\"lemma3-statement\"><failure"), std::string::npos) << xml.str();
+  nlohmann::json j = report_json(r, s.labels, {});
+  EXPECT_TRUE(compare_rows(j, j).empty());
+  nlohmann::json changed = j;
+  changed["rows"][0]["executions"] = "12345";
+  std::vector<std::string> differences = compare_rows(j, changed);
+  ASSERT_EQ(differences.size(), 1u);
+  EXPECT_NE(differences[0].find("executions"), std::string::npos) << differences[0];
+  changed["rows"].erase(0);
+  EXPECT_EQ(compare_rows(j, changed).size(), 1u);
+}
+
 }  // namespace
 }  // namespace mrdfs::checker

@@ -33,6 +33,15 @@ void print_claims_table(std::ostream& out, const SweepReport& report, const std:
 nlohmann::json report_json(const SweepReport& report, const std::vector<ClaimLabel>& labels,
                            const std::vector<std::string>& specs);
 
+// Writes a JUnit XML report: one test suite, one test case per claim
+// (failure: the smallest counterexample; skipped: not applicable or unknown).
+void write_junit(std::ostream& out, const SweepReport& report, const std::vector<ClaimLabel>& labels);
+
+// Returns the differences between two JSON reports' rows (matched by family,
+// size, robots, variant): rows missing on either side and rows whose
+// executions, states-independent times or violations differ. Empty if equal.
+std::vector<std::string> compare_rows(const nlohmann::json& baseline, const nlohmann::json& current);
+
 // Returns the joint moves of a counterexample as JSON: a list, per time, of
 // per-robot ports (null for none).
 nlohmann::json joint_moves_json(const Counterexample& counterexample);
