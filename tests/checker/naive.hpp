@@ -36,6 +36,7 @@ struct NaiveResult {
   // violating step, or a violating final world); 0 if none.
   std::vector<std::uint32_t> first_violation;
   std::size_t distinct_sequences = 0;      // size of the set of joint-move sequences
+  std::set<std::vector<Port>> sequences;   // the joint moves of each execution, concatenated
 };
 
 class NaiveEnumerator {
@@ -64,6 +65,7 @@ class NaiveEnumerator {
     r.min_exploration_time = min_;
     r.max_exploration_time = max_;
     r.distinct_sequences = sequences_.size();
+    r.sequences = sequences_;
     r.first_violation = first_violation_;
     checker::InstanceSummary summary;
     summary.executions = executions_;

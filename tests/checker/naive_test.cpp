@@ -96,5 +96,37 @@ TEST(NaiveAgreement, Lemma2CounterexampleInstance) {
   EXPECT_EQ(compare(g, 2, Rules{}), Uint128{120});
 }
 
+// SEMANTICS.md, "Algorithm 2 (trees)": on every tree Algorithm 1 and
+// Algorithm 2 produce the same set of executions (a claim to check).
+TEST(NaiveAgreement, AlgorithmsOneAndTwoHaveTheSameExecutionsOnTrees) {
+  Rules tree_rules;
+  tree_rules.algorithm = Algorithm::tree;
+  for (std::size_t e = 1; e <= 5; ++e)
+    for (const Graph& g : test::rooted_trees(e))
+      for (std::size_t k = 1; k <= 3; ++k) {
+        test::NaiveResult one = test::NaiveEnumerator(Model(g, k), {}).run();
+        test::NaiveResult two = test::NaiveEnumerator(Model(g, k, tree_rules), {}).run();
+        EXPECT_EQ(one.sequences, two.sequences) << "e=" << e << " k=" << k;
+        SearchResult checked = search(Model(g, k, tree_rules), {});
+        EXPECT_EQ(to_string(checked.summary.executions), to_string(one.executions));
+      }
+}
+
+// SEMANTICS.md, `compact-device`: must be execution-equivalent to canonical.
+TEST(NaiveAgreement, CompactDeviceHasTheCanonicalExecutions) {
+  Rules compact = *parse_variant("compact-device");
+  std::vector<Graph> graphs;
+  for (std::size_t e = 1; e <= 5; ++e)
+    for (Graph& g : test::rooted_trees(e)) graphs.push_back(std::move(g));
+  for (std::size_t n = 3; n <= 4; ++n)
+    for (Graph& g : test::all_connected_graphs(n)) graphs.push_back(std::move(g));
+  for (const Graph& g : graphs)
+    for (std::size_t k = 1; k <= 3; ++k) {
+      test::NaiveResult canonical = test::NaiveEnumerator(Model(g, k), {}).run();
+      test::NaiveResult reduced = test::NaiveEnumerator(Model(g, k, compact), {}).run();
+      EXPECT_EQ(canonical.sequences, reduced.sequences) << "e=" << g.edge_count() << " k=" << k;
+    }
+}
+
 }  // namespace
 }  // namespace mrdfs::checker
