@@ -35,6 +35,10 @@
 // Either way every behaviour of every tree at v is a model of the encoding, so
 // unsat of the negated bound proves the bound for all trees with that j and d.
 // A model (sat) is a schedule; it is a real counterexample only once replayed.
+//
+// This file holds the "ranked" encoding and check_lemma3, which runs it and the
+// "sequence" encoding (lemma3_sequence_encoding.cpp) as a portfolio on two
+// threads: the first definite answer interrupts the other.
 #include <algorithm>
 #include <atomic>
 #include <chrono>

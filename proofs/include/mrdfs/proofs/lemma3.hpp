@@ -6,9 +6,10 @@
 // Its proof concludes: sorted descending, the d outgoing edges are used by at
 // most j, j-1, ..., j-d+1 robots if j >= d, and j, j-1, ..., 1, 1, ..., 1 if j < d.
 //
-// The encoding (src/lemma3_decreasing_branching.cpp) abstracts everything below
-// and above the vertex v and keeps v's rules exact; docs/proofs.md says why it
-// includes every behaviour of every tree. The replay (src/lemma3_replay.cpp)
+// The encodings (src/lemma3_decreasing_branching.cpp: ranked, and the
+// portfolio; src/lemma3_sequence_encoding.cpp: sequence) abstract everything
+// below and above the vertex v and keep v's rules exact; docs/proofs.md says
+// why they include every behaviour of every tree. The replay (src/lemma3_replay.cpp)
 // turns a schedule into a spider and runs it through the model.
 #pragma once
 
