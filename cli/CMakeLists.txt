@@ -9,6 +9,7 @@ add_executable(mrdfs
   replay_command.cpp
   generate_command.cpp
   certify_command.cpp
+  mutants_command.cpp
   subprocess_implementation.cpp
 )
 target_compile_definitions(mrdfs PRIVATE MRDFS_VERSION="${PROJECT_VERSION}")

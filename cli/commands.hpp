@@ -18,5 +18,6 @@ void register_generate(CLI::App& app);
 void register_certify(CLI::App& app);
 void register_verify(CLI::App& app);
 void register_prove(CLI::App& app);
+void register_mutants(CLI::App& app);
 
 }  // namespace mrdfs::cli

@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
   mrdfs::cli::register_generate(app);
   mrdfs::cli::register_certify(app);
   mrdfs::cli::register_prove(app);
+  mrdfs::cli::register_mutants(app);
   register_help(app);
   try {
     app.parse(argc, argv);

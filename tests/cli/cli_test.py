@@ -276,6 +276,27 @@ class CertifyLive(unittest.TestCase):
             self.assertIn(message, r.stdout, command)
 
 
+class Mutants(unittest.TestCase):
+    def test_every_mutant_is_killed(self):
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "mutants.json")
+            r = run("mutants", "trees:e=1..4", "graphs:n=2..3", "--robots", "1..2", "--json", out)
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            self.assertIn("mutants: 7 of 7 killed", r.stdout)
+            with open(out) as f:
+                rows = json.load(f)["mutants"]
+            by_name = {row["mutant"]: row for row in rows}
+            self.assertEqual(len(by_name), 7)
+            for row in rows:
+                self.assertFalse(row["survives"], row["mutant"])
+            # Each is caught where the issue expects it, with the rule named.
+            self.assertGreater(by_name["no-least-used"]["killed_by"]["certify"], 0)
+            self.assertIn("least-used rule, Algorithm 1 line 13", by_name["most-used"]["example"])
+            self.assertGreater(by_name["return-not-finished"]["killed_by"]["no-termination"], 0)
+            self.assertGreater(by_name["terminate-anywhere"]["killed_by"]["theorem1"], 0)
+            self.assertGreater(by_name["literal-bounce"]["killed_by"]["lemma1"], 0)
+
+
 class Help(unittest.TestCase):
     def test_help_lists_subcommands_and_exit_codes(self):
         r = run("--help")
