@@ -196,7 +196,8 @@ std::string explain_refusal(const Model& model, const std::uint8_t* w, RobotId i
   if (p != kNoPort && p >= g.degree(v))
     return who + " took port " + std::to_string(p) + ", but the vertex has only " +
            std::to_string(g.degree(v)) + " ports";
-  bool some_eligible = model.eligible(w, v, allowed[0]) && allowed[0] != kNoPort;
+  // allowed[0] is kNoPort when the robot must terminate: test that before reading its flags.
+  bool some_eligible = allowed[0] != kNoPort && model.eligible(w, v, allowed[0]);
   if (p == kNoPort) {
     if (some_eligible)
       return who + " terminated while " + port_list(model, w, v, allowed, n) + was_were(n) +

@@ -215,6 +215,21 @@ TEST(Step, PerformStepExplainsTheLeastUsedRule) {
   EXPECT_FALSE(perform_step(m, ok.data(), {{0, {1, 0}, {2, 0}}}));
 }
 
+TEST(Step, PerformStepExplainsThatARobotMustTerminateAtTheRoot) {
+  // path(1), k = 1: at t = 2 the robot is back at the root with nothing
+  // eligible. Announcing port 0 is refused; explaining it must not read the
+  // flags of the "port" kNoPort (an out-of-bounds read that ASan caught).
+  Model m(path(1), 1);
+  World w = m.genesis();
+  ASSERT_FALSE(perform_step(m, w.data(), {{0, {0}, {0}}}));
+  ASSERT_FALSE(perform_step(m, w.data(), {{1, {0}, {0}}}));
+  auto violation = perform_step(m, w.data(), {{0, {0}, {0}}});
+  ASSERT_TRUE(violation);
+  EXPECT_EQ(violation->message,
+            "robot 0 at vertex 0 at t = 2 took port 0, but no edge is eligible there, so it must "
+            "terminate at the root (Algorithm 1 line 15)");
+}
+
 TEST(Step, PerformStepRequiresEveryAnnouncingRobot) {
   Model m(path(1), 2);
   World w = m.genesis();
