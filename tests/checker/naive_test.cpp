@@ -94,6 +94,8 @@ TEST(NaiveAgreement, NaiveCountsByHand) {
 TEST(NaiveAgreement, Lemma2CounterexampleInstance) {
   Graph g = Graph::from_edges(5, {{0, 1}, {0, 2}, {0, 3}, {0, 4}, {1, 2}, {1, 3}, {2, 3}});
   EXPECT_EQ(compare(g, 2, Rules{}), Uint128{120});
+  Graph diamond = Graph::from_edges(4, {{0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}});
+  compare(diamond, 4, Rules{});
 }
 
 // SEMANTICS.md, "Algorithm 2 (trees)": on every tree Algorithm 1 and

@@ -178,9 +178,9 @@ TEST(Claims, SpiderUnderNoPreference) {
 namespace mrdfs::properties {
 namespace {
 
-// Finding: Lemma 2 fails under the canonical rules. The smallest instance
-// (fewest vertices, then edges; nothing on <= 4 vertices or 6 edges) is K4
-// on {0,1,2,3} with a pendant edge 0-4 at the root 0, k = 2: in some
+// Finding: Lemma 2 fails under the canonical rules. With two robots the
+// smallest instance (nothing on <= 4 vertices or with <= 6 edges on 5
+// vertices) is K4 on {0,1,2,3} with a pendant edge 0-4 at the root 0: in some
 // execution one robot terminates at the root at time 10 while the other is
 // still out and finishes at 12. The naive enumerator (perform_step only)
 // agrees.
@@ -193,6 +193,33 @@ TEST(Claims, Lemma2FailsOnK4WithAPendantEdgeAtTheRoot) {
   EXPECT_NE(r.counterexample->explanation.find(" at 12"), std::string::npos) << r.counterexample->explanation;
   EXPECT_EQ(check("theorem1", g, 2).verdict, Verdict::holds);
   EXPECT_EQ(check("lemma2", g, 1).verdict, Verdict::holds);
+}
+
+}  // namespace
+}  // namespace mrdfs::properties
+
+namespace mrdfs::properties {
+namespace {
+
+// Finding: the smallest Lemma 2 counterexample overall (fewest vertices and
+// edges; the triangle holds for k <= 8, the 4-cycle too): the diamond, K4
+// without the edge 0-1, rooted at 0, with k = 4. Two robots cross edge 2-3
+// in opposite directions in step 2, so 2-3 becomes an original entrance edge
+// in both directions (the proof of Lemma 2 says this cannot happen); the two
+// robots returning to the root at time 4 find nothing eligible and terminate,
+// while the two others are still out and finish at 6.
+TEST(Claims, Lemma2FailsOnTheDiamondWithFourRobots) {
+  Graph diamond = Graph::from_edges(4, {{0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}});
+  checker::PropertyResult r = check("lemma2", diamond, 4);
+  ASSERT_EQ(r.verdict, Verdict::fails);
+  EXPECT_EQ(r.counterexample->time, 6u);
+  EXPECT_NE(r.counterexample->explanation.find(" at 4"), std::string::npos) << r.counterexample->explanation;
+  for (std::size_t k = 1; k <= 3; ++k) EXPECT_EQ(check("lemma2", diamond, k).verdict, Verdict::holds) << k;
+  Graph cycle = Graph::from_edges(4, {{0, 1}, {1, 2}, {2, 3}, {3, 0}});
+  for (std::size_t k = 1; k <= 8; ++k) {
+    EXPECT_EQ(check("lemma2", triangle(), k).verdict, Verdict::holds) << k;
+    EXPECT_EQ(check("lemma2", cycle, k).verdict, Verdict::holds) << k;
+  }
 }
 
 }  // namespace
