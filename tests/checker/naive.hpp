@@ -175,10 +175,9 @@ class NaiveEnumerator {
       if (std::find(prefix.order.begin(), prefix.order.end(), r) != prefix.order.end()) continue;
       // "None" (terminate) first: when it is allowed nothing else is
       // (SEMANTICS.md step 3: a robot terminates only if no edge is
-      // eligible at the root), so the other ports are not tried then. This
-      // also keeps perform_step from explaining a refused port for a robot
-      // that must terminate, which reads out of bounds in the model (see
-      // docs/checker.md, "Known model defect").
+      // eligible at the root), so the other ports are not tried then. (It
+      // also avoided an out-of-bounds read in the model's refusal text, since
+      // fixed: docs/checker.md.)
       for (std::size_t port = 0; port <= degree; ++port) {
         Port p = port == 0 ? kNoPort : static_cast<Port>(port - 1);
         prefix.order.push_back(r);
