@@ -6,8 +6,10 @@
 // claims table goes to stdout, the JSON report (docs/report-format.md) to
 // --json, the smallest counterexample of each failing claim as a trace
 // (docs/trace-format.md) to --counterexamples, JUnit XML to --junit; with
-// --baseline the rows are compared with an earlier report. Exit status: 0
-// every claim holds, 1 a counterexample (or a difference from the baseline),
+// --baseline the rows are compared with an earlier report, whose findings are
+// then known and do not fail the run. Exit status: 0 every claim holds (with
+// a baseline: every row agrees with it), 1 a counterexample (with a baseline:
+// a difference from it, i.e. a new failure or a finding that went away),
 // 2 bad usage or input, 3 incomplete (a limit was hit; the partial report is
 // still written).
 #include <unistd.h>
@@ -237,7 +239,8 @@ void run_verify(const VerifyOptions& o) {
     if (!o.counterexamples_dir.empty())
       write_counterexample(o.counterexamples_dir + "/" + t.id + ".trace.jsonl", *t.smallest);
   }
-  if (any_fails || baseline_differs) throw CommandResult{1};
+  // With a baseline, its findings are known: only a difference fails the run.
+  if (baseline ? baseline_differs : any_fails) throw CommandResult{1};
   if (!report.complete) {
     std::cout << "incomplete: " << report.stopped_by << " was hit; the verdicts above cover what was searched\n";
     throw CommandResult{3};
@@ -272,7 +275,7 @@ void register_verify(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--junit", o->junit_out, "Write a JUnit XML report (one test case per claim) to this file");
   cmd->add_option("--baseline", o->baseline,
-                  "Compare the rows with an earlier --json report; any difference exits with 1");
+                  "Compare the rows with an earlier --json report (known findings): they do not fail the\nrun; any difference (a new failure, a finding that no longer reproduces) exits with 1");
   cmd->callback([o] { run_verify(*o); });
 }
 

@@ -10,3 +10,6 @@ mrdfs_test(checker_symmetry_tests LABEL exhaustive
 mrdfs_test(checker_sweep_tests LABEL unit
   SOURCES sweep_test.cpp
   LIBS mrdfs::checker mrdfs::properties mrdfs::model)
+mrdfs_test(checker_live_tests LABEL unit
+  SOURCES live_test.cpp
+  LIBS mrdfs::checker mrdfs::model)

@@ -297,6 +297,46 @@ class Mutants(unittest.TestCase):
             self.assertGreater(by_name["literal-bounce"]["killed_by"]["lemma1"], 0)
 
 
+class Verify(unittest.TestCase):
+    def test_default_sweep_reports_the_findings(self):
+        r = run("verify")
+        self.assertEqual(r.returncode, 1, r.stderr)  # counterexamples exist: lemma2, lemma3-statement
+        self.assertRegex(r.stdout, r"lemma2 +\| graphs \| +1674 \| +388971 \| fails")
+        self.assertRegex(r.stdout, r"theorem1 +\| graphs \| +1674 \| +388971 \| holds")
+        self.assertIn("robot 0 at 10, robot 1 at 12", r.stdout)
+
+    def test_the_baseline_of_known_findings_passes(self):
+        baseline = os.path.join(SOURCE, "docs", "baselines", "default.json")
+        r = run("verify", "--baseline", baseline)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertIn("every row agrees", r.stdout)
+
+    def test_counterexample_replays(self):
+        with tempfile.TemporaryDirectory() as d:
+            r = run("verify", "graphs:n=5,index=46", "--robots", "2", "--claims", "lemma2",
+                    "--counterexamples", d)
+            self.assertEqual(r.returncode, 1, r.stderr)
+            traces = [f for f in os.listdir(d) if f.endswith(".jsonl")]
+            self.assertEqual(len(traces), 1)
+            replay = run("replay", os.path.join(d, traces[0]), "--json")
+            self.assertEqual(replay.returncode, 0, replay.stderr)
+            self.assertEqual(json.loads(replay.stdout)["finish_times"], [10, 12])
+
+    def test_bad_spec_and_robots(self):
+        r = run("verify", "trees:e=1..x")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("'x' is not a number", r.stderr)
+        self.assertEqual(run("verify", "trees:e=2", "--robots", "0").returncode, 2)
+
+    def test_state_limit_is_incomplete(self):
+        with tempfile.TemporaryDirectory() as d:
+            report = os.path.join(d, "r.json")
+            r = run("verify", "trees:e=6", "--robots", "3", "--max-states", "10", "--json", report)
+            self.assertEqual(r.returncode, 3, r.stdout + r.stderr)
+            self.assertIn("incomplete", r.stdout + r.stderr)
+            self.assertTrue(os.path.exists(report))
+
+
 class Help(unittest.TestCase):
     def test_help_lists_subcommands_and_exit_codes(self):
         r = run("--help")
