@@ -35,29 +35,46 @@ TEST(Live, ReferenceRobotsConformUnderEveryAnnouncementOrder) {
   EXPECT_GT(runs, 1000u);
 }
 
-// Ignores the least-used rule: always the highest eligible port.
-class HighestPort final : public Implementation {
+// The reference robots with one decision changed by `alter`, which sees the
+// observation and the reference answer.
+class Broken final : public Implementation {
  public:
-  std::string name() const override { return "highest port"; }
+  using Alter = Port (*)(const Observation&, Port reference);
+  Broken(std::string name, Alter alter) : name_(std::move(name)), alter_(alter) {}
+  std::string name() const override { return name_; }
   void start_run(std::uint64_t r, std::size_t k, const std::string& i) override { inner_.start_run(r, k, i); }
   void end_run(std::uint64_t r) override { inner_.end_run(r); }
-  Port decide(const Observation& o) override {
-    Port p = inner_.decide(o);
-    if (p == kNoPort || o.ports[p].finished) return p;
-    for (Port q = static_cast<Port>(o.ports.size()); q-- > 0;) {
-      bool entrance = false;
-      for (const auto& v : o.visitors) entrance = entrance || v.entrance == q;
-      if (!o.ports[q].finished && !entrance) return q;
-    }
-    return p;
-  }
+  Port decide(const Observation& o) override { return alter_(o, inner_.decide(o)); }
 
  private:
+  std::string name_;
+  Alter alter_;
   ReferenceImplementation inner_;
 };
 
+bool eligible(const Observation& o, Port q) {
+  for (const auto& v : o.visitors)
+    if (v.entrance == q) return false;
+  return !o.ports[q].finished;
+}
+
+// Ignores the least-used rule: always the highest eligible port.
+Port highest_port(const Observation& o, Port reference) {
+  if (reference == kNoPort || !eligible(o, reference)) return reference;
+  for (Port q = static_cast<Port>(o.ports.size()); q-- > 0;)
+    if (eligible(o, q)) return q;
+  return reference;
+}
+
+// Terminates wherever nothing is eligible, even away from the root.
+Port terminate_anywhere(const Observation& o, Port reference) {
+  for (Port q = 0; q < o.ports.size(); ++q)
+    if (eligible(o, q)) return reference;
+  return kNoPort;
+}
+
 TEST(Live, IgnoringLeastUsedIsRejectedWithTheRuleNamed) {
-  HighestPort robots;
+  Broken robots("highest port", highest_port);
   LiveResult r = certify_live(Model(test::tree_from_parents({0, 0}), 2), "cherry", robots, 100);
   ASSERT_FALSE(r.conforms);
   ASSERT_TRUE(r.departure);
@@ -67,29 +84,8 @@ TEST(Live, IgnoringLeastUsedIsRejectedWithTheRuleNamed) {
   EXPECT_THAT(r.departure->device, HasSubstr("port 1 (to 2): 1 departure"));
 }
 
-// Terminates wherever nothing is eligible, even away from the root.
-class TerminatesAnywhere final : public Implementation {
- public:
-  std::string name() const override { return "terminates anywhere"; }
-  void start_run(std::uint64_t r, std::size_t k, const std::string& i) override { inner_.start_run(r, k, i); }
-  void end_run(std::uint64_t r) override { inner_.end_run(r); }
-  Port decide(const Observation& o) override {
-    Port p = inner_.decide(o);
-    bool any_eligible = false;
-    for (Port q = 0; q < o.ports.size(); ++q) {
-      bool entrance = false;
-      for (const auto& v : o.visitors) entrance = entrance || v.entrance == q;
-      any_eligible = any_eligible || (!o.ports[q].finished && !entrance);
-    }
-    return any_eligible ? p : kNoPort;
-  }
-
- private:
-  ReferenceImplementation inner_;
-};
-
 TEST(Live, TerminatingAwayFromTheRootIsRejected) {
-  TerminatesAnywhere robots;
+  Broken robots("terminates anywhere", terminate_anywhere);
   LiveResult r = certify_live(Model(test::path(2), 1), "path", robots, 10);
   ASSERT_TRUE(r.departure);
   EXPECT_EQ(r.departure->time, 2u);
