@@ -11,6 +11,7 @@
 #include "mrdfs/checker/certify.hpp"
 #include "mrdfs/checker/live.hpp"
 #include "mrdfs/generators/instances.hpp"
+#include "mrdfs/properties/registry.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "options.hpp"
 #include "output.hpp"
@@ -192,6 +193,19 @@ int run_certify(const CertifyOptions& o) {
       std::cout << fmt::format("{}: conforms ({} steps, k = {}, {})\n", path, c.steps_checked,
                                model.robots(), model.rules().variant_name());
       ++conforming;
+    }
+    if (c.conforms) {
+      // The paper's claims on this execution: findings about the paper, not
+      // about the implementation, so they do not change the verdict.
+      auto chosen = properties::parse_claims("all");
+      auto results = check_claims_on_execution(model, trace, c, properties::properties_of(chosen));
+      nlohmann::json claims = nlohmann::json::object();
+      for (const ClaimOnExecution& r : results) {
+        claims[r.id] = std::string(checker::verdict_name(r.verdict));
+        if (r.verdict == checker::Verdict::fails)
+          std::cout << fmt::format("  claim {} fails on this execution: {}\n", r.id, r.explanation);
+      }
+      run["claims"] = claims;
     }
     junit_cases += junit_case(path, failure);
     runs.push_back(std::move(run));

@@ -224,6 +224,20 @@ class Certify(unittest.TestCase):
             self.assertEqual(r.returncode, 3, r.stdout)
             self.assertIn("incomplete", r.stdout)
 
+    def test_claims_are_checked_on_a_conforming_trace(self):
+        with tempfile.TemporaryDirectory() as d:
+            run("verify", "graphs:n=5,index=46", "--robots", "2", "--claims", "lemma2", "--counterexamples", d)
+            cert = os.path.join(d, "cert.json")
+            r = run("certify", os.path.join(d, "lemma2.trace.jsonl"), "--json", cert)
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)  # it conforms; the finding is the paper's
+            self.assertIn("claim lemma2 fails on this execution: the robots finish at different times: "
+                          "robot 0 at 10, robot 1 at 12", r.stdout)
+            with open(cert) as f:
+                claims = json.load(f)["traces"][0]["claims"]
+            self.assertEqual(claims["lemma2"], "fails")
+            self.assertEqual(claims["theorem1"], "holds")
+            self.assertEqual(claims["theorem3"], "not applicable")
+
     def test_unreadable_trace_is_bad_input(self):
         r = run("certify", "/nonexistent.jsonl")
         self.assertEqual(r.returncode, 2)

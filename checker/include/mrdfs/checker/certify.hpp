@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "mrdfs/checker/property.hpp"
 #include "mrdfs/checker/trace.hpp"
 
 namespace mrdfs {
@@ -40,5 +41,20 @@ std::string describe_device(const Model& model, const std::uint8_t* world, Verte
 // if any, are checked too). Never throws for a departing trace: the departure
 // is the result.
 TraceCertificate certify_trace(const Model& model, const Trace& trace);
+
+// One claim evaluated on one execution.
+struct ClaimOnExecution {
+  std::string id;
+  checker::Verdict verdict = checker::Verdict::unknown;  // unknown: the execution is incomplete
+  std::string explanation;                               // why it fails
+};
+
+// Evaluates each property on the one execution that `certificate` checked
+// (its worlds; `trace` gives the joint moves): per step and, if the execution
+// is complete, at its end. Claims over all executions of an instance (none
+// of the current ones) are not evaluated on a single execution.
+std::vector<ClaimOnExecution> check_claims_on_execution(const Model& model, const Trace& trace,
+                                                        const TraceCertificate& certificate,
+                                                        std::span<const checker::Property* const> properties);
 
 }  // namespace mrdfs
