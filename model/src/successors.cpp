@@ -53,10 +53,15 @@ bool SuccessorEnumerator::prepare(const std::uint8_t* world) {
       if (announces(arrival_[i])) group_robots_.push_back(r);
     }
   }
-  // Group by vertex (ascending), robots by id within a group.
-  std::stable_sort(group_robots_.begin(), group_robots_.end(), [&](RobotId a, RobotId b) {
-    return L.vertex(post_.data(), a) < L.vertex(post_.data(), b);
-  });
+  // Group by vertex (ascending), robots by id within a group: a stable
+  // insertion sort, since std::stable_sort allocates and k is small.
+  for (std::size_t a = 1; a < group_robots_.size(); ++a) {
+    RobotId r = group_robots_[a];
+    Vertex v = L.vertex(post_.data(), r);
+    std::size_t b = a;
+    for (; b > 0 && L.vertex(post_.data(), group_robots_[b - 1]) > v; --b) group_robots_[b] = group_robots_[b - 1];
+    group_robots_[b] = r;
+  }
   groups_.clear();
   options_.clear();
   for (std::size_t j = 0; j < group_robots_.size();) {
