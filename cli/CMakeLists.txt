@@ -2,6 +2,7 @@
 add_executable(mrdfs
   main.cpp
   verify_command.cpp
+  claims_command.cpp
   prove_command.cpp
   options.cpp
   output.cpp

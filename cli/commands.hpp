@@ -19,5 +19,6 @@ void register_certify(CLI::App& app);
 void register_verify(CLI::App& app);
 void register_prove(CLI::App& app);
 void register_mutants(CLI::App& app);
+void register_claims(CLI::App& app);
 
 }  // namespace mrdfs::cli

@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("mrdfs-verify ") + MRDFS_VERSION);
   mrdfs::cli::register_verify(app);
+  mrdfs::cli::register_claims(app);
   mrdfs::cli::register_simulate(app);
   mrdfs::cli::register_replay(app);
   mrdfs::cli::register_generate(app);

@@ -351,6 +351,19 @@ class Verify(unittest.TestCase):
             self.assertTrue(os.path.exists(report))
 
 
+class Claims(unittest.TestCase):
+    def test_catalogue_lists_every_claim_verify_knows(self):
+        r = run("claims", "--json")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        ids = [c["id"] for c in json.loads(r.stdout)]
+        for claim in ("lemma1", "lemma2", "theorem1", "lemma3-proof", "theorem3"):
+            self.assertIn(claim, ids)
+        text = run("claims").stdout
+        self.assertIn("lemma2             [graphs]", text)
+        # Every listed id is accepted by verify --claims.
+        self.assertEqual(run("verify", "trees:e=1", "--robots", "1", "--claims", ",".join(ids)).returncode, 0)
+
+
 class Help(unittest.TestCase):
     def test_help_lists_subcommands_and_exit_codes(self):
         r = run("--help")

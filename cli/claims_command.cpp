@@ -1,0 +1,39 @@
+// `mrdfs claims`: the catalogue of the paper's claims the checker verifies,
+// from the one registry table (properties/registry.cpp).
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "mrdfs/properties/registry.hpp"
+
+namespace mrdfs::cli {
+
+void register_claims(CLI::App& app) {
+  auto json = std::make_shared<bool>(false);
+  CLI::App* cmd = app.add_subcommand(
+      "claims",
+      "List the paper's claims that `mrdfs verify --claims` checks: id, scope (trees or graphs),\n"
+      "when it is checked, and the statement or reading encoded (docs/claims.md).");
+  cmd->add_flag("--json", *json, "Print the catalogue as JSON");
+  cmd->callback([json] {
+    if (*json) {
+      nlohmann::json out = nlohmann::json::array();
+      for (const properties::Claim& c : properties::claims())
+        out.push_back({{"id", c.id},
+                       {"scope", std::string(checker::scope_name(c.scope))},
+                       {"when", c.when},
+                       {"statement", c.statement}});
+      std::cout << out.dump(2) << '\n';
+    } else {
+      for (const properties::Claim& c : properties::claims())
+        std::cout << fmt::format("{:<18} [{}] checked {}\n    {}\n", c.id, checker::scope_name(c.scope), c.when,
+                                 c.statement);
+    }
+    throw CommandResult{0};
+  });
+}
+
+}  // namespace mrdfs::cli
