@@ -172,13 +172,7 @@ TraceCertificate certify_trace(const Model& model, const Trace& trace) {
       return c;
     }
     World next = world;
-    bool found = false;
-    enumerator.for_each(world.data(), [&](std::span<const Port> jm, std::span<const std::uint8_t> s) {
-      if (!found && std::equal(jm.begin(), jm.end(), step.moves.begin())) {
-        std::copy(s.begin(), s.end(), next.begin());
-        found = true;
-      }
-    });
+    const bool found = enumerator.find(world.data(), step.moves, next.data());
     if (found && step.choices) {
       World checked = world;
       if (auto violation = perform_step(model, checked.data(), *step.choices)) {
@@ -197,10 +191,8 @@ TraceCertificate certify_trace(const Model& model, const Trace& trace) {
     if (!found) {
       World post = world;
       std::vector<Port> arrival_port(k);
-      move_robots(model, post.data(), arrival_port.data());
       std::vector<Arrival> arrival(k);
-      for (std::size_t i = 0; i < k; ++i)
-        arrival[i] = arrive(model, post.data(), static_cast<RobotId>(i), arrival_port[i]);
+      move_and_arrive(model, post.data(), arrival_port.data(), arrival.data());
       c.departure = explain(model, world.data(), post.data(), arrival, arrival_port, step.moves);
       if (L.time(post.data()) != step.time) c.departure->message += fmt::format(" (trace says t = {})", step.time);
       return c;

@@ -224,23 +224,14 @@ Replay replay_trace(const Model& model, const Trace& trace, const std::string& s
         throw InputError(where + ": " + violation->message);
       record.choices = *step.choices;
     } else {
-      bool found = false;
-      enumerator.for_each(world.data(), [&](std::span<const Port> jm, std::span<const std::uint8_t> s) {
-        if (!found && std::equal(jm.begin(), jm.end(), step.moves.begin())) {
-          std::copy(s.begin(), s.end(), next.begin());
-          found = true;
-        }
-      });
-      if (!found)
+      if (!enumerator.find(world.data(), step.moves, next.data()))
         throw InputError(where + ": the joint move " + moves_text(step.moves) +
                          " is not one the model allows here");
       // Arrival classification does not depend on the announcement order.
       World scratch = world;
       std::vector<Port> arrival(k);
-      move_robots(model, scratch.data(), arrival.data());
       record.arrival.resize(k);
-      for (std::size_t i = 0; i < k; ++i)
-        record.arrival[i] = arrive(model, scratch.data(), static_cast<RobotId>(i), arrival[i]);
+      move_and_arrive(model, scratch.data(), arrival.data(), record.arrival.data());
     }
     record.time = L.time(next.data());
     if (record.time != step.time)

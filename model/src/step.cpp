@@ -90,6 +90,12 @@ Arrival arrive(const Model& model, std::uint8_t* w, RobotId i, Port x) {
   return Arrival::return_;
 }
 
+void move_and_arrive(const Model& model, std::uint8_t* w, Port* arrival_ports, Arrival* arrivals) {
+  move_robots(model, w, arrival_ports);
+  for (std::size_t i = 0; i < model.robots(); ++i)
+    arrivals[i] = arrive(model, w, static_cast<RobotId>(i), arrival_ports[i]);
+}
+
 Port retreat_port(const Model& model, const std::uint8_t* w, RobotId i) {
   const WorldLayout& L = model.layout();
   Vertex v = L.vertex(w, i);

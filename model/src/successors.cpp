@@ -32,6 +32,17 @@ SuccessorEnumerator::SuccessorEnumerator(const Model& model, Enumeration how)
   allowed_.resize(max_degree + 1);
 }
 
+bool SuccessorEnumerator::find(const std::uint8_t* world, std::span<const Port> joint_move, std::uint8_t* out) {
+  bool found = false;
+  for_each(world, [&](std::span<const Port> jm, std::span<const std::uint8_t> s) {
+    if (!found && std::equal(jm.begin(), jm.end(), joint_move.begin(), joint_move.end())) {
+      std::copy(s.begin(), s.end(), out);
+      found = true;
+    }
+  });
+  return found;
+}
+
 bool SuccessorEnumerator::prepare(const std::uint8_t* world) {
   if (model_.is_final(world)) return false;
   const WorldLayout& L = model_.layout();

@@ -40,6 +40,12 @@ void move_robots(const Model& model, std::uint8_t* world, Port* arrival_ports);
 // the robot's next port. Returns the classification.
 Arrival arrive(const Model& model, std::uint8_t* world, RobotId i, Port x);
 
+// Steps 1 and 2 for every robot: move_robots, then arrive for each robot in
+// id order (arrivals are order-free under every rule, interleaved included:
+// only the choices between them depend on the order). Fills arrival_ports and
+// arrivals (k entries each).
+void move_and_arrive(const Model& model, std::uint8_t* world, Port* arrival_ports, Arrival* arrivals);
+
 // Returns true iff robot i, after the arrival `kind`, must announce.
 inline bool announces(Arrival kind) { return kind == Arrival::first_visit || kind == Arrival::return_; }
 

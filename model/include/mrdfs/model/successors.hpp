@@ -48,6 +48,11 @@ class SuccessorEnumerator {
   template <class Visit>
   std::size_t for_each(const std::uint8_t* world, Visit&& visit);
 
+  // Copies into `out` the successor of `world` whose joint move is
+  // `joint_move` and returns true, or returns false if the model allows no
+  // such joint move. `out` must hold layout().bytes bytes.
+  bool find(const std::uint8_t* world, std::span<const Port> joint_move, std::uint8_t* out);
+
   const Model& model() const { return model_; }
 
  private:
