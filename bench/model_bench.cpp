@@ -1,14 +1,19 @@
 // Benchmarks of the model's inner loop: successor enumeration (worlds expanded
 // and successors produced per second) on a few instances, and single-execution
-// simulation speed (robot moves per second) on a large random tree.
+// simulation speed (robot moves per second) on a large random tree, and the
+// exact offline optimum OPT_k over every rooted tree with 14 edges.
 // Results: docs/performance.md.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <random>
 #include <set>
+#include <string>
 #include <vector>
 
 #include "mrdfs/generators/instances.hpp"
+#include "mrdfs/model/optimum.hpp"
 #include "mrdfs/model/policy.hpp"
 #include "mrdfs/model/simulate.hpp"
 #include "mrdfs/model/successors.hpp"
@@ -81,5 +86,40 @@ void simulate_large_tree(benchmark::State& state) {
 }
 
 BENCHMARK(simulate_large_tree)->Args({100000, 20})->Args({10000, 20})->Unit(benchmark::kMillisecond);
+
+// OPT_k (model/optimum.hpp) on every rooted tree with range(0) edges for
+// k = range(1). Reports the trees per second and the slowest tree (its fastest
+// time over the iterations, so that a preempted run does not count; the label
+// names it).
+void offline_optimum_all_trees(benchmark::State& state) {
+  const std::size_t k = static_cast<std::size_t>(state.range(1));
+  std::vector<generators::Instance> trees;
+  auto source = generators::InstanceSource::parse({"trees:e=" + std::to_string(state.range(0))});
+  for (generators::Instance instance; source.next(instance);) trees.push_back(instance);
+  std::vector<double> fastest_us(trees.size(), 1e300);
+  std::size_t solved = 0;
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < trees.size(); ++i) {
+      const auto start = std::chrono::steady_clock::now();
+      const OfflineOptimum result = offline_optimum(trees[i].graph, k);
+      const std::chrono::duration<double, std::micro> took = std::chrono::steady_clock::now() - start;
+      fastest_us[i] = std::min(fastest_us[i], took.count());
+      benchmark::DoNotOptimize(result.steps);
+    }
+    solved += trees.size();
+  }
+  const std::size_t slowest =
+      static_cast<std::size_t>(std::max_element(fastest_us.begin(), fastest_us.end()) - fastest_us.begin());
+  state.counters["trees"] = static_cast<double>(trees.size());
+  state.counters["trees/s"] = benchmark::Counter(static_cast<double>(solved), benchmark::Counter::kIsRate);
+  state.counters["slowest_us"] = fastest_us[slowest];
+  state.SetLabel("slowest " + trees[slowest].name);
+}
+
+BENCHMARK(offline_optimum_all_trees)
+    ->Args({14, 2})
+    ->Args({14, 3})
+    ->Args({14, 4})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace

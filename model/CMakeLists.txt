@@ -3,6 +3,7 @@ add_library(mrdfs_model
   src/bounds.cpp
   src/errors.cpp
   src/graph.cpp
+  src/optimum.cpp
   src/policy.cpp
   src/rules.cpp
   src/simulate.cpp

@@ -2,6 +2,7 @@
 #include "mrdfs/model/bounds.hpp"
 
 #include <algorithm>
+#include <vector>
 
 namespace mrdfs {
 
@@ -29,6 +30,69 @@ std::optional<Rational> theorem2_bound(std::uint64_t edges, std::uint64_t radius
   Rational with_radius{2 * edges + 2 * *c, robots};
   Rational single{2 * edges, 1};
   return with_radius < single ? with_radius : single;
+}
+
+namespace {
+
+// Returns x as a 64-bit number, or nullopt if it does not fit.
+std::optional<std::uint64_t> narrow(Uint128 x) {
+  if (x > ~std::uint64_t{0}) return std::nullopt;
+  return static_cast<std::uint64_t>(x);
+}
+
+// Returns base^exponent, or nullopt on overflow of 64 bits.
+std::optional<std::uint64_t> power(std::uint64_t base, std::uint64_t exponent) {
+  Uint128 x = 1;
+  for (std::uint64_t i = 0; i < exponent; ++i) {
+    x *= base;
+    if (x > ~std::uint64_t{0}) return std::nullopt;
+  }
+  return static_cast<std::uint64_t>(x);
+}
+
+}  // namespace
+
+std::optional<Rational> theorem2_strict_bound(std::uint64_t edges, std::uint64_t radius, std::uint64_t robots) {
+  // 2e/k + 2 (r+k)^(k-1) / k! = (2e (k-1)! + 2 (r+k)^(k-1)) / k!.
+  std::optional<std::uint64_t> factorial = 1, lower = 1;  // k!, (k-1)!
+  for (std::uint64_t i = 1; i <= robots && factorial; ++i) {
+    lower = factorial;
+    factorial = narrow(static_cast<Uint128>(*factorial) * i);
+  }
+  std::optional<std::uint64_t> grown = power(radius + robots, robots - 1);
+  if (!factorial || !grown) return std::nullopt;
+  std::optional<std::uint64_t> p = narrow(static_cast<Uint128>(2 * edges) * *lower + static_cast<Uint128>(2) * *grown);
+  if (!p) return std::nullopt;
+  return Rational{*p, *factorial};
+}
+
+std::optional<Rational> theorem2_abstract_bound(std::uint64_t edges, std::uint64_t radius, std::uint64_t robots) {
+  std::optional<std::uint64_t> grown = power(radius, robots - 1);
+  if (!grown) return std::nullopt;
+  std::optional<std::uint64_t> p = narrow(static_cast<Uint128>(2 * edges) + static_cast<Uint128>(2 * robots) * *grown);
+  if (!p) return std::nullopt;
+  return Rational{*p, robots};
+}
+
+std::optional<std::uint64_t> lemma5_recursion(std::uint64_t robots, std::uint64_t radius) {
+  // f[i] = f(i, level) for i = 0..k, one radius level at a time.
+  std::vector<std::optional<std::uint64_t>> f(robots + 1);
+  for (std::uint64_t i = 0; i <= robots; ++i) f[i] = binomial(i, 2);
+  for (std::uint64_t level = 2; level <= radius; ++level) {
+    std::vector<std::optional<std::uint64_t>> next(robots + 1);
+    for (std::uint64_t i = 1; i <= robots; ++i) {
+      Uint128 sum = *binomial(i, 2);
+      bool ok = true;
+      for (std::uint64_t j = 2; j <= i && ok; ++j) {
+        ok = f[j].has_value();
+        if (ok) sum += *f[j];
+        ok = ok && sum <= ~std::uint64_t{0};
+      }
+      next[i] = ok ? std::optional<std::uint64_t>(static_cast<std::uint64_t>(sum)) : std::nullopt;
+    }
+    f.swap(next);
+  }
+  return f[robots];
 }
 
 }  // namespace mrdfs

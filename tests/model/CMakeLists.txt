@@ -7,3 +7,6 @@ mrdfs_test(model_successor_tests LABEL exhaustive
 mrdfs_test(model_property_tests LABEL property
   SOURCES policy_property_test.cpp
   LIBS mrdfs::model rapidcheck rapidcheck_gtest)
+mrdfs_test(model_optimum_tests LABEL unit
+  SOURCES optimum_test.cpp
+  LIBS mrdfs::model)

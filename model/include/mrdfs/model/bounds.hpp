@@ -31,6 +31,19 @@ Rational lower_bound(std::uint64_t edges, std::uint64_t radius, std::uint64_t ro
 // Theorem 2: min(2e, 2e/k + (2/k) C(k+r, k-1)); nullopt if C overflows.
 std::optional<Rational> theorem2_bound(std::uint64_t edges, std::uint64_t radius, std::uint64_t robots);
 
+// The abstract's and (6)'s strict form of Theorem 2:
+//   2e/k + (1 + k/r)^(k-1) (2/k!) r^(k-1) = 2e/k + 2 (r+k)^(k-1) / k!
+// (multiplied out, r >= 1). nullopt on overflow of 64 bits.
+std::optional<Rational> theorem2_strict_bound(std::uint64_t edges, std::uint64_t radius, std::uint64_t robots);
+
+// The abstract's "for r > k": 2e/k + 2 r^(k-1). nullopt on overflow.
+std::optional<Rational> theorem2_abstract_bound(std::uint64_t edges, std::uint64_t radius, std::uint64_t robots);
+
+// Lemma 5's f(k, r) computed by its recursion (2): f(k, 1) = C(k, 2),
+// f(k, r) = C(k, 2) + sum_{i=2..k} f(i, r-1). Requires k >= 1, r >= 1;
+// nullopt on overflow. (The lemma says it equals C(k+r, k-1) - k.)
+std::optional<std::uint64_t> lemma5_recursion(std::uint64_t robots, std::uint64_t radius);
+
 // Theorem 3 (k = 2): e + r.
 inline std::uint64_t theorem3_bound(std::uint64_t edges, std::uint64_t radius) { return edges + radius; }
 
