@@ -14,6 +14,16 @@ add_library(mrdfs_properties
   theorem2_tree_bound.cpp
   theorem2_excess_multiplicity.cpp
   theorem3_two_robots.cpp
+  lemma5_recursion.cpp
+  theorem2_strict.cpp
+  theorem2_abstract.cpp
+  theorem3_competitive.cpp
+  remark3_competitive_ratio.cpp
+  nary_symmetry.cpp
+  execution_equivalence.cpp
+  alg1_equals_alg2.cpp
+  compact_device.cpp
+  tightness.cpp
 )
 add_library(mrdfs::properties ALIAS mrdfs_properties)
 target_include_directories(mrdfs_properties PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

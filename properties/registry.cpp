@@ -17,8 +17,10 @@ using checker::Scope;
 constexpr std::string_view kPerStep = "per step";
 constexpr std::string_view kAtEnd = "at the end of each execution";
 constexpr std::string_view kStepAndEnd = "per step and at the end of each execution";
+constexpr std::string_view kOverAll = "over all executions of an instance";
+constexpr std::string_view kArithmetic = "per instance, arithmetic of its k and r";
 
-const std::array<Claim, 12> kClaims{{
+const std::array<Claim, 20> kClaims{{
     {"lemma1", "Each edge is used by each robot at most once in either direction.", Scope::graphs, kPerStep,
      &lemma1_property},
     {"lemma2", "All robots finish their exploration at the same time step.", Scope::graphs, kAtEnd,
@@ -43,11 +45,32 @@ const std::array<Claim, 12> kClaims{{
      Scope::trees, kAtEnd, &lemma3_proof_property},
     {"lemma4", "On a tree, t_c = (2e + 2 sum mu(e_i)) / k exactly (mu = robots using e_i, minus one).",
      Scope::trees, kAtEnd, &lemma4_property},
+    {"lemma5", "f(k,1) = C(k,2), f(k,r) = C(k,2) + sum_{i=2..k} f(i,r-1) is C(k+r, k-1) - k (numerically).",
+     Scope::trees, kArithmetic, &lemma5_property},
     {"theorem2", "On a tree, t_c <= min(2e, 2e/k + (2/k) C(k+r, k-1)).", Scope::trees, kAtEnd,
      &theorem2_property},
+    {"theorem2-strict", "On a tree, t_c < 2e/k + (1 + k/r)^(k-1) (2/k!) r^(k-1) (the abstract and (6)).",
+     Scope::trees, kAtEnd, &theorem2_strict_property},
+    {"theorem2-abstract", "On a tree with r > k, t_c <= 2e/k + 2 r^(k-1) (the abstract).", Scope::trees, kAtEnd,
+     &theorem2_abstract_property},
     {"theorem2-excess", "Theorem 2's proof: on a tree, sum mu(e_i) <= C(k+r, k-1) - k.", Scope::trees, kAtEnd,
      &theorem2_excess_property},
     {"theorem3", "On a tree with k = 2 robots, t_c <= e + r.", Scope::trees, kAtEnd, &theorem3_property},
+    {"theorem3-competitive", "On a tree with k = 2 robots, t_c <= 3/2 OPT_2 (OPT: the exact offline optimum).",
+     Scope::trees, kOverAll, &theorem3_competitive_property},
+    {"remark3",
+     "No strategy guarantees a competitive factor better than 2 - 1/k; checked: no execution beats OPT_k "
+     "(t_c >= OPT_k); the worst t_c/OPT_k per k is reported by --tightness.",
+     Scope::trees, kOverAll, &remark3_property},
+    {"nary-symmetry",
+     "Section V: on a full N-ary tree every tie-break order gives the same exploration time.", Scope::trees,
+     kOverAll, &nary_symmetry_property},
+    {"alg1-equals-alg2", "On trees, Algorithm 1 and Algorithm 2 give the same executions (joint-move sequences).",
+     Scope::trees, kPerStep, &alg1_equals_alg2_property},
+    {"compact-device",
+     "The compact device (per exit: entered-through mark or departure count) gives the same executions as the "
+     "canonical device.",
+     Scope::graphs, kPerStep, &compact_device_property},
 }};
 
 }  // namespace

@@ -2,35 +2,24 @@
 // tree with e edges and radius r in time at most e + r."
 //
 // Reading encoded: on a tree with k = 2, every execution's t_c <= e + r
-// (mrdfs::theorem3_bound). The competitive-ratio half of the theorem is about
-// all algorithms and is not a property of executions.
+// (mrdfs::theorem3_bound). The theorem's competitive half is the claim
+// theorem3-competitive (theorem3_competitive.cpp).
 // Holds: no execution exceeds e + r. Not applicable for k != 2 or a non-tree.
-#include <fmt/format.h>
-
 #include "claims.hpp"
-#include "mrdfs/model/bounds.hpp"
+#include "upper_bound_claim.hpp"
 
 namespace mrdfs::properties {
 namespace {
 
-class Theorem3 final : public checker::Property {
- public:
-  std::string_view id() const override { return "theorem3"; }
-  bool applies(const Model& model) const override { return model.graph().is_tree() && model.robots() == 2; }
-
-  bool at_end(const Model& model, const std::uint8_t* world, checker::ConstMonitor) const override {
-    return model.exploration_time(world) <= theorem3_bound(model.graph().edge_count(), model.graph().radius());
-  }
-  std::string explain_end(const Model& model, const std::uint8_t* world, checker::ConstMonitor) const override {
-    return fmt::format("t_c = {} > e + r = {}", model.exploration_time(world),
-                       theorem3_bound(model.graph().edge_count(), model.graph().radius()));
-  }
-};
+std::optional<Rational> bound_of(const Model& model) {
+  if (!model.graph().is_tree() || model.robots() != 2) return std::nullopt;
+  return Rational{theorem3_bound(model.graph().edge_count(), model.graph().radius()), 1};
+}
 
 }  // namespace
 
 const checker::Property& theorem3_property() {
-  static const Theorem3 property;
+  static const UpperBoundClaim property("theorem3", &bound_of, false, "e + r =");
   return property;
 }
 

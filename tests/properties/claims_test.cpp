@@ -48,7 +48,9 @@ TEST(Claims, RegistryListsEveryClaimOnce) {
     EXPECT_FALSE(c.statement.empty());
   }
   for (const char* id : {"lemma1", "lemma2", "theorem1", "remark1", "lower-bound", "lemma4", "theorem2",
-                         "theorem2-excess", "theorem3", "lemma3-subtree", "lemma3-statement", "lemma3-proof"})
+                         "theorem2-excess", "theorem3", "lemma3-subtree", "lemma3-statement", "lemma3-proof", "lemma5",
+                         "theorem2-strict", "theorem2-abstract", "theorem3-competitive", "remark3", "nary-symmetry",
+                         "alg1-equals-alg2", "compact-device"})
     EXPECT_TRUE(ids.count(id)) << id;
   EXPECT_THROW(parse_claims("lemma1,lemma9"), InputError);
   EXPECT_EQ(parse_claims("lemma1,lemma2,lemma1").size(), 2u);
@@ -220,6 +222,124 @@ TEST(Claims, Lemma2FailsOnTheDiamondWithFourRobots) {
     EXPECT_EQ(check("lemma2", triangle(), k).verdict, Verdict::holds) << k;
     EXPECT_EQ(check("lemma2", cycle, k).verdict, Verdict::holds) << k;
   }
+}
+
+}  // namespace
+}  // namespace mrdfs::properties
+
+#include "execution_equivalence.hpp"
+#include "claims.hpp"
+#include "mrdfs/model/bounds.hpp"
+
+namespace mrdfs::properties {
+namespace {
+
+Rules mutated(Mutation m) {
+  Rules r;
+  r.mutation = m;
+  return r;
+}
+
+Graph star(std::size_t leaves) { return test::tree_from_parents(std::vector<Vertex>(leaves, 0)); }
+
+TEST(Claims, Lemma5) {
+  EXPECT_EQ(check("lemma5", spider(), 4).verdict, Verdict::holds);
+  EXPECT_EQ(check("lemma5", triangle(), 2).verdict, Verdict::not_applicable);
+  // The recursion with its base case off by one: f(k,1) = C(k,2) + 1.
+  auto broken_recursion = [](std::uint64_t k, std::uint64_t r) -> std::optional<std::uint64_t> {
+    return *lemma5_recursion(k, r) + (r == 1 ? 1 : 0);
+  };
+  std::unique_ptr<checker::Property> broken = make_lemma5_property(broken_recursion);
+  std::vector<const checker::Property*> props{broken.get()};
+  checker::SearchResult r = checker::search(Model(cherry(), 2), props);
+  ASSERT_EQ(r.properties[0].verdict, Verdict::fails);
+  EXPECT_NE(r.properties[0].counterexample->explanation.find("f(1, 1) = 1 by the recursion, but C(k+r, k-1) - k = 0"),
+            std::string::npos)
+      << r.properties[0].counterexample->explanation;
+}
+
+TEST(Claims, Theorem2StrictAndAbstract) {
+  // The spider: e = 10, r = 4. Strict bound at k = 2: 10 + (4+2)^1 * 2/2 = 16.
+  for (std::size_t k = 1; k <= 4; ++k) EXPECT_EQ(check("theorem2-strict", spider(), k).verdict, Verdict::holds) << k;
+  for (std::size_t k = 1; k <= 3; ++k)
+    EXPECT_EQ(check("theorem2-abstract", spider(), k).verdict, Verdict::holds) << k;
+  EXPECT_EQ(check("theorem2-abstract", spider(), 4).verdict, Verdict::not_applicable);  // r = k
+  // most-used: both robots take the same edges, t_c = 2e = 20 >= 16, and
+  // > 2e/k + 2 r^(k-1) = 10 + 8 = 18.
+  checker::PropertyResult strict = check("theorem2-strict", spider(), 2, mutated(Mutation::most_used));
+  ASSERT_EQ(strict.verdict, Verdict::fails);
+  EXPECT_EQ(strict.counterexample->time, 20u);
+  EXPECT_NE(strict.counterexample->explanation.find("32/2"), std::string::npos) << strict.counterexample->explanation;
+  checker::PropertyResult abstract = check("theorem2-abstract", spider(), 2, mutated(Mutation::most_used));
+  ASSERT_EQ(abstract.verdict, Verdict::fails);
+  EXPECT_NE(abstract.counterexample->explanation.find("36/2"), std::string::npos)
+      << abstract.counterexample->explanation;
+}
+
+TEST(Claims, Theorem3Competitive) {
+  // OPT_2 of the spider: legs {4,1} and {3,2}, 5 edges each, 10 steps; 3/2 OPT = 15.
+  EXPECT_EQ(check("theorem3-competitive", spider(), 2).verdict, Verdict::holds);
+  EXPECT_EQ(check("theorem3-competitive", spider(), 3).verdict, Verdict::not_applicable);
+  checker::PropertyResult broken = check("theorem3-competitive", spider(), 2, mutated(Mutation::most_used));
+  ASSERT_EQ(broken.verdict, Verdict::fails);
+  EXPECT_EQ(broken.counterexample->time, 20u);
+  EXPECT_NE(broken.counterexample->explanation.find("3/2 * 10 = 15"), std::string::npos)
+      << broken.counterexample->explanation;
+}
+
+TEST(Claims, Remark3) {
+  for (std::size_t k = 1; k <= 4; ++k) EXPECT_EQ(check("remark3", spider(), k).verdict, Verdict::holds) << k;
+  // terminate-anywhere: a robot with nothing eligible stops where it stands,
+  // so the star is "explored" when its last robot stops at a leaf, before
+  // it could have walked back: t_c = 3 < OPT_2 = 4 on the star with 3 leaves.
+  checker::PropertyResult broken = check("remark3", star(3), 2, mutated(Mutation::terminate_anywhere));
+  ASSERT_EQ(broken.verdict, Verdict::fails);
+  EXPECT_NE(broken.counterexample->explanation.find("before the offline optimum OPT_2 = 4"), std::string::npos)
+      << broken.counterexample->explanation;
+}
+
+TEST(Claims, NarySymmetry) {
+  Graph binary = test::tree_from_parents({0, 0, 1, 1, 2, 2});  // full binary tree of radius 2
+  for (std::size_t k = 1; k <= 4; ++k) EXPECT_EQ(check("nary-symmetry", binary, k).verdict, Verdict::holds) << k;
+  EXPECT_EQ(check("nary-symmetry", spider(), 2).verdict, Verdict::not_applicable);
+  EXPECT_EQ(check("nary-symmetry", test::tree_from_parents({0, 0, 1}), 2).verdict, Verdict::not_applicable);
+  // no-preference on the star: the two robots may share a leaf or not.
+  checker::PropertyResult broken = check("nary-symmetry", star(2), 2, variant("no-preference"));
+  ASSERT_EQ(broken.verdict, Verdict::fails);
+  EXPECT_NE(broken.counterexample->explanation.find("the least t_c is 2, the largest 4"), std::string::npos)
+      << broken.counterexample->explanation;
+  EXPECT_EQ(broken.counterexample->time, 4u);
+}
+
+TEST(Claims, ExecutionEquivalences) {
+  Graph diamond = Graph::from_edges(4, {{0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}});
+  for (std::size_t k = 1; k <= 3; ++k) {
+    EXPECT_EQ(check("alg1-equals-alg2", spider(), k).verdict, Verdict::holds) << k;
+    Rules tree_rules;
+    tree_rules.algorithm = Algorithm::tree;
+    EXPECT_EQ(check("alg1-equals-alg2", spider(), k, tree_rules).verdict, Verdict::holds) << k;
+    EXPECT_EQ(check("alg1-equals-alg2", spider(), k, variant("interleaved")).verdict, Verdict::holds) << k;
+    EXPECT_EQ(check("compact-device", diamond, k).verdict, Verdict::holds) << k;
+    EXPECT_EQ(check("compact-device", diamond, k, variant("compact-device")).verdict, Verdict::holds) << k;
+    EXPECT_EQ(check("compact-device", spider(), k, variant("literal-bounce")).verdict, Verdict::holds) << k;
+  }
+  EXPECT_EQ(check("alg1-equals-alg2", diamond, 2).verdict, Verdict::not_applicable);
+
+  // A counterpart that is not equivalent: the same rules without the
+  // least-used preference. At the star's root the canonical rules send the two
+  // robots to different leaves (2 joint moves), no-preference allows 4.
+  const ExecutionEquivalence broken("broken", [](const Model& m) -> std::optional<Rules> {
+    Rules other = m.rules();
+    other.no_preference = true;
+    return other;
+  });
+  std::vector<const checker::Property*> props{&broken};
+  checker::SearchResult r = checker::search(Model(star(2), 2), props);
+  ASSERT_EQ(r.properties[0].verdict, Verdict::fails);
+  EXPECT_EQ(r.properties[0].counterexample->joint_moves.size(), 1u);  // the first step already differs
+  EXPECT_NE(r.properties[0].counterexample->explanation.find("allows 2 joint moves, Algorithm 1 no-preference allows 4"),
+            std::string::npos)
+      << r.properties[0].counterexample->explanation;
 }
 
 }  // namespace

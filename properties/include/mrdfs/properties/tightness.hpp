@@ -1,0 +1,18 @@
+// The measures of the tightness table (`mrdfs verify --tightness`): how close
+// MR-DFS's worst execution comes to the offline optimum and to the paper's
+// bounds, per (e, k), on trees.
+#pragma once
+
+#include <vector>
+
+#include "mrdfs/checker/sweep.hpp"
+
+namespace mrdfs::properties {
+
+// Returns the measures, in this order: "opt" (OPT_k, the exact offline
+// optimum, mrdfs::offline_optimum), "lower-bound" (max(2e/k, 2r)),
+// "theorem2" (Theorem 2's bound) and "e+r" (Theorem 3's bound, k = 2 only).
+// All are defined on trees only.
+std::vector<checker::TightnessMeasure> tightness_measures();
+
+}  // namespace mrdfs::properties

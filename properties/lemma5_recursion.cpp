@@ -1,0 +1,66 @@
+// Lemma 5 (Section IV-C): "The function f(k,r) defined by f(k,1) = C(k,2) and
+// the recursion f(k,r) = C(k,2) + sum_{i=2..k} f(i,r-1) is
+// f(k,r) = C(k+r, k-1) - k."
+//
+// Reading encoded: arithmetic, no execution involved. For each instance (a
+// tree with k robots and radius r >= 1), f(k', r') by the recursion equals
+// C(k'+r', k'-1) - k' for every k' <= k and r' <= r, so a sweep checks the
+// identity on every (k, r) its instances reach. `mrdfs prove lemma5` proves it
+// for all r by induction (docs/proofs.md); this claim is its numeric check.
+// Holds: every pair agrees. Not applicable on graphs, r = 0, or on overflow.
+#include <fmt/format.h>
+
+#include "claims.hpp"
+#include "mrdfs/model/bounds.hpp"
+
+namespace mrdfs::properties {
+namespace {
+
+// Returns the first (k', r') with k' <= k, r' <= r where the recursion and
+// the closed form differ, or nullopt if none does.
+std::optional<std::pair<std::uint64_t, std::uint64_t>> first_difference(Lemma5Recursion recursion, std::uint64_t k,
+                                                                         std::uint64_t r) {
+  for (std::uint64_t kk = 1; kk <= k; ++kk)
+    for (std::uint64_t rr = 1; rr <= r; ++rr) {
+      std::optional<std::uint64_t> f = recursion(kk, rr), c = binomial(kk + rr, kk - 1);
+      if (!f || !c || *f + kk != *c) return std::pair{kk, rr};
+    }
+  return std::nullopt;
+}
+
+class Lemma5 final : public checker::Property {
+ public:
+  explicit Lemma5(Lemma5Recursion recursion) : recursion_(recursion) {}
+
+  std::string_view id() const override { return "lemma5"; }
+  bool applies(const Model& model) const override {
+    const std::uint64_t k = model.robots(), r = model.graph().radius();
+    return model.graph().is_tree() && r >= 1 && binomial(k + r, k - 1) && lemma5_recursion(k, r);
+  }
+
+  bool over_all_executions(const Model& model, const checker::InstanceSummary&) const override {
+    return !first_difference(recursion_, model.robots(), model.graph().radius());
+  }
+  std::string explain_over_all(const Model& model, const checker::InstanceSummary&) const override {
+    auto [k, r] = *first_difference(recursion_, model.robots(), model.graph().radius());
+    std::optional<std::uint64_t> f = recursion_(k, r), c = binomial(k + r, k - 1);
+    return fmt::format("f({}, {}) = {} by the recursion, but C(k+r, k-1) - k = {}", k, r,
+                       f ? std::to_string(*f) : "overflow", c ? std::to_string(*c - k) : "overflow");
+  }
+
+ private:
+  Lemma5Recursion recursion_;
+};
+
+}  // namespace
+
+const checker::Property& lemma5_property() {
+  static const Lemma5 property(&lemma5_recursion);
+  return property;
+}
+
+std::unique_ptr<checker::Property> make_lemma5_property(Lemma5Recursion recursion) {
+  return std::make_unique<Lemma5>(recursion);
+}
+
+}  // namespace mrdfs::properties

@@ -1,0 +1,52 @@
+// Section V: "For N-ary trees, only one simulation per tree configuration was
+// run since, due to the symmetry of the tree, the algorithm will make the
+// robots explore the tree in the same way all the time."
+//
+// Reading encoded: on a full N-ary tree (N >= 1: every vertex at depth < r has
+// exactly N children, every vertex at depth r is a leaf), every execution
+// (every announcement order and tie) has the same exploration time:
+// over all executions, min t_c = max t_c. "The same way" is read as "the same
+// exploration time", the quantity the paper's figures plot.
+// Holds: the least and the largest t_c agree. Not applicable on other graphs.
+// A failure's counterexample is an execution of the largest t_c.
+#include <fmt/format.h>
+
+#include "claims.hpp"
+
+namespace mrdfs::properties {
+namespace {
+
+// Returns true iff g is a full N-ary tree of its radius, for some N >= 1.
+bool is_full_nary(const Graph& g) {
+  if (!g.is_tree() || g.edge_count() == 0) return false;
+  const std::size_t n = g.degree(g.root());
+  for (Vertex v = 0; v < g.vertex_count(); ++v) {
+    const std::size_t children = g.degree(v) - (v == g.root() ? 0 : 1);
+    const bool inner = g.depth(v) < g.radius();
+    if (children != (inner ? n : 0)) return false;
+  }
+  return true;
+}
+
+class NarySymmetry final : public checker::Property {
+ public:
+  std::string_view id() const override { return "nary-symmetry"; }
+  bool applies(const Model& model) const override { return is_full_nary(model.graph()); }
+
+  bool over_all_executions(const Model&, const checker::InstanceSummary& summary) const override {
+    return summary.min_exploration_time == summary.max_exploration_time;
+  }
+  std::string explain_over_all(const Model&, const checker::InstanceSummary& summary) const override {
+    return fmt::format("exploration times differ between tie-break orders: the least t_c is {}, the largest {}",
+                       summary.min_exploration_time, summary.max_exploration_time);
+  }
+};
+
+}  // namespace
+
+const checker::Property& nary_symmetry_property() {
+  static const NarySymmetry property;
+  return property;
+}
+
+}  // namespace mrdfs::properties

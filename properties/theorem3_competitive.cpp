@@ -1,0 +1,40 @@
+// Theorem 3 (Section IV-C): "[e + r] is at most 3/2 of the optimum
+// exploration time".
+//
+// Reading encoded: on a tree with k = 2, every execution's t_c is at most
+// 3/2 OPT_2, with OPT_2 the exact offline optimum (mrdfs::offline_optimum:
+// two closed walks from the root covering every edge, the longer as short as
+// possible). Checked once per instance on the largest t_c over all executions;
+// a failure's counterexample is an execution of that largest t_c.
+// Holds: 2 max t_c <= 3 OPT_2. Not applicable for k != 2 or a non-tree.
+#include <fmt/format.h>
+
+#include "claims.hpp"
+#include "mrdfs/model/optimum.hpp"
+
+namespace mrdfs::properties {
+namespace {
+
+class Theorem3Competitive final : public checker::Property {
+ public:
+  std::string_view id() const override { return "theorem3-competitive"; }
+  bool applies(const Model& model) const override { return model.graph().is_tree() && model.robots() == 2; }
+
+  bool over_all_executions(const Model& model, const checker::InstanceSummary& summary) const override {
+    return 2 * std::uint64_t{summary.max_exploration_time} <= 3 * std::uint64_t{offline_optimum(model.graph(), 2).steps};
+  }
+  std::string explain_over_all(const Model& model, const checker::InstanceSummary& summary) const override {
+    const std::uint32_t opt = offline_optimum(model.graph(), 2).steps;
+    return fmt::format("the largest t_c = {} > 3/2 OPT_2 = 3/2 * {} = {}", summary.max_exploration_time, opt,
+                       1.5 * opt);
+  }
+};
+
+}  // namespace
+
+const checker::Property& theorem3_competitive_property() {
+  static const Theorem3Competitive property;
+  return property;
+}
+
+}  // namespace mrdfs::properties
