@@ -19,11 +19,13 @@
 #include <charconv>
 #include <chrono>
 #include <fstream>
+#include <map>
 #include <iostream>
 #include <memory>
 #include <thread>
 
 #include "commands.hpp"
+#include "mrdfs/checker/draw.hpp"
 #include "mrdfs/checker/report.hpp"
 #include "mrdfs/checker/search.hpp"
 #include "mrdfs/checker/sweep.hpp"
@@ -32,6 +34,7 @@
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/successors.hpp"
 #include "mrdfs/properties/registry.hpp"
+#include "mrdfs/properties/tightness.hpp"
 #include "output.hpp"
 
 namespace mrdfs::cli {
@@ -51,6 +54,7 @@ struct VerifyOptions {
   std::string shard = "0/1";
   std::string junit_out;
   std::string baseline;
+  bool tightness = false;
 };
 
 // Reads a JSON report written by --json, or throws InputError naming the file.
@@ -122,8 +126,9 @@ std::vector<Rules> parse_variants(const std::string& text) {
   return out;
 }
 
-// Writes one counterexample as a trace file; the end line only if it ends in a final world.
-void write_counterexample(const std::string& path, const checker::FoundCounterexample& found) {
+// Writes one counterexample as DIR/<claim>.trace.jsonl (the end line only if
+// it ends in a final world) and its violating world drawn as DIR/<claim>.dot.
+void write_counterexample(const std::string& dir, const std::string& claim, const checker::FoundCounterexample& found) {
   Model model(found.graph, found.robots, found.rules);
   SuccessorEnumerator enumerator(model);
   World world = model.genesis();
@@ -135,7 +140,13 @@ void write_counterexample(const std::string& path, const checker::FoundCounterex
     MRDFS_INVARIANT(!next.empty(), "a counterexample's joint move is not a successor");
     world.swap(next);
   }
-  write_file_atomically(path, [&](std::ostream& out) {
+  write_file_atomically(dir + "/" + claim + ".dot", [&](std::ostream& out) {
+    write_world_dot(out, model, world.data(),
+                    fmt::format("{} fails on {}, k = {}, {}, t = {}: {}", claim, found.instance, found.robots,
+                                found.rules.variant_name(), found.counterexample.time,
+                                found.counterexample.explanation));
+  });
+  write_file_atomically(dir + "/" + claim + ".trace.jsonl", [&](std::ostream& out) {
     TraceHeader header;
     header.graph = found.graph;
     header.robots = found.robots;
@@ -154,6 +165,20 @@ void write_counterexample(const std::string& path, const checker::FoundCounterex
       write_trace_end(out, model.exploration_time(world.data()), finish);
     }
   });
+}
+
+// Prints, per k, the worst t_c / OPT_k of the tightness table against Remark
+// 3's 2 - 1/k (no online strategy guarantees a better competitive factor).
+void print_remark3_summary(std::ostream& out, const checker::SweepReport& report) {
+  std::map<std::size_t, checker::TightnessEntry> worst;  // k -> worst t_c/OPT
+  for (const auto& [key, row] : report.rows)
+    if (!row.tightness.empty() && row.tightness[0]) {
+      auto it = worst.find(key.robots);
+      if (it == worst.end() || it->second.ratio < row.tightness[0]->ratio) worst[key.robots] = *row.tightness[0];
+    }
+  for (const auto& [k, e] : worst)
+    out << fmt::format("remark3: k = {}: worst t_c/OPT_k = {} = {:.3f} on {} (2 - 1/k = {:.3f})\n", k,
+                       checker::rational_text(e.ratio), e.ratio.value(), e.instance, 2.0 - 1.0 / static_cast<double>(k));
 }
 
 void run_verify(const VerifyOptions& o) {
@@ -190,6 +215,7 @@ void run_verify(const VerifyOptions& o) {
     if (options.shard_count == 0 || options.shard_index >= options.shard_count)
       throw InputError("--shard " + o.shard + ": expected i/N with 0 <= i < N");
   }
+  if (o.tightness) options.tightness = properties::tightness_measures();
   if (!o.counterexamples_dir.empty()) make_directory(o.counterexamples_dir);
   std::optional<nlohmann::json> baseline;
   if (!o.baseline.empty()) baseline = read_report(o.baseline);
@@ -218,6 +244,11 @@ void run_verify(const VerifyOptions& o) {
   if (isatty(STDERR_FILENO)) std::cerr << "\r\033[K" << std::flush;
 
   checker::print_claims_table(std::cout, report, labels);
+  if (o.tightness) {
+    std::cout << '\n';
+    checker::print_tightness_table(std::cout, report);
+    print_remark3_summary(std::cout, report);
+  }
   nlohmann::json j = checker::report_json(report, labels, specs);
   if (!o.json_out.empty())
     write_file_atomically(o.json_out, [&](std::ostream& out) { out << j.dump(2) << '\n'; });
@@ -237,7 +268,7 @@ void run_verify(const VerifyOptions& o) {
     if (!t.smallest) continue;
     any_fails = true;
     if (!o.counterexamples_dir.empty())
-      write_counterexample(o.counterexamples_dir + "/" + t.id + ".trace.jsonl", *t.smallest);
+      write_counterexample(o.counterexamples_dir, t.id, *t.smallest);
   }
   // With a baseline, its findings are known: only a difference fails the run.
   if (baseline ? baseline_differs : any_fails) throw CommandResult{1};
@@ -270,12 +301,18 @@ void register_verify(CLI::App& app) {
   cmd->add_option("--max-states", o->max_states, "Stop a search after this many states (0: no limit)");
   cmd->add_option("--time-limit", o->time_limit, "Stop the sweep after this many seconds (0: no limit)");
   cmd->add_option("--counterexamples", o->counterexamples_dir,
-                  "Write each failing claim's smallest counterexample as a trace into this directory");
+                  "Write each failing claim's smallest counterexample into this directory: CLAIM.trace.jsonl\n"
+                  "(replay it with mrdfs replay) and CLAIM.dot, the violating world drawn (dot -Tsvg)");
   cmd->add_option("--shard", o->shard, "Check only instances i, i+N, i+2N, ... of the feed (i/N)")
       ->capture_default_str();
   cmd->add_option("--junit", o->junit_out, "Write a JUnit XML report (one test case per claim) to this file");
   cmd->add_option("--baseline", o->baseline,
                   "Compare the rows with an earlier --json report (known findings): they do not fail the\nrun; any difference (a new failure, a finding that no longer reproduces) exits with 1");
+  cmd->add_flag("--tightness", o->tightness,
+               "Also print the tightness table: per (family, size, k, variant), the largest t_c/OPT_k,\n"
+               "t_c/lower bound, t_c/Theorem 2's bound and (k = 2) t_c/(e+r) over every execution of\n"
+               "every tree, with the instance reaching it; then, per k, the worst t_c/OPT_k against\n"
+               "Remark 3's 2 - 1/k. It is also written into the JSON report (\"tightness\").");
   cmd->callback([o] { run_verify(*o); });
 }
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <map>
 #include <ostream>
+#include <utility>
 
 namespace mrdfs::checker {
 
@@ -14,15 +15,12 @@ std::string counterexample_summary(const FoundCounterexample& found) {
                      found.counterexample.time);
 }
 
-void print_claims_table(std::ostream& out, const SweepReport& report, const std::vector<ClaimLabel>& labels) {
-  std::vector<std::vector<std::string>> cells;
-  cells.push_back({"claim", "scope", "instances", "executions", "verdict", "smallest counterexample"});
-  for (std::size_t c = 0; c < report.claims.size(); ++c) {
-    const ClaimTotals& t = report.claims[c];
-    cells.push_back({t.id, std::string(labels.at(c).scope), std::to_string(t.instances), to_string(t.executions),
-                     std::string(verdict_name(t.verdict())),
-                     t.smallest ? counterexample_summary(*t.smallest) : std::string("-")});
-  }
+namespace {
+
+// Prints rows of cells as an aligned table with a rule under the header;
+// columns in `numbers` are right-aligned.
+void print_cells(std::ostream& out, const std::vector<std::vector<std::string>>& cells,
+                 const std::vector<std::size_t>& numbers) {
   std::vector<std::size_t> width(cells[0].size(), 0);
   for (const auto& row : cells)
     for (std::size_t i = 0; i < row.size(); ++i) width[i] = std::max(width[i], row[i].size());
@@ -30,8 +28,8 @@ void print_claims_table(std::ostream& out, const SweepReport& report, const std:
     std::string line;
     for (std::size_t i = 0; i < cells[r].size(); ++i) {
       const bool last = i + 1 == cells[r].size();
-      const bool number = i == 2 || i == 3;
-      std::string cell = cells[r][i];
+      const bool number = std::find(numbers.begin(), numbers.end(), i) != numbers.end();
+      const std::string& cell = cells[r][i];
       std::string padding(width[i] - cell.size(), ' ');
       line += (number && r > 0 ? padding + cell : cell + (last ? "" : padding));
       if (!last) line += " | ";
@@ -43,6 +41,27 @@ void print_claims_table(std::ostream& out, const SweepReport& report, const std:
       out << rule << '\n';
     }
   }
+}
+
+}  // namespace
+
+std::string rational_text(Rational x) {
+  std::uint64_t a = x.p, b = x.q;
+  while (b != 0) a = std::exchange(b, a % b);
+  if (a == 0) return "0";
+  return x.q / a == 1 ? std::to_string(x.p / a) : fmt::format("{}/{}", x.p / a, x.q / a);
+}
+
+void print_claims_table(std::ostream& out, const SweepReport& report, const std::vector<ClaimLabel>& labels) {
+  std::vector<std::vector<std::string>> cells;
+  cells.push_back({"claim", "scope", "instances", "executions", "verdict", "smallest counterexample"});
+  for (std::size_t c = 0; c < report.claims.size(); ++c) {
+    const ClaimTotals& t = report.claims[c];
+    cells.push_back({t.id, std::string(labels.at(c).scope), std::to_string(t.instances), to_string(t.executions),
+                     std::string(verdict_name(t.verdict())),
+                     t.smallest ? counterexample_summary(*t.smallest) : std::string("-")});
+  }
+  print_cells(out, cells, {2, 3});
   out << fmt::format("{} instances, {} searches, {} executions, {} states, {:.2f} s, reductions: {}, jobs: {}{}\n",
                      report.instances, report.searches, to_string(report.executions), report.states, report.seconds,
                      report.reductions.names(), report.jobs,
@@ -126,9 +145,65 @@ std::vector<std::string> compare_rows(const nlohmann::json& baseline, const nloh
   return out;
 }
 
-nlohmann::json joint_moves_json(const Counterexample& counterexample) {
+void print_tightness_table(std::ostream& out, const SweepReport& report) {
+  std::vector<std::vector<std::string>> cells;
+  std::vector<std::string> header{"family", "size", "k", "variant"};
+  for (const std::string& m : report.tightness_measures) header.push_back("t_c/" + m);
+  cells.push_back(header);
+  for (const auto& [key, row] : report.rows) {
+    bool any = false;
+    for (const auto& entry : row.tightness) any |= entry.has_value();
+    if (!any) continue;
+    std::vector<std::string> line{key.family, std::to_string(key.size), std::to_string(key.robots), key.variant};
+    for (std::size_t m = 0; m < report.tightness_measures.size(); ++m) {
+      const bool has = m < row.tightness.size() && row.tightness[m];
+      line.push_back(has ? fmt::format("{:.3f} ({} / {}) {}", row.tightness[m]->ratio.value(), row.tightness[m]->time,
+                                       rational_text(row.tightness[m]->reference), row.tightness[m]->instance)
+                         : "-");
+    }
+    cells.push_back(line);
+  }
+  out << "Tightness: per row, the largest t_c / reference over every execution of every instance "
+         "(ratio (t_c / reference) instance)\n";
+  print_cells(out, cells, {1, 2});
+}
+
+nlohmann::json tightness_json(const SweepReport& report) {
+  nlohmann::json t;
+  t["measures"] = report.tightness_measures;
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& [key, row] : report.rows) {
+    nlohmann::json r;
+    r["family"] = key.family;
+    r["size"] = key.size;
+    r["robots"] = key.robots;
+    r["variant"] = key.variant;
+    nlohmann::json worst = nlohmann::json::object();
+    bool any = false;
+    for (std::size_t m = 0; m < report.tightness_measures.size(); ++m) {
+      if (m >= row.tightness.size() || !row.tightness[m]) continue;
+      const TightnessEntry& e = *row.tightness[m];
+      any = true;
+      worst[report.tightness_measures[m]] = {{"ratio", rational_text(e.ratio)},
+                                             {"value", e.ratio.value()},
+                                             {"time", e.time},
+                                             {"reference", rational_text(e.reference)},
+                                             {"instance", e.instance},
+                                             {"joint_moves", joint_moves_json(e.joint_moves)}};
+    }
+    if (!any) continue;
+    r["worst"] = worst;
+    rows.push_back(r);
+  }
+  t["rows"] = rows;
+  return t;
+}
+
+nlohmann::json joint_moves_json(const Counterexample& counterexample) { return joint_moves_json(counterexample.joint_moves); }
+
+nlohmann::json joint_moves_json(const std::vector<std::vector<Port>>& joint_moves) {
   nlohmann::json moves = nlohmann::json::array();
-  for (const std::vector<Port>& move : counterexample.joint_moves) {
+  for (const std::vector<Port>& move : joint_moves) {
     nlohmann::json m = nlohmann::json::array();
     for (Port p : move) {
       if (p == kNoPort)
@@ -145,6 +220,7 @@ nlohmann::json report_json(const SweepReport& report, const std::vector<ClaimLab
                            const std::vector<std::string>& specs) {
   nlohmann::json j;
   j["version"] = kReportVersion;
+  j["mode"] = report.mode;
   j["specs"] = specs;
   j["reductions"] = report.reductions.names();
   j["jobs"] = report.jobs;
@@ -171,6 +247,9 @@ nlohmann::json report_json(const SweepReport& report, const std::vector<ClaimLab
     nlohmann::json violations = nlohmann::json::object();
     for (const auto& [claim, count] : row.violations) violations[claim] = count;
     r["violations"] = violations;
+    nlohmann::json decided = nlohmann::json::object();
+    for (const auto& [claim, count] : row.decided) decided[claim] = count;
+    r["decided"] = decided;
     rows.push_back(r);
   }
   j["rows"] = rows;
@@ -205,6 +284,7 @@ nlohmann::json report_json(const SweepReport& report, const std::vector<ClaimLab
     claims.push_back(cj);
   }
   j["claims"] = claims;
+  if (!report.tightness_measures.empty()) j["tightness"] = tightness_json(report);
   return j;
 }
 

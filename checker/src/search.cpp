@@ -373,7 +373,7 @@ SearchResult Search::run() {
   SearchResult result;
   result.reductions = options_.reductions;
   InstanceSummary& summary = result.summary;
-  std::uint32_t max_final = kNoState;
+  std::uint32_t max_final = kNoState, min_final = kNoState;
   bool any_final = false;
 
   genesis_state(current_.data());
@@ -407,6 +407,7 @@ SearchResult Search::run() {
         const std::uint32_t t = model_.exploration_time(current);
         if (!any_final || t < summary.min_exploration_time) {
           summary.min_exploration_time = t;
+          min_final = s;
         }
         if (!any_final || t > summary.max_exploration_time) {
           summary.max_exploration_time = t;
@@ -448,6 +449,11 @@ SearchResult Search::run() {
   result.complete = !stopped;
   result.stopped_by = stopped_by_;
 
+  if (options_.record_largest && result.complete && any_final) {
+    std::vector<std::uint8_t> last, before;
+    result.largest_execution = path_to(max_final, kNoState, properties_.size(), last, before);
+  }
+
   result.properties.resize(properties_.size());
   for (std::size_t p = 0; p < properties_.size(); ++p) {
     PropertyResult& r = result.properties[p];
@@ -459,7 +465,7 @@ SearchResult Search::run() {
     Failure& f = failure_[p];
     if (!f.found && result.complete && any_final && !property.over_all_executions(model_, summary)) {
       f.found = true;
-      f.state = max_final;
+      f.state = property.over_all_witness() == Property::Witness::least_time ? min_final : max_final;
       f.explanation = property.explain_over_all(model_, summary);
     }
     if (!f.found) {

@@ -32,6 +32,8 @@ struct InstanceResults {
   SweepInstance instance;
   std::vector<std::pair<std::size_t, Rules>> combinations;
   std::vector<SearchResult> results;
+  // Per combination, per tightness measure: the reference value.
+  std::vector<std::vector<std::optional<Rational>>> references;
 };
 
 class Sweep {
@@ -45,6 +47,7 @@ class Sweep {
     }
     report_.reductions = options.reductions;
     report_.jobs = options.jobs;
+    for (const TightnessMeasure& m : options.tightness) report_.tightness_measures.push_back(m.name);
   }
 
   SweepReport run() {
@@ -90,6 +93,7 @@ class Sweep {
       while (take(item)) {
         item.combinations.clear();
         item.results.clear();
+        item.references.clear();
         for (const Rules& rules : options_.variants)
           for (std::size_t k : options_.robots) {
             Model model(item.instance.graph, k, rules);
@@ -97,8 +101,11 @@ class Sweep {
             search_options.reductions = options_.reductions;
             search_options.limits.max_states = options_.max_states;
             search_options.limits.deadline = options_.deadline;
+            search_options.record_largest = !options_.tightness.empty();
             item.combinations.emplace_back(k, rules);
             item.results.push_back(search(model, properties_, search_options));
+            std::vector<std::optional<Rational>>& refs = item.references.emplace_back();
+            for (const TightnessMeasure& m : options_.tightness) refs.push_back(m.reference(model));
           }
         fold(item);
       }
@@ -126,12 +133,14 @@ class Sweep {
       row.sum_max_time += r.summary.max_exploration_time;
       report_.executions += r.summary.executions;
       report_.states += r.summary.states;
+      if (r.complete && !r.largest_execution.empty()) fold_tightness(item, c, row);
       for (std::size_t p = 0; p < r.properties.size(); ++p) {
         const PropertyResult& pr = r.properties[p];
         ClaimTotals& totals = report_.claims[p];
         if (pr.verdict == Verdict::not_applicable) continue;
         ++totals.instances;
         totals.executions += r.summary.executions;
+        if (pr.verdict != Verdict::unknown) ++row.decided[totals.id];
         if (pr.verdict == Verdict::holds) ++totals.holds;
         if (pr.verdict == Verdict::unknown) ++totals.unknown;
         if (pr.verdict != Verdict::fails) continue;
@@ -143,6 +152,23 @@ class Sweep {
       }
     }
     if (options_.progress) options_.progress(report_.instances, report_.states);
+  }
+
+  // Keeps the combination's largest execution where it beats the row's worst
+  // ratio of a measure (ties: the first in the feed).
+  void fold_tightness(const InstanceResults& item, std::size_t c, Row& row) {
+    const SearchResult& r = item.results[c];
+    row.tightness.resize(options_.tightness.size());
+    for (std::size_t m = 0; m < options_.tightness.size(); ++m) {
+      const std::optional<Rational>& ref = item.references[c][m];
+      if (!ref || ref->p == 0) continue;
+      const std::uint32_t t = r.summary.max_exploration_time;
+      const Rational ratio{t * ref->q, ref->p};
+      std::optional<TightnessEntry>& worst = row.tightness[m];
+      const bool better = !worst || worst->ratio < ratio || (!(ratio < worst->ratio) && item.position < worst->position);
+      if (!better) continue;
+      worst = TightnessEntry{ratio, t, *ref, item.instance.name, item.position, r.largest_execution};
+    }
   }
 
   const InstanceFeed& feed_;

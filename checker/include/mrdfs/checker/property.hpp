@@ -111,6 +111,11 @@ class Property {
   // Returns false iff the claim fails over all executions together.
   virtual bool over_all_executions(const Model&, const InstanceSummary&) const { return true; }
 
+  // Which execution the counterexample of an over_all_executions() failure
+  // is: one with the largest exploration time (the default) or the least.
+  enum class Witness : std::uint8_t { largest_time, least_time };
+  virtual Witness over_all_witness() const { return Witness::largest_time; }
+
   // Returns a sentence saying why the final world violates the claim
   // (called once per counterexample, after at_end returned false).
   virtual std::string explain_end(const Model&, const std::uint8_t* /*world*/, ConstMonitor) const {

@@ -45,6 +45,19 @@ std::vector<std::string> compare_rows(const nlohmann::json& baseline, const nloh
 // Returns the joint moves of a counterexample as JSON: a list, per time, of
 // per-robot ports (null for none).
 nlohmann::json joint_moves_json(const Counterexample& counterexample);
+nlohmann::json joint_moves_json(const std::vector<std::vector<Port>>& joint_moves);
+
+// Prints the tightness table: per row with a measure, the largest t_c /
+// reference and the instance reaching it (report.tightness_measures order).
+void print_tightness_table(std::ostream& out, const SweepReport& report);
+
+// Returns the tightness table as JSON: {"measures": [...], "rows": [{family,
+// size, robots, variant, "worst": {measure: {ratio, value, time, reference,
+// instance, joint_moves}}}]} (docs/report-format.md).
+nlohmann::json tightness_json(const SweepReport& report);
+
+// Returns "4/3", or "2" for an integer, in lowest terms.
+std::string rational_text(Rational x);
 
 // Returns "trees:e=2,index=0, k=1, canonical, t=4" for the table.
 std::string counterexample_summary(const FoundCounterexample& found);

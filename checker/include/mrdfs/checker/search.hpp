@@ -61,6 +61,9 @@ struct SearchOptions {
   Reductions reductions;
   SearchLimits limits;
   Enumeration enumeration = Enumeration::fast;
+  // Read back the joint moves of one execution with the largest exploration
+  // time into SearchResult::largest_execution (for the tightness table).
+  bool record_largest = false;
 };
 
 // A sequence of joint moves from genesis: moves[t][i] is the port robot i
@@ -83,6 +86,9 @@ struct SearchResult {
   InstanceSummary summary;      // executions, states, min/max exploration time
   std::vector<PropertyResult> properties;  // in the order given
   Reductions reductions;
+  // With record_largest and a complete search: the joint moves of an
+  // execution whose exploration time is summary.max_exploration_time.
+  std::vector<std::vector<Port>> largest_execution;
 };
 
 // Explores every execution of `model` from genesis and evaluates each

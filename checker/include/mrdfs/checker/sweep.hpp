@@ -22,6 +22,7 @@
 
 #include "mrdfs/checker/property.hpp"
 #include "mrdfs/checker/search.hpp"
+#include "mrdfs/model/bounds.hpp"
 #include "mrdfs/model/graph.hpp"
 #include "mrdfs/model/rules.hpp"
 
@@ -39,6 +40,26 @@ struct SweepInstance {
 // Called by one thread at a time.
 using InstanceFeed = std::function<bool(SweepInstance&)>;
 
+// A value the exploration time is compared with (a bound, the offline
+// optimum): the tightness table keeps, per row, the execution with the
+// largest t_c / reference. The checker knows no measure by name.
+struct TightnessMeasure {
+  std::string name;  // e.g. "opt"
+  // Returns the reference value for this instance (> 0), or nullopt where the
+  // measure says nothing. Called from worker threads.
+  std::function<std::optional<Rational>(const Model&)> reference;
+};
+
+// The execution of a row with the largest t_c / reference.
+struct TightnessEntry {
+  Rational ratio;          // t_c / reference, exact
+  std::uint32_t time = 0;  // t_c
+  Rational reference;
+  std::string instance;    // a spec naming the instance
+  std::uint64_t position = 0;  // in the feed (ties: the first)
+  std::vector<std::vector<Port>> joint_moves;  // an execution with this t_c
+};
+
 struct SweepOptions {
   std::vector<std::size_t> robots{1, 2, 3};
   std::vector<Rules> variants{Rules{}};
@@ -52,6 +73,8 @@ struct SweepOptions {
   // Called now and then from a worker (under the sweep's lock) with the
   // number of instances searched so far; may be empty.
   std::function<void(std::uint64_t instances, std::uint64_t states)> progress;
+  // Measures for the tightness table; empty: no table.
+  std::vector<TightnessMeasure> tightness;
 };
 
 // The totals of one row: (family, size, robots, variant).
@@ -71,6 +94,10 @@ struct Row {
   std::uint64_t sum_min_time = 0;
   std::uint64_t sum_max_time = 0;
   std::map<std::string, std::uint64_t> violations;  // claim id -> instances where it fails
+  std::map<std::string, std::uint64_t> decided;     // claim id -> searches where it applied and was decided
+  // Per measure of SweepOptions::tightness (same order): the worst execution,
+  // or nullopt where the measure never applied.
+  std::vector<std::optional<TightnessEntry>> tightness;
 };
 
 // Where a claim failed first (smallest).
@@ -107,6 +134,11 @@ struct SweepReport {
   bool complete = true;             // no limit was hit
   std::string stopped_by;           // "max-states" and/or "time-limit"
   double seconds = 0;
+  // "exhaustive" (every execution of every instance, `mrdfs verify`) or
+  // "sampled" (random executions, `mrdfs sample`: a claim that holds there
+  // holds on the runs drawn, not on every execution).
+  std::string mode = "exhaustive";
+  std::vector<std::string> tightness_measures;  // the names, in order; empty: no table
   Reductions reductions;
   std::size_t jobs = 1;
 };
