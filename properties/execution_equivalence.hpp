@@ -10,7 +10,9 @@
 // is renamed with the robots). At every step, the model and the counterpart
 // must offer the same number of successors, and the joint move the model takes
 // must be one the counterpart allows. Both sets being equal at every reachable
-// pair of worlds, the execution sets are equal.
+// pair of worlds, the execution sets are equal. Counting the successors costs
+// their number, which grows exponentially with k: the claims apply up to
+// kMaxEquivalenceRobots robots.
 #pragma once
 
 #include <optional>
@@ -20,6 +22,8 @@
 #include "mrdfs/model/rules.hpp"
 
 namespace mrdfs::properties {
+
+inline constexpr std::size_t kMaxEquivalenceRobots = 6;
 
 class ExecutionEquivalence final : public checker::Property {
  public:
@@ -31,7 +35,9 @@ class ExecutionEquivalence final : public checker::Property {
       : id_(id), counterpart_(counterpart) {}
 
   std::string_view id() const override { return id_; }
-  bool applies(const Model& model) const override { return counterpart_(model).has_value(); }
+  bool applies(const Model& model) const override {
+    return model.robots() <= kMaxEquivalenceRobots && counterpart_(model).has_value();
+  }
   bool observes_steps() const override { return true; }
   std::size_t shared_monitor_bytes(const Model& model) const override { return model.layout().robots_offset; }
   std::size_t robot_monitor_bytes(const Model& model) const override { return model.layout().block_bytes; }

@@ -9,7 +9,8 @@
 // optimum, min t_c >= OPT_k (mrdfs::offline_optimum) on every tree — a ratio
 // below 1 would mean the model explores less than a tree. A failure means a
 // model bug; its counterexample is an execution of the least t_c.
-// Holds: every execution takes at least OPT_k. Not applicable on non-trees.
+// Holds: every execution takes at least OPT_k. Not applicable on non-trees
+// and on trees with more than kMaxOptimumEdges edges (the exact optimum's cost).
 #include <fmt/format.h>
 
 #include "claims.hpp"
@@ -21,7 +22,9 @@ namespace {
 class Remark3 final : public checker::Property {
  public:
   std::string_view id() const override { return "remark3"; }
-  bool applies(const Model& model) const override { return model.graph().is_tree(); }
+  bool applies(const Model& model) const override {
+    return model.graph().is_tree() && model.graph().edge_count() <= kMaxOptimumEdges;
+  }
 
   Witness over_all_witness() const override { return Witness::least_time; }
 

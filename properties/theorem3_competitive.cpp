@@ -6,7 +6,8 @@
 // two closed walks from the root covering every edge, the longer as short as
 // possible). Checked once per instance on the largest t_c over all executions;
 // a failure's counterexample is an execution of that largest t_c.
-// Holds: 2 max t_c <= 3 OPT_2. Not applicable for k != 2 or a non-tree.
+// Holds: 2 max t_c <= 3 OPT_2. Not applicable for k != 2, a non-tree, or a
+// tree with more than kMaxOptimumEdges edges (the exact optimum's cost).
 #include <fmt/format.h>
 
 #include "claims.hpp"
@@ -18,7 +19,9 @@ namespace {
 class Theorem3Competitive final : public checker::Property {
  public:
   std::string_view id() const override { return "theorem3-competitive"; }
-  bool applies(const Model& model) const override { return model.graph().is_tree() && model.robots() == 2; }
+  bool applies(const Model& model) const override {
+    return model.graph().is_tree() && model.robots() == 2 && model.graph().edge_count() <= kMaxOptimumEdges;
+  }
 
   bool over_all_executions(const Model& model, const checker::InstanceSummary& summary) const override {
     return 2 * std::uint64_t{summary.max_exploration_time} <= 3 * std::uint64_t{offline_optimum(model.graph(), 2).steps};

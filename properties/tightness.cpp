@@ -11,7 +11,7 @@ std::vector<checker::TightnessMeasure> tightness_measures() {
   return {
       {"opt",
        [](const Model& m) -> Reference {
-         if (!m.graph().is_tree()) return std::nullopt;
+         if (!m.graph().is_tree() || m.graph().edge_count() > kMaxOptimumEdges) return std::nullopt;
          return Rational{offline_optimum(m.graph(), m.robots()).steps, 1};
        }},
       {"lower-bound",

@@ -76,7 +76,13 @@ class NaiveEnumerator {
         r.verdicts.push_back(checker::Verdict::not_applicable);
         continue;
       }
-      bool fails = failed_[p] || !properties_[p]->over_all_executions(model_, summary);
+      bool fails = failed_[p];
+      if (!fails && !properties_[p]->over_all_executions(model_, summary)) {
+        // The witness of a failure over all executions is one of its extreme times.
+        fails = true;
+        const bool least = properties_[p]->over_all_witness() == checker::Property::Witness::least_time;
+        r.first_violation[p] = least ? min_ : max_;
+      }
       r.verdicts.push_back(fails ? checker::Verdict::fails : checker::Verdict::holds);
     }
     return r;

@@ -3,6 +3,8 @@
 // docs/report-format.md promises.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include <sstream>
 
 #include "instances.hpp"
@@ -46,6 +48,13 @@ struct AllClaims {
   }
 };
 
+// Returns the totals of the claim with this id.
+const ClaimTotals& totals_of(const SweepReport& r, std::string_view id) {
+  for (const ClaimTotals& t : r.claims)
+    if (t.id == id) return t;
+  throw std::logic_error("no claim " + std::string(id));
+}
+
 TEST(Sweep, SameReportWithOneOrTwoThreads) {
   AllClaims s;
   std::vector<SweepInstance> all = instances();
@@ -87,15 +96,14 @@ TEST(Sweep, ClaimsTotalsAndSmallestCounterexample) {
   }
   // theorem3 applies to trees with k = 2 only: 1+2+4+9+20 trees, plus the 4+38
   // labelled graphs on <= 4 vertices that are trees (1 + 3 + 16).
-  const ClaimTotals& theorem3 = r.claims[10 + 1];
-  ASSERT_EQ(theorem3.id, "theorem3");
+  const ClaimTotals& theorem3 = totals_of(r, "theorem3");
   EXPECT_EQ(theorem3.instances, 36u + 1u + 3u + 16u);
   std::uint64_t violations = 0;
   for (const auto& [key, row] : r.rows) {
     auto it = row.violations.find("lemma3-statement");
     if (it != row.violations.end()) violations += it->second;
   }
-  EXPECT_EQ(violations, r.claims[6].fails);
+  EXPECT_EQ(violations, totals_of(r, "lemma3-statement").fails);
 }
 
 TEST(Sweep, ShardsAddUp) {
@@ -163,7 +171,7 @@ TEST(Sweep, JsonRowsAndTable) {
   std::ostringstream table;
   print_claims_table(table, r, s.labels);
   EXPECT_NE(table.str().find("claim"), std::string::npos);
-  EXPECT_NE(table.str().find("lemma3-statement | trees"), std::string::npos) << table.str();
+  EXPECT_NE(table.str().find("lemma3-statement     | trees"), std::string::npos) << table.str();
 }
 
 TEST(Sweep, JunitAndBaseline) {
@@ -172,7 +180,8 @@ TEST(Sweep, JunitAndBaseline) {
   SweepReport r = sweep(feed_of(all), s.props, SweepOptions{});
   std::ostringstream xml;
   write_junit(xml, r, s.labels);
-  EXPECT_NE(xml.str().find("tests=\"12\" failures=\"1\""), std::string::npos) << xml.str();
+  EXPECT_NE(xml.str().find("tests=\"" + std::to_string(properties::claims().size()) + "\" failures=\"1\""), std::string::npos)
+      << xml.str();
   EXPECT_NE(xml.str().find("name=\"lemma3-statement\"><failure"), std::string::npos) << xml.str();
   nlohmann::json j = report_json(r, s.labels, {});
   EXPECT_TRUE(compare_rows(j, j).empty());

@@ -344,3 +344,29 @@ TEST(Claims, ExecutionEquivalences) {
 
 }  // namespace
 }  // namespace mrdfs::properties
+
+namespace mrdfs::properties {
+namespace {
+
+// Finding: Section V's symmetry argument ("due to the symmetry of the tree,
+// the algorithm will make the robots explore the tree in the same way all the
+// time") fails on the full binary tree of radius 4 (30 edges) with k = 3:
+// some tie-break orders finish at 24, others at 26. With three robots the
+// root's two subtrees get one and two robots; which robot a returning robot
+// meets where depends on the announcement order. Smaller full N-ary trees
+// (N = 2, r <= 3; N = 3, r = 2; N = 4, r = 2) hold for k = 2..7.
+TEST(Claims, NarySymmetryFailsOnTheBinaryTreeOfRadiusFour) {
+  std::vector<Vertex> parents;
+  for (Vertex v = 1; v <= 30; ++v) parents.push_back((v - 1) / 2);
+  Graph binary = test::tree_from_parents(parents);
+  ASSERT_EQ(binary.radius(), 4u);
+  checker::PropertyResult r = check("nary-symmetry", binary, 3);
+  ASSERT_EQ(r.verdict, Verdict::fails);
+  EXPECT_NE(r.counterexample->explanation.find("the least t_c is 24, the largest 26"), std::string::npos)
+      << r.counterexample->explanation;
+  EXPECT_EQ(r.counterexample->time, 26u);
+  EXPECT_EQ(check("nary-symmetry", binary, 2).verdict, Verdict::holds);
+}
+
+}  // namespace
+}  // namespace mrdfs::properties

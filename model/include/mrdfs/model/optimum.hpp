@@ -19,6 +19,11 @@
 
 namespace mrdfs {
 
+// The most edges for which the claims and the tightness table compute OPT_k:
+// beyond it the exact search can take seconds to hours (docs/performance.md),
+// so they treat larger trees as outside their scope.
+inline constexpr std::size_t kMaxOptimumEdges = 40;
+
 struct OfflineOptimum {
   std::uint32_t steps = 0;           // OPT_k, in time steps (= 2 * max_i |S_i|)
   std::vector<std::uint32_t> owner;  // per edge id: one robot (0..k-1) whose walk covers it

@@ -10,7 +10,7 @@
 namespace mrdfs::properties {
 
 // Returns the measures, in this order: "opt" (OPT_k, the exact offline
-// optimum, mrdfs::offline_optimum), "lower-bound" (max(2e/k, 2r)),
+// optimum, mrdfs::offline_optimum; trees up to kMaxOptimumEdges edges), "lower-bound" (max(2e/k, 2r)),
 // "theorem2" (Theorem 2's bound) and "e+r" (Theorem 3's bound, k = 2 only).
 // All are defined on trees only.
 std::vector<checker::TightnessMeasure> tightness_measures();
