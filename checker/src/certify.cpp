@@ -16,6 +16,7 @@
 
 #include <algorithm>
 
+#include "mrdfs/checker/execution.hpp"
 #include "mrdfs/model/successors.hpp"
 
 namespace mrdfs {
@@ -209,43 +210,13 @@ TraceCertificate certify_trace(const Model& model, const Trace& trace) {
 std::vector<ClaimOnExecution> check_claims_on_execution(const Model& model, const Trace& trace,
                                                         const TraceCertificate& certificate,
                                                         std::span<const checker::Property* const> properties) {
-  std::vector<ClaimOnExecution> out;
+  std::vector<std::vector<Port>> moves;
+  for (std::size_t s = 0; s < certificate.worlds.size(); ++s) moves.push_back(trace.steps[s].moves);
   const World genesis = model.genesis();
-  for (const checker::Property* property : properties) {
-    ClaimOnExecution claim{std::string(property->id()), checker::Verdict::holds, {}};
-    if (!property->applies(model)) {
-      claim.verdict = checker::Verdict::not_applicable;
-      out.push_back(std::move(claim));
-      continue;
-    }
-    const std::size_t shared = property->shared_monitor_bytes(model);
-    const std::size_t per_robot = property->robot_monitor_bytes(model);
-    std::vector<std::uint8_t> bytes(shared + per_robot * model.robots(), 0), before_bytes;
-    auto monitor_of = [&](std::vector<std::uint8_t>& b) {
-      return checker::Monitor{b.data(), b.data() + shared, per_robot};
-    };
-    property->start(model, genesis.data(), monitor_of(bytes));
-    const std::uint8_t* before = genesis.data();
-    for (std::size_t s = 0; s < certificate.worlds.size() && claim.verdict == checker::Verdict::holds; ++s) {
-      const std::uint8_t* after = certificate.worlds[s].data();
-      std::span<const Port> moves = trace.steps[s].moves;
-      before_bytes = bytes;
-      if (!property->step(model, before, moves, after, monitor_of(bytes))) {
-        claim.verdict = checker::Verdict::fails;
-        claim.explanation = property->explain_step(model, before, moves, after, monitor_of(before_bytes));
-      }
-      before = after;
-    }
-    if (claim.verdict == checker::Verdict::holds) {
-      if (!certificate.complete)
-        claim.verdict = checker::Verdict::unknown;
-      else if (!property->at_end(model, before, monitor_of(bytes))) {
-        claim.verdict = checker::Verdict::fails;
-        claim.explanation = property->explain_end(model, before, monitor_of(bytes));
-      }
-    }
-    out.push_back(std::move(claim));
-  }
+  std::vector<ClaimOnExecution> out;
+  for (checker::ExecutionVerdict& v :
+       checker::check_execution(model, properties, genesis.data(), certificate.worlds, moves, certificate.complete))
+    out.push_back(ClaimOnExecution{std::move(v.id), v.verdict, std::move(v.explanation)});
   return out;
 }
 

@@ -50,9 +50,9 @@ struct ClaimOnExecution {
 };
 
 // Evaluates each property on the one execution that `certificate` checked
-// (its worlds; `trace` gives the joint moves): per step and, if the execution
-// is complete, at its end. Claims over all executions of an instance (none
-// of the current ones) are not evaluated on a single execution.
+// (its worlds; `trace` gives the joint moves) with checker::check_execution:
+// per step and, if the execution is complete, at its end and over the
+// one-execution summary (execution.hpp).
 std::vector<ClaimOnExecution> check_claims_on_execution(const Model& model, const Trace& trace,
                                                         const TraceCertificate& certificate,
                                                         std::span<const checker::Property* const> properties);

@@ -1,0 +1,264 @@
+// `mrdfs sample`: random executions of large instances, every chosen claim
+// checked on every run (checker/sample.hpp).
+//
+// Where `mrdfs verify` searches every execution and so stops at a few dozen
+// edges, sample draws --runs random executions per (instance, robot count,
+// variant): at every vertex in every step a uniformly random announcement
+// order and a uniformly random choice among the least-used eligible edges.
+// The report has the format of verify's (docs/report-format.md) with mode
+// "sampled"; a claim that holds there held on every run drawn, which is
+// evidence, not a proof. Each failing claim's counterexample is its smallest
+// failing run, written with its recorded announcements by --counterexamples so
+// that `mrdfs replay` checks it step by step; the run's seed reproduces it
+// with `mrdfs simulate --policy random --seed`. Exit status as verify's.
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <chrono>
+#include <iostream>
+#include <memory>
+#include <random>
+#include <thread>
+
+#include "commands.hpp"
+#include "mrdfs/checker/report.hpp"
+#include "mrdfs/checker/sample.hpp"
+#include "mrdfs/checker/trace.hpp"
+#include "mrdfs/generators/instances.hpp"
+#include "mrdfs/model/errors.hpp"
+#include "mrdfs/model/policy.hpp"
+#include "mrdfs/model/simulate.hpp"
+#include "mrdfs/properties/registry.hpp"
+#include "options.hpp"
+#include "output.hpp"
+
+namespace mrdfs::cli {
+namespace {
+
+struct SampleCommandOptions {
+  std::vector<std::string> specs;
+  std::string robots = "1..3";
+  std::string runs;
+  std::string seed;
+  std::string variants = "canonical";
+  std::string claims = "all";
+  std::size_t jobs = 0;
+  std::string json_out;
+  double time_limit = 0;
+  std::uint64_t max_steps = 0;
+  std::string counterexamples_dir;
+};
+
+// Parses a non-negative integer of `option`, or throws InputError.
+std::uint64_t parse_number(const std::string& option, const std::string& text) {
+  std::uint64_t value = 0;
+  auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() || text.empty())
+    throw InputError(fmt::format("{} {}: expected a non-negative integer", option, text));
+  return value;
+}
+
+// Parses --variant: a comma-separated list of variants ('+' joins flags).
+std::vector<Rules> parse_variants(const std::string& text) {
+  std::vector<Rules> out;
+  std::string_view rest = text;
+  while (true) {
+    std::size_t comma = rest.find(',');
+    std::string name(rest.substr(0, comma));
+    std::optional<Rules> rules = parse_variant(name);
+    if (!rules) {
+      std::string names;
+      for (const RuleVariant& v : rule_variants()) names += (names.empty() ? "" : ", ") + std::string(v.name);
+      throw InputError(fmt::format("--variant {}: unknown rule variant '{}' (expected a comma-separated list of "
+                                   "{}, or several joined by '+')",
+                                   text, name, names));
+    }
+    out.push_back(*rules);
+    if (comma == std::string_view::npos) break;
+    rest.remove_prefix(comma + 1);
+  }
+  return out;
+}
+
+// Writes the run that gave a counterexample, re-drawn from its seed, as a
+// trace with its announcements, up to the violating world; the end line only
+// if that world is final.
+void write_counterexample(const std::string& path, const checker::FoundCounterexample& found, std::uint64_t seed) {
+  Model model(found.graph, found.robots, found.rules);
+  std::unique_ptr<Policy> policy = make_policy("random", seed);
+  const WorldLayout& L = model.layout();
+  AtomicFile file(path);
+  TraceHeader header;
+  header.graph = found.graph;
+  header.robots = found.robots;
+  header.rules = found.rules;
+  header.policy = fmt::format("mrdfs sample: random(seed={}), counterexample to {}", seed, found.instance);
+  write_trace_header(file.stream(), header);
+  World world = model.genesis();
+  StepRecord record;
+  for (const std::vector<Port>& expected : found.counterexample.joint_moves) {
+    policy_step(model, world.data(), *policy, record);
+    TraceStep step{record.time, {}, record.choices};
+    for (std::size_t i = 0; i < model.robots(); ++i)
+      step.moves.push_back(L.status(world.data(), i) == RobotStatus::active ? L.next_port(world.data(), i)
+                                                                             : kNoPort);
+    MRDFS_INVARIANT(step.moves == expected, "a sampled run drawn again from its seed took another joint move");
+    write_trace_step(file.stream(), step);
+  }
+  if (model.is_final(world.data())) {
+    std::vector<std::uint32_t> finish;
+    for (std::size_t i = 0; i < found.robots; ++i) finish.push_back(L.finish_time(world.data(), i));
+    write_trace_end(file.stream(), model.exploration_time(world.data()), finish);
+  }
+  file.commit();
+}
+
+void run_sample(const SampleCommandOptions& o) {
+  if (o.specs.empty()) throw InputError("sample: give at least one instance spec (mrdfs help instances)");
+  std::vector<const properties::Claim*> claims = properties::parse_claims(o.claims);
+  std::vector<const checker::Property*> props = properties::properties_of(claims);
+  std::vector<checker::ClaimLabel> labels;
+  for (const properties::Claim* c : claims) labels.push_back({c->id, checker::scope_name(c->scope), c->statement});
+
+  checker::SampleOptions options;
+  const auto [from, to] = parse_robot_range(o.robots);
+  options.robots.clear();
+  for (std::size_t k = from; k <= to; ++k) options.robots.push_back(k);
+  options.variants = parse_variants(o.variants);
+  if (o.runs.empty()) throw InputError("--runs: required (the number of random runs per instance, robot count and variant)");
+  options.runs = parse_number("--runs", o.runs);
+  if (options.runs == 0) throw InputError("--runs 0: expected at least 1 run");
+  if (o.seed.empty()) {
+    std::random_device device;
+    options.seed = (std::uint64_t{device()} << 32) ^ device();
+  } else {
+    options.seed = parse_number("--seed", o.seed);
+  }
+  options.max_steps = o.max_steps;
+  if (o.time_limit < 0) throw InputError(fmt::format("--time-limit {}: expected seconds >= 0", o.time_limit));
+  if (o.time_limit > 0)
+    options.deadline = std::chrono::steady_clock::now() +
+                       std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                           std::chrono::duration<double>(o.time_limit));
+  options.jobs = o.jobs != 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  if (!o.counterexamples_dir.empty()) make_directory(o.counterexamples_dir);
+
+  auto source = std::make_shared<generators::InstanceSource>(generators::InstanceSource::parse(o.specs));
+  checker::InstanceFeed feed = [source](checker::SweepInstance& out) {
+    generators::Instance instance{"", 0, "", Graph::from_edges(1, {})};
+    if (!source->next(instance)) return false;
+    out.family = std::move(instance.family);
+    out.size = instance.size;
+    out.name = std::move(instance.name);
+    out.graph = std::move(instance.graph);
+    return true;
+  };
+  const bool progress = isatty(STDERR_FILENO);
+  if (progress) {
+    auto last = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
+    options.progress = [last](std::uint64_t runs, std::uint64_t steps) {
+      auto now = std::chrono::steady_clock::now();
+      if (now - *last < std::chrono::milliseconds(200)) return;
+      *last = now;
+      std::cerr << fmt::format("\rsample: {} runs, {} steps", runs, steps) << std::flush;
+    };
+  }
+
+  std::cout << fmt::format("sample: seed {} (give --seed {} to draw the same runs), {} random run{} per "
+                           "instance, robot count and variant\n",
+                           options.seed, options.seed, options.runs, options.runs == 1 ? "" : "s");
+  checker::SampleResult result = checker::sample(feed, props, options);
+  if (progress) std::cerr << "\r\033[K" << std::flush;
+  const checker::SweepReport& report = result.report;
+
+  checker::print_claims_table(std::cout, report, labels);
+  std::cout << fmt::format("sampled {} runs, not exhaustive: 'holds' means the claim held on every run drawn, "
+                           "not on every execution\n",
+                           report.searches);
+  nlohmann::json j = checker::report_json(report, labels, o.specs);
+  j["seed"] = options.seed;
+  j["runs_per_combination"] = options.runs;
+  if (!o.json_out.empty())
+    write_file_atomically(o.json_out, [&](std::ostream& out) { out << j.dump(2) << '\n'; });
+  bool any_fails = false;
+  for (std::size_t c = 0; c < report.claims.size(); ++c) {
+    const checker::ClaimTotals& t = report.claims[c];
+    if (!t.smallest) continue;
+    any_fails = true;
+    const std::uint64_t seed = *result.counterexample_seeds[c];
+    std::cout << fmt::format("{}: reproduce with mrdfs simulate --family '{}' --robots {} --variant {} --policy "
+                             "random --seed {}\n",
+                             t.id, t.smallest->instance, t.smallest->robots, t.smallest->rules.variant_name(), seed);
+    if (!o.counterexamples_dir.empty())
+      write_counterexample(o.counterexamples_dir + "/" + t.id + ".trace.jsonl", *t.smallest, seed);
+  }
+  if (any_fails) throw CommandResult{1};
+  if (!report.complete) {
+    std::cout << "incomplete: " << report.stopped_by << " was hit; the verdicts above cover the runs drawn\n";
+    throw CommandResult{3};
+  }
+  throw CommandResult{0};
+}
+
+constexpr const char* kSampleDescription =
+    "For every instance of the specs, every robot count of --robots and every rule variant,\n"
+    "--runs executions are drawn: at every vertex in every step the robots announce in a\n"
+    "uniformly random order and each takes a uniformly random one of the least-used eligible\n"
+    "edges (the random policy of `mrdfs simulate`). Every chosen claim is evaluated on every\n"
+    "run, per step, at its end, and over all executions with the run as the only execution\n"
+    "(which decides claims about the largest exploration time). This is NOT exhaustive: a\n"
+    "claim that 'holds' held on every run drawn; `mrdfs verify` checks every execution.\n"
+    "\n"
+    "The runs are fixed by --seed (printed; random if not given) and the command line, for any\n"
+    "--jobs. The JSON report (--json) has the format of verify's with mode \"sampled\"; each\n"
+    "failing claim's counterexample is its smallest failing run, with the command that\n"
+    "reproduces it (mrdfs simulate --policy random --seed S).\n"
+    "\n"
+    "Some claims cost far more than a run on large instances (those that count every step's\n"
+    "successors or compute the exact offline optimum; docs/sampling.md): leave them out there\n"
+    "with --claims.\n"
+    "\n"
+    "Exit status: 0 every claim held on every run, 1 a claim failed on some run, 2 bad usage\n"
+    "or input (--runs 0, k < 1, a bad spec), 3 incomplete (--time-limit or a run cut off at\n"
+    "--max-steps; the partial report is still written).\n"
+    "\n"
+    "Examples:\n"
+    "  mrdfs sample random-tree:e=300,seed=1..5 --robots 1..20 --runs 10 --seed 7 \\\n"
+    "      --claims lemma1,theorem1,lemma4,theorem2 --json r.json\n"
+    "  mrdfs sample graphs:n=5 --robots 2 --runs 20 --seed 3 --claims lemma2 --counterexamples cx\n"
+    "  mrdfs replay cx/lemma2.trace.jsonl";
+
+}  // namespace
+
+void register_sample(CLI::App& app) {
+  auto o = std::make_shared<SampleCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "sample", "Check the paper's claims on random executions of large instances (not exhaustive)");
+  cmd->footer(kSampleDescription);
+  std::string claim_help = "Claims to check: 'all' or a comma-separated list of:";
+  for (const properties::Claim& c : properties::claims())
+    claim_help += fmt::format("\n  {:<17} [{}] {}", c.id, checker::scope_name(c.scope), c.statement);
+  std::string variant_help_text = "Rule variants, comma-separated ('+' joins flags):";
+  for (const RuleVariant& v : rule_variants()) variant_help_text += fmt::format("\n  {:<15} {}", v.name, v.summary);
+  cmd->add_option("spec", o->specs, "Instance specs (mrdfs help instances), e.g. random-tree:e=300,seed=1..10")
+      ->required();
+  cmd->add_option("--robots", o->robots, "Robot counts: K or A..B")->capture_default_str();
+  cmd->add_option("--runs", o->runs, "Random runs per (instance, robot count, variant), at least 1")
+      ->required()
+      ->type_name("N");
+  cmd->add_option("--seed", o->seed, "Seed of the runs (default: random, printed)")->type_name("S");
+  cmd->add_option("--variant", o->variants, variant_help_text)->capture_default_str();
+  cmd->add_option("--claims", o->claims, claim_help)->capture_default_str();
+  cmd->add_option("--jobs", o->jobs, "Worker threads (default: the number of cores)");
+  cmd->add_option("--json", o->json_out, "Write the JSON report (docs/report-format.md, mode \"sampled\") to FILE");
+  cmd->add_option("--time-limit", o->time_limit, "Stop drawing runs after this many seconds (0: no limit)");
+  cmd->add_option("--max-steps", o->max_steps, "Cut a run off after this many steps (default 8e + 64)");
+  cmd->add_option("--counterexamples", o->counterexamples_dir,
+                  "Write each failing claim's smallest failing run as a trace (with its announcements,\n"
+                  "for mrdfs replay) into this directory");
+  cmd->callback([o] { run_sample(*o); });
+}
+
+}  // namespace mrdfs::cli
