@@ -2,7 +2,9 @@
 add_executable(mrdfs
   main.cpp
   verify_command.cpp
+  sample_command.cpp
   claims_command.cpp
+  findings_command.cpp
   prove_command.cpp
   options.cpp
   output.cpp
@@ -12,6 +14,8 @@ add_executable(mrdfs
   certify_command.cpp
   mutants_command.cpp
   subprocess_implementation.cpp
+  reproduce.cpp
+  reproduce_command.cpp
 )
 target_compile_definitions(mrdfs PRIVATE MRDFS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(mrdfs PRIVATE mrdfs::properties mrdfs::proofs mrdfs::checker mrdfs::generators mrdfs::model

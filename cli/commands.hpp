@@ -17,8 +17,11 @@ void register_replay(CLI::App& app);
 void register_generate(CLI::App& app);
 void register_certify(CLI::App& app);
 void register_verify(CLI::App& app);
+void register_sample(CLI::App& app);
 void register_prove(CLI::App& app);
 void register_mutants(CLI::App& app);
 void register_claims(CLI::App& app);
+void register_findings(CLI::App& app);
+void register_reproduce(CLI::App& app);
 
 }  // namespace mrdfs::cli

@@ -48,13 +48,16 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("mrdfs-verify ") + MRDFS_VERSION);
   mrdfs::cli::register_verify(app);
+  mrdfs::cli::register_sample(app);
   mrdfs::cli::register_claims(app);
+  mrdfs::cli::register_findings(app);
   mrdfs::cli::register_simulate(app);
   mrdfs::cli::register_replay(app);
   mrdfs::cli::register_generate(app);
   mrdfs::cli::register_certify(app);
   mrdfs::cli::register_prove(app);
   mrdfs::cli::register_mutants(app);
+  mrdfs::cli::register_reproduce(app);
   register_help(app);
   try {
     app.parse(argc, argv);

@@ -5,3 +5,12 @@ add_test(NAME cli.end_to_end
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli.end_to_end PROPERTIES LABELS unit
                      ENVIRONMENT "MRDFS=$<TARGET_FILE:mrdfs>;MRDFS_SOURCE=${PROJECT_SOURCE_DIR}")
+add_test(NAME cli.reproduce
+         COMMAND ${Python3_EXECUTABLE} -m unittest -v reproduce_test
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli.reproduce PROPERTIES LABELS unit
+                     ENVIRONMENT "MRDFS=$<TARGET_FILE:mrdfs>;MRDFS_SOURCE=${PROJECT_SOURCE_DIR}")
+add_test(NAME cli.sample
+         COMMAND ${Python3_EXECUTABLE} -m unittest -v sample_test
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli.sample PROPERTIES LABELS unit ENVIRONMENT "MRDFS=$<TARGET_FILE:mrdfs>")

@@ -351,6 +351,81 @@ class Verify(unittest.TestCase):
             self.assertTrue(os.path.exists(report))
 
 
+class Tightness(unittest.TestCase):
+    def test_table_and_report(self):
+        with tempfile.TemporaryDirectory() as d:
+            report = os.path.join(d, "r.json")
+            r = run("verify", "trees:e=4", "--robots", "2", "--claims", "theorem3-competitive", "--tightness",
+                    "--json", report)
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            # On 4 edges two robots reach 3/2 of the offline optimum: t_c = 6, OPT_2 = 4.
+            self.assertIn("remark3: k = 2: worst t_c/OPT_k = 3/2", r.stdout)
+            with open(report) as f:
+                t = json.load(f)["tightness"]
+            self.assertEqual(t["measures"], ["opt", "lower-bound", "theorem2", "e+r"])
+            worst = t["rows"][0]["worst"]["opt"]
+            self.assertEqual((worst["ratio"], worst["time"], worst["reference"]), ("3/2", 6, "4"))
+            # The execution replays to t_c = 6 (its length is the number of steps).
+            self.assertEqual(len(worst["joint_moves"]), 7)
+
+    def test_counterexample_is_drawn(self):
+        with tempfile.TemporaryDirectory() as d:
+            r = run("verify", "trees:e=2", "--robots", "1", "--claims", "lemma3-statement", "--counterexamples", d)
+            self.assertEqual(r.returncode, 1, r.stderr)
+            self.assertEqual(sorted(os.listdir(d)), ["lemma3-statement.dot", "lemma3-statement.trace.jsonl"])
+            with open(os.path.join(d, "lemma3-statement.dot")) as f:
+                self.assertTrue(f.read().startswith("graph mrdfs {"))
+
+
+class Findings(unittest.TestCase):
+    DOCS = os.path.join(SOURCE, "docs")
+    REPORTS = os.path.join(DOCS, "findings")
+
+    def test_the_page_is_what_the_reports_give(self):
+        with tempfile.TemporaryDirectory() as d:
+            page = os.path.join(d, "findings.md")
+            r = run("findings", os.path.join(self.REPORTS, "verify.json"),
+                    "--variants", os.path.join(self.REPORTS, "variants.json"),
+                    "--proofs", os.path.join(self.REPORTS, "prove.json"),
+                    "--figures", os.path.join(d, "findings"), "--out", page)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(page) as f, open(os.path.join(self.DOCS, "findings.md")) as g:
+                self.assertEqual(f.read(), g.read(), "docs/findings.md is stale: run scripts/findings")
+            for dot in os.listdir(os.path.join(d, "findings")):
+                with open(os.path.join(d, "findings", dot)) as f, open(os.path.join(self.REPORTS, dot)) as g:
+                    self.assertEqual(f.read(), g.read(), dot)
+
+    def test_the_reports_agree_with_a_fresh_sweep(self):
+        # The canonical report's rows (executions, times, violations) are what the sweep gives now.
+        r = run("verify", "trees:e=1..9", "graphs:n=2..5", "nary:N=2,r=4", "nary:N=5,r=2", "--robots", "1..3",
+                "--baseline",
+                os.path.join(self.REPORTS, "verify.json"))
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertIn("every row agrees", r.stdout)
+
+    def test_refuted_claims_are_listed_with_their_smallest_instance(self):
+        with open(os.path.join(self.DOCS, "findings.md")) as f:
+            page = f.read()
+        self.assertIn("| `lemma2` | **refuted** |", page)
+        self.assertIn("`graphs:n=5,index=46` (5 vertices, root 4, edges 0-2, 0-3, 0-4, 1-4, 2-3, 2-4, 3-4), k = 2", page)
+        self.assertIn("| `nary-symmetry` | **refuted** |", page)
+        self.assertIn("| `theorem1` | holds up to the sizes checked |", page)
+
+    def test_bad_reports(self):
+        r = run("findings", "/nonexistent.json")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("cannot read", r.stderr)
+        with tempfile.TemporaryDirectory() as d:
+            bad = os.path.join(d, "bad.json")
+            with open(bad, "w") as f:
+                json.dump({"version": 1, "specs": []}, f)
+            out = os.path.join(d, "page.md")
+            r = run("findings", bad, "--out", out)
+            self.assertEqual(r.returncode, 2)
+            self.assertIn('missing "rows"', r.stderr)
+            self.assertFalse(os.path.exists(out))
+
+
 class Claims(unittest.TestCase):
     def test_catalogue_lists_every_claim_verify_knows(self):
         r = run("claims", "--json")
