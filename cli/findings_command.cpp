@@ -367,13 +367,14 @@ void run_findings(const FindingsOptions& o) {
 void register_findings(CLI::App& app) {
   auto o = std::make_shared<FindingsOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "findings",
-      "Write the findings page (docs/findings.md) from JSON reports, claim by claim: where each\n"
-      "claim holds (sizes and k checked), which refuted claim fails on which smallest instance\n"
-      "(its execution, a replay command, a drawing), the claims under every rule variant, the\n"
-      "tightness table with Remark 3's comparison, and the Z3 proofs. REPORT is the JSON of\n"
-      "`mrdfs verify --tightness --json` under the canonical rules. Nothing is typed by hand:\n"
-      "scripts/findings runs the sweeps and this command.");
+      "findings", "Write the findings page (docs/findings.md) from the JSON reports of verify and prove");
+  const std::string what =
+      "The page says, claim by claim: where each claim holds (the sizes and k checked), which\n"
+      "refuted claim fails on which smallest instance (its execution, a replay command, a\n"
+      "drawing), the claims under every rule variant (--variants), the tightness table with\n"
+      "Remark 3's comparison, and the Z3 proofs (--proofs). REPORT is the JSON of\n"
+      "`mrdfs verify --tightness --json` under the canonical rules. Nothing on the page is typed\n"
+      "by hand: scripts/findings runs the sweeps and this command.\n\n";
   cmd->add_option("report", o->report, "The canonical verify report (mrdfs verify --tightness --json)")->required();
   cmd->add_option("--variants", o->variants_report,
                   "A verify report of the same sweep under several --variant values: the variants table");
@@ -381,7 +382,7 @@ void register_findings(CLI::App& app) {
   cmd->add_option("--figures", o->figures,
                   "Draw each refuted claim's counterexample (its last world) as DIR/CLAIM.dot here");
   cmd->add_option("--out", o->out, "Write the page to this file (atomically) instead of stdout");
-  cmd->footer(
+  cmd->footer(what +
       "Exit status: 0 the page was written; 2 a report is unreadable, not JSON, lacks a field\n"
       "(the message names the file and the field), or a counterexample does not replay.\n\n"
       "Example:\n"
