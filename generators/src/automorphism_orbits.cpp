@@ -26,6 +26,11 @@ std::vector<Vertex> orbit_representatives(std::size_t vertex_count, std::span<co
   statsblk stats;
   densenauty(adjacency.data(), lab.data(), ptn.data(), orbits.data(), &options, &stats, m, n,
              nullptr);
+  // nauty keeps its workspace in thread-local buffers that it never frees by
+  // itself (LeakSanitizer reports them at exit); free them after each call.
+  nauty_freedyn();
+  nautil_freedyn();
+  naugraph_freedyn();
   std::vector<Vertex> representatives;
   for (int v = 0; v < n; ++v)
     if (orbits[static_cast<std::size_t>(v)] == v) representatives.push_back(static_cast<Vertex>(v));
