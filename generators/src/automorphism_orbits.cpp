@@ -9,6 +9,19 @@
 #include "mrdfs/model/errors.hpp"
 
 namespace mrdfs::generators {
+namespace {
+
+// Frees nauty's thread-local workspace when its thread ends.
+struct NautyWorkspace {
+  bool used = false;
+  ~NautyWorkspace() {
+    nauty_freedyn();
+    nautil_freedyn();
+    naugraph_freedyn();
+  }
+};
+
+}  // namespace
 
 std::vector<Vertex> orbit_representatives(std::size_t vertex_count, std::span<const Edge> edges) {
   MRDFS_INVARIANT(vertex_count >= 1 && vertex_count < static_cast<std::size_t>(NAUTY_INFINITY - 2),
@@ -24,13 +37,13 @@ std::vector<Vertex> orbit_representatives(std::size_t vertex_count, std::span<co
   DEFAULTOPTIONS_GRAPH(options);
   options.getcanon = FALSE;
   statsblk stats;
+  // nauty keeps its workspace in thread-local buffers that it never frees by
+  // itself (LeakSanitizer reports them at exit). They are reused from call to
+  // call, so they are freed once, when the thread ends.
+  thread_local NautyWorkspace workspace;
+  workspace.used = true;
   densenauty(adjacency.data(), lab.data(), ptn.data(), orbits.data(), &options, &stats, m, n,
              nullptr);
-  // nauty keeps its workspace in thread-local buffers that it never frees by
-  // itself (LeakSanitizer reports them at exit); free them after each call.
-  nauty_freedyn();
-  nautil_freedyn();
-  naugraph_freedyn();
   std::vector<Vertex> representatives;
   for (int v = 0; v < n; ++v)
     if (orbits[static_cast<std::size_t>(v)] == v) representatives.push_back(static_cast<Vertex>(v));
