@@ -3,6 +3,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <charconv>
+
 #include "mrdfs/generators/instances.hpp"
 #include "mrdfs/model/errors.hpp"
 
@@ -35,21 +38,67 @@ Graph load_instance(const std::string& graph_file, const std::string& family) {
   return generators::single_instance(family);
 }
 
+std::uint64_t parse_count(const std::string& option, std::string_view text) {
+  std::uint64_t value = 0;
+  auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() || text.empty())
+    throw InputError(fmt::format("{} {}: expected a non-negative integer", option, text));
+  return value;
+}
+
+std::vector<std::size_t> parse_robots(const std::string& text) {
+  std::vector<std::size_t> out;
+  std::string_view rest = text;
+  while (true) {
+    const std::size_t comma = rest.find(',');
+    const std::string_view item = rest.substr(0, comma);
+    const std::size_t dots = item.find("..");
+    auto number = [&](std::string_view part) -> std::size_t {
+      if (part.empty() || part.find_first_not_of("0123456789") != std::string_view::npos || part.size() > 4)
+        throw InputError(fmt::format("--robots {}: '{}' is not a number (expected K, A..B or a comma-separated "
+                                     "list of those, e.g. 1..3)",
+                                     text, part));
+      return static_cast<std::size_t>(parse_count("--robots", part));
+    };
+    const std::size_t from = number(item.substr(0, dots));
+    const std::size_t to = dots == std::string_view::npos ? from : number(item.substr(dots + 2));
+    if (from < 1) throw InputError(fmt::format("--robots {}: the number of robots k must be at least 1", text));
+    if (to < from) throw InputError(fmt::format("--robots {}: empty range ({} > {})", text, from, to));
+    if (to > kMaxRobots) throw InputError(fmt::format("--robots {}: at most {} robots are supported", text, kMaxRobots));
+    for (std::size_t k = from; k <= to; ++k)
+      if (std::find(out.begin(), out.end(), k) == out.end()) out.push_back(k);
+    if (comma == std::string_view::npos) break;
+    rest.remove_prefix(comma + 1);
+  }
+  return out;
+}
+
 std::pair<std::size_t, std::size_t> parse_robot_range(const std::string& text) {
-  auto number = [&](const std::string& part) -> std::size_t {
-    if (part.empty() || part.find_first_not_of("0123456789") != std::string::npos || part.size() > 4)
-      throw InputError(fmt::format("--robots {}: '{}' is not a number (expected K or A..B, e.g. 1..3)", text,
-                                   part));
-    return std::stoul(part);
-  };
-  std::size_t dots = text.find("..");
-  std::size_t a = number(dots == std::string::npos ? text : text.substr(0, dots));
-  std::size_t b = dots == std::string::npos ? a : number(text.substr(dots + 2));
-  if (a < 1) throw InputError(fmt::format("--robots {}: the number of robots k must be at least 1", text));
-  if (b < a) throw InputError(fmt::format("--robots {}: empty range ({} > {})", text, a, b));
-  if (b > kMaxRobots)
-    throw InputError(fmt::format("--robots {}: at most {} robots are supported", text, kMaxRobots));
-  return {a, b};
+  if (text.find(',') != std::string::npos)
+    throw InputError(fmt::format("--robots {}: expected K or A..B here (this command runs k = A, A+1, ..., B)", text));
+  const std::vector<std::size_t> robots = parse_robots(text);
+  return {robots.front(), robots.back()};
+}
+
+std::vector<Rules> parse_variants(const std::string& text) {
+  std::vector<Rules> out;
+  std::string_view rest = text;
+  while (true) {
+    const std::size_t comma = rest.find(',');
+    const std::string name(rest.substr(0, comma));
+    std::optional<Rules> rules = parse_variant(name);
+    if (!rules) {
+      std::string names;
+      for (const RuleVariant& v : rule_variants()) names += (names.empty() ? "" : ", ") + std::string(v.name);
+      throw InputError(fmt::format("--variant {}: unknown rule variant '{}' (expected a comma-separated list of "
+                                   "{}, or several joined by '+')",
+                                   text, name, names));
+    }
+    out.push_back(*rules);
+    if (comma == std::string_view::npos) break;
+    rest.remove_prefix(comma + 1);
+  }
+  return out;
 }
 
 }  // namespace mrdfs::cli

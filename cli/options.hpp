@@ -3,7 +3,10 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <string>
+#include <string_view>
+#include <vector>
 #include <utility>
 
 #include "mrdfs/model/rules.hpp"
@@ -21,7 +24,19 @@ std::string variant_help();
 // Returns the graph of --graph FILE or --family SPEC (exactly one must be given).
 Graph load_instance(const std::string& graph_file, const std::string& family);
 
-// Parses --robots "K" or "A..B" (1 <= A <= B <= 254); throws InputError otherwise.
+// Parses a non-negative integer given to `option`; throws InputError naming both.
+std::uint64_t parse_count(const std::string& option, std::string_view text);
+
+// Parses --robots: K, A..B or a comma-separated list of those (1 <= k <= 254),
+// in the order given, without repeats; throws InputError otherwise.
+std::vector<std::size_t> parse_robots(const std::string& text);
+
+// Parses --robots "K" or "A..B" only (a range; the commands that loop over
+// k from A to B); throws InputError otherwise.
 std::pair<std::size_t, std::size_t> parse_robot_range(const std::string& text);
+
+// Parses --variant: a comma-separated list of rule variants ('+' joins flags);
+// throws InputError naming the unknown one and listing the known ones.
+std::vector<Rules> parse_variants(const std::string& text);
 
 }  // namespace mrdfs::cli

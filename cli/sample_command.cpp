@@ -51,36 +51,6 @@ struct SampleCommandOptions {
   std::string counterexamples_dir;
 };
 
-// Parses a non-negative integer of `option`, or throws InputError.
-std::uint64_t parse_number(const std::string& option, const std::string& text) {
-  std::uint64_t value = 0;
-  auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size() || text.empty())
-    throw InputError(fmt::format("{} {}: expected a non-negative integer", option, text));
-  return value;
-}
-
-// Parses --variant: a comma-separated list of variants ('+' joins flags).
-std::vector<Rules> parse_variants(const std::string& text) {
-  std::vector<Rules> out;
-  std::string_view rest = text;
-  while (true) {
-    std::size_t comma = rest.find(',');
-    std::string name(rest.substr(0, comma));
-    std::optional<Rules> rules = parse_variant(name);
-    if (!rules) {
-      std::string names;
-      for (const RuleVariant& v : rule_variants()) names += (names.empty() ? "" : ", ") + std::string(v.name);
-      throw InputError(fmt::format("--variant {}: unknown rule variant '{}' (expected a comma-separated list of "
-                                   "{}, or several joined by '+')",
-                                   text, name, names));
-    }
-    out.push_back(*rules);
-    if (comma == std::string_view::npos) break;
-    rest.remove_prefix(comma + 1);
-  }
-  return out;
-}
 
 // Writes the run that gave a counterexample, re-drawn from its seed, as a
 // trace with its announcements, up to the violating world; the end line only
@@ -123,18 +93,16 @@ void run_sample(const SampleCommandOptions& o) {
   for (const properties::Claim* c : claims) labels.push_back({c->id, checker::scope_name(c->scope), c->statement});
 
   checker::SampleOptions options;
-  const auto [from, to] = parse_robot_range(o.robots);
-  options.robots.clear();
-  for (std::size_t k = from; k <= to; ++k) options.robots.push_back(k);
+  options.robots = parse_robots(o.robots);
   options.variants = parse_variants(o.variants);
   if (o.runs.empty()) throw InputError("--runs: required (the number of random runs per instance, robot count and variant)");
-  options.runs = parse_number("--runs", o.runs);
+  options.runs = parse_count("--runs", o.runs);
   if (options.runs == 0) throw InputError("--runs 0: expected at least 1 run");
   if (o.seed.empty()) {
     std::random_device device;
     options.seed = (std::uint64_t{device()} << 32) ^ device();
   } else {
-    options.seed = parse_number("--seed", o.seed);
+    options.seed = parse_count("--seed", o.seed);
   }
   options.max_steps = o.max_steps;
   if (o.time_limit < 0) throw InputError(fmt::format("--time-limit {}: expected seconds >= 0", o.time_limit));
@@ -244,7 +212,7 @@ void register_sample(CLI::App& app) {
   for (const RuleVariant& v : rule_variants()) variant_help_text += fmt::format("\n  {:<15} {}", v.name, v.summary);
   cmd->add_option("spec", o->specs, "Instance specs (mrdfs help instances), e.g. random-tree:e=300,seed=1..10")
       ->required();
-  cmd->add_option("--robots", o->robots, "Robot counts: K or A..B")->capture_default_str();
+  cmd->add_option("--robots", o->robots, "Robot counts: K, A..B or a comma-separated list")->capture_default_str();
   cmd->add_option("--runs", o->runs, "Random runs per (instance, robot count, variant), at least 1")
       ->required()
       ->type_name("N");

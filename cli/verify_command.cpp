@@ -35,6 +35,7 @@
 #include "mrdfs/model/successors.hpp"
 #include "mrdfs/properties/registry.hpp"
 #include "mrdfs/properties/tightness.hpp"
+#include "options.hpp"
 #include "output.hpp"
 
 namespace mrdfs::cli {
@@ -73,57 +74,6 @@ nlohmann::json read_report(const std::string& path) {
     throw InputError(fmt::format("--baseline {}: report version {}, expected {}", path, j["version"].dump(),
                                  checker::kReportVersion));
   return j;
-}
-
-// Parses a non-negative integer of `option`, or throws InputError.
-std::size_t parse_count(const std::string& option, std::string_view text) {
-  std::size_t value = 0;
-  auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size() || text.empty())
-    throw InputError(fmt::format("{} {}: expected a non-negative integer", option, text));
-  return value;
-}
-
-// Parses --robots: K, A..B or a comma-separated list of those.
-std::vector<std::size_t> parse_robots(const std::string& text) {
-  std::vector<std::size_t> out;
-  std::string_view rest = text;
-  while (true) {
-    std::size_t comma = rest.find(',');
-    std::string_view item = rest.substr(0, comma);
-    std::size_t dots = item.find("..");
-    std::size_t from = parse_count("--robots", item.substr(0, dots));
-    std::size_t to = dots == std::string_view::npos ? from : parse_count("--robots", item.substr(dots + 2));
-    if (from < 1 || to < from || to > kMaxRobots)
-      throw InputError(fmt::format("--robots {}: expected K or A..B with 1 <= A <= B <= {}", text, kMaxRobots));
-    for (std::size_t k = from; k <= to; ++k)
-      if (std::find(out.begin(), out.end(), k) == out.end()) out.push_back(k);
-    if (comma == std::string_view::npos) break;
-    rest.remove_prefix(comma + 1);
-  }
-  return out;
-}
-
-// Parses --variant: a comma-separated list of variants ('+' joins flags).
-std::vector<Rules> parse_variants(const std::string& text) {
-  std::vector<Rules> out;
-  std::string_view rest = text;
-  while (true) {
-    std::size_t comma = rest.find(',');
-    std::string name(rest.substr(0, comma));
-    std::optional<Rules> rules = parse_variant(name);
-    if (!rules) {
-      std::string names;
-      for (const RuleVariant& v : rule_variants()) names += (names.empty() ? "" : ", ") + std::string(v.name);
-      throw InputError(fmt::format("--variant {}: unknown rule variant '{}' (expected a comma-separated list of "
-                                   "{}, or several joined by '+')",
-                                   text, name, names));
-    }
-    out.push_back(*rules);
-    if (comma == std::string_view::npos) break;
-    rest.remove_prefix(comma + 1);
-  }
-  return out;
 }
 
 // Writes one counterexample as DIR/<claim>.trace.jsonl (the end line only if

@@ -341,6 +341,17 @@ class Verify(unittest.TestCase):
         self.assertEqual(r.returncode, 2)
         self.assertIn("'x' is not a number", r.stderr)
         self.assertEqual(run("verify", "trees:e=2", "--robots", "0").returncode, 2)
+        # One parser of --robots for every command: lists where k is a set, ranges where a loop.
+        with tempfile.TemporaryDirectory() as d:
+            report = os.path.join(d, "r.json")
+            r = run("sample", "trees:e=3", "--robots", "1,3", "--runs", "1", "--seed", "1", "--claims", "theorem1",
+                    "--json", report)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(report) as f:
+                self.assertEqual(sorted({row["robots"] for row in json.load(f)["rows"]}), [1, 3])
+        r = run("certify", "--exec", "true", "trees:e=1", "--robots", "1,2")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("--robots 1,2: expected K or A..B here", r.stderr)
 
     def test_state_limit_is_incomplete(self):
         with tempfile.TemporaryDirectory() as d:
