@@ -45,17 +45,6 @@ const nlohmann::json& field(const nlohmann::json& j, const char* key, const std:
   return j.at(key);
 }
 
-// Reads a JSON file, or throws InputError naming it and what is wrong.
-nlohmann::json read_json(const std::string& option, const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("{} {}: cannot read the file", option, path));
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(fmt::format("{} {}: not JSON ({})", option, path, e.what()));
-  }
-}
-
 // Returns "1..8" or "2, 4" for a set of sizes or robot counts.
 std::string ranges(const std::set<std::size_t>& values) {
   std::string out;
@@ -325,12 +314,12 @@ void write_proofs(std::ostream& out, const nlohmann::json& report, const std::st
 }
 
 void run_findings(const FindingsOptions& o) {
-  const nlohmann::json report = read_json("REPORT", o.report);
+  const nlohmann::json report = read_json_file("REPORT", o.report);
   if (field(report, "version", o.report) != 1)
     throw InputError(o.report + ": expected a report of mrdfs verify --json (version 1)");
   std::optional<nlohmann::json> variants, proofs;
-  if (!o.variants_report.empty()) variants = read_json("--variants", o.variants_report);
-  if (!o.proofs_report.empty()) proofs = read_json("--proofs", o.proofs_report);
+  if (!o.variants_report.empty()) variants = read_json_file("--variants", o.variants_report);
+  if (!o.proofs_report.empty()) proofs = read_json_file("--proofs", o.proofs_report);
   if (!o.figures.empty()) make_directory(o.figures);
   // Links from the page to the figures are relative to the page's directory.
   std::string figures_link = o.figures;

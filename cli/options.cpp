@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <charconv>
+#include <fstream>
+#include <memory>
 
 #include "mrdfs/generators/instances.hpp"
 #include "mrdfs/model/errors.hpp"
@@ -78,6 +80,36 @@ std::pair<std::size_t, std::size_t> parse_robot_range(const std::string& text) {
     throw InputError(fmt::format("--robots {}: expected K or A..B here (this command runs k = A, A+1, ..., B)", text));
   const std::vector<std::size_t> robots = parse_robots(text);
   return {robots.front(), robots.back()};
+}
+
+std::optional<std::chrono::steady_clock::time_point> deadline_after(double seconds) {
+  if (seconds < 0) throw InputError(fmt::format("--time-limit {}: expected seconds >= 0", seconds));
+  if (seconds == 0) return std::nullopt;
+  return std::chrono::steady_clock::now() +
+         std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
+}
+
+checker::InstanceFeed instance_feed(const std::vector<std::string>& specs) {
+  auto source = std::make_shared<generators::InstanceSource>(generators::InstanceSource::parse(specs));
+  return [source](checker::SweepInstance& out) {
+    generators::Instance instance{"", 0, "", Graph::from_edges(1, {})};
+    if (!source->next(instance)) return false;
+    out.family = std::move(instance.family);
+    out.size = instance.size;
+    out.name = std::move(instance.name);
+    out.graph = std::move(instance.graph);
+    return true;
+  };
+}
+
+nlohmann::json read_json_file(const std::string& option, const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(fmt::format("{} {}: cannot read the file", option, path));
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(fmt::format("{} {}: not JSON ({})", option, path, e.what()));
+  }
 }
 
 std::vector<Rules> parse_variants(const std::string& text) {

@@ -3,12 +3,17 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 #include <utility>
 
+#include <nlohmann/json.hpp>
+
+#include "mrdfs/checker/sweep.hpp"
 #include "mrdfs/model/rules.hpp"
 #include "mrdfs/model/world.hpp"
 
@@ -34,6 +39,18 @@ std::vector<std::size_t> parse_robots(const std::string& text);
 // Parses --robots "K" or "A..B" only (a range; the commands that loop over
 // k from A to B); throws InputError otherwise.
 std::pair<std::size_t, std::size_t> parse_robot_range(const std::string& text);
+
+// Returns the deadline `seconds` from now for --time-limit (nullopt for 0, no
+// limit); throws InputError if seconds < 0.
+std::optional<std::chrono::steady_clock::time_point> deadline_after(double seconds);
+
+// Returns a feed of the instances of the specs (the instance language), for
+// the checker's sweeps; throws InputError on a bad spec.
+checker::InstanceFeed instance_feed(const std::vector<std::string>& specs);
+
+// Reads a JSON file given to `option`; throws InputError naming the option,
+// the file, and whether it is unreadable or not JSON.
+nlohmann::json read_json_file(const std::string& option, const std::string& path);
 
 // Parses --variant: a comma-separated list of rule variants ('+' joins flags);
 // throws InputError naming the unknown one and listing the known ones.

@@ -26,7 +26,6 @@
 #include "mrdfs/checker/report.hpp"
 #include "mrdfs/checker/sample.hpp"
 #include "mrdfs/checker/trace.hpp"
-#include "mrdfs/generators/instances.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/policy.hpp"
 #include "mrdfs/model/simulate.hpp"
@@ -89,8 +88,7 @@ void run_sample(const SampleCommandOptions& o) {
   if (o.specs.empty()) throw InputError("sample: give at least one instance spec (mrdfs help instances)");
   std::vector<const properties::Claim*> claims = properties::parse_claims(o.claims);
   std::vector<const checker::Property*> props = properties::properties_of(claims);
-  std::vector<checker::ClaimLabel> labels;
-  for (const properties::Claim* c : claims) labels.push_back({c->id, checker::scope_name(c->scope), c->statement});
+  std::vector<checker::ClaimLabel> labels = properties::labels_of(claims);
 
   checker::SampleOptions options;
   options.robots = parse_robots(o.robots);
@@ -105,24 +103,11 @@ void run_sample(const SampleCommandOptions& o) {
     options.seed = parse_count("--seed", o.seed);
   }
   options.max_steps = o.max_steps;
-  if (o.time_limit < 0) throw InputError(fmt::format("--time-limit {}: expected seconds >= 0", o.time_limit));
-  if (o.time_limit > 0)
-    options.deadline = std::chrono::steady_clock::now() +
-                       std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                           std::chrono::duration<double>(o.time_limit));
+  options.deadline = deadline_after(o.time_limit);
   options.jobs = o.jobs != 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   if (!o.counterexamples_dir.empty()) make_directory(o.counterexamples_dir);
 
-  auto source = std::make_shared<generators::InstanceSource>(generators::InstanceSource::parse(o.specs));
-  checker::InstanceFeed feed = [source](checker::SweepInstance& out) {
-    generators::Instance instance{"", 0, "", Graph::from_edges(1, {})};
-    if (!source->next(instance)) return false;
-    out.family = std::move(instance.family);
-    out.size = instance.size;
-    out.name = std::move(instance.name);
-    out.graph = std::move(instance.graph);
-    return true;
-  };
+  checker::InstanceFeed feed = instance_feed(o.specs);
   const bool progress = isatty(STDERR_FILENO);
   if (progress) {
     auto last = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());

@@ -18,7 +18,6 @@
 
 #include <charconv>
 #include <chrono>
-#include <fstream>
 #include <map>
 #include <iostream>
 #include <memory>
@@ -30,7 +29,6 @@
 #include "mrdfs/checker/search.hpp"
 #include "mrdfs/checker/sweep.hpp"
 #include "mrdfs/checker/trace.hpp"
-#include "mrdfs/generators/instances.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/successors.hpp"
 #include "mrdfs/properties/registry.hpp"
@@ -60,14 +58,7 @@ struct VerifyOptions {
 
 // Reads a JSON report written by --json, or throws InputError naming the file.
 nlohmann::json read_report(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("--baseline " + path + ": cannot read the file");
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError("--baseline " + path + ": not JSON (" + e.what() + ")");
-  }
+  nlohmann::json j = read_json_file("--baseline", path);
   if (!j.is_object() || !j.contains("version") || !j.contains("rows") || !j["rows"].is_array())
     throw InputError("--baseline " + path + ": expected a report of mrdfs verify --json (version, rows)");
   if (j["version"] != checker::kReportVersion)
@@ -136,8 +127,7 @@ void run_verify(const VerifyOptions& o) {
   if (specs.empty()) specs = {"trees:e=1..8", "graphs:n=2..5"};
   std::vector<const properties::Claim*> claims = properties::parse_claims(o.claims);
   std::vector<const checker::Property*> props = properties::properties_of(claims);
-  std::vector<checker::ClaimLabel> labels;
-  for (const properties::Claim* c : claims) labels.push_back({c->id, checker::scope_name(c->scope), c->statement});
+  std::vector<checker::ClaimLabel> labels = properties::labels_of(claims);
 
   checker::SweepOptions options;
   options.robots = parse_robots(o.robots);
@@ -151,11 +141,7 @@ void run_verify(const VerifyOptions& o) {
   }
   options.reductions = *reductions;
   options.max_states = o.max_states;
-  if (o.time_limit < 0) throw InputError(fmt::format("--time-limit {}: expected seconds >= 0", o.time_limit));
-  if (o.time_limit > 0)
-    options.deadline = std::chrono::steady_clock::now() +
-                       std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                           std::chrono::duration<double>(o.time_limit));
+  options.deadline = deadline_after(o.time_limit);
   options.jobs = o.jobs != 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   {
     std::size_t slash = o.shard.find('/');
@@ -170,16 +156,7 @@ void run_verify(const VerifyOptions& o) {
   std::optional<nlohmann::json> baseline;
   if (!o.baseline.empty()) baseline = read_report(o.baseline);
 
-  auto source = std::make_shared<generators::InstanceSource>(generators::InstanceSource::parse(specs));
-  checker::InstanceFeed feed = [source](checker::SweepInstance& out) {
-    generators::Instance instance{"", 0, "", Graph::from_edges(1, {})};
-    if (!source->next(instance)) return false;
-    out.family = std::move(instance.family);
-    out.size = instance.size;
-    out.name = std::move(instance.name);
-    out.graph = std::move(instance.graph);
-    return true;
-  };
+  checker::InstanceFeed feed = instance_feed(specs);
   if (isatty(STDERR_FILENO)) {
     auto last = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
     options.progress = [last](std::uint64_t instances, std::uint64_t states) {

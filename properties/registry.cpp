@@ -114,4 +114,10 @@ std::vector<const checker::Property*> properties_of(std::span<const Claim* const
   return out;
 }
 
+std::vector<checker::ClaimLabel> labels_of(std::span<const Claim* const> chosen) {
+  std::vector<checker::ClaimLabel> out;
+  for (const Claim* c : chosen) out.push_back({c->id, checker::scope_name(c->scope), c->statement});
+  return out;
+}
+
 }  // namespace mrdfs::properties

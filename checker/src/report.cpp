@@ -168,16 +168,21 @@ void print_tightness_table(std::ostream& out, const SweepReport& report) {
   print_cells(out, cells, {1, 2});
 }
 
+namespace {
+
+// Returns a row's key as the JSON object {family, size, robots, variant}.
+nlohmann::json row_key_json(const RowKey& key) {
+  return {{"family", key.family}, {"size", key.size}, {"robots", key.robots}, {"variant", key.variant}};
+}
+
+}  // namespace
+
 nlohmann::json tightness_json(const SweepReport& report) {
   nlohmann::json t;
   t["measures"] = report.tightness_measures;
   nlohmann::json rows = nlohmann::json::array();
   for (const auto& [key, row] : report.rows) {
-    nlohmann::json r;
-    r["family"] = key.family;
-    r["size"] = key.size;
-    r["robots"] = key.robots;
-    r["variant"] = key.variant;
+    nlohmann::json r = row_key_json(key);
     nlohmann::json worst = nlohmann::json::object();
     bool any = false;
     for (std::size_t m = 0; m < report.tightness_measures.size(); ++m) {
@@ -233,11 +238,7 @@ nlohmann::json report_json(const SweepReport& report, const std::vector<ClaimLab
   j["seconds"] = report.seconds;
   nlohmann::json rows = nlohmann::json::array();
   for (const auto& [key, row] : report.rows) {
-    nlohmann::json r;
-    r["family"] = key.family;
-    r["size"] = key.size;
-    r["robots"] = key.robots;
-    r["variant"] = key.variant;
+    nlohmann::json r = row_key_json(key);
     r["instances"] = row.instances;
     r["incomplete"] = row.incomplete;
     r["executions"] = to_string(row.executions);

@@ -141,7 +141,7 @@ class Sampler {
     std::lock_guard<std::mutex> lock(mutex_);
     if (stop_ || error_) return false;
     if (options_.deadline && std::chrono::steady_clock::now() > *options_.deadline) {
-      mark_incomplete("time-limit");
+      mark_incomplete(result_.report, "time-limit");
       stop_ = true;
       return false;
     }
@@ -165,13 +165,6 @@ class Sampler {
     item = current_;
     unit = current_->next_unit++;
     return true;
-  }
-
-  void mark_incomplete(const std::string& why) {
-    SweepReport& report = result_.report;
-    report.complete = false;
-    if (report.stopped_by.find(why) == std::string::npos)
-      report.stopped_by += (report.stopped_by.empty() ? "" : ",") + why;
   }
 
   void work() {
@@ -221,7 +214,7 @@ class Sampler {
     row.states += r.steps;
     if (!r.complete) {
       ++row.incomplete;
-      mark_incomplete("max-steps");
+      mark_incomplete(result_.report, "max-steps");
     } else {
       c.min_time = c.any_complete ? std::min(c.min_time, r.exploration_time) : r.exploration_time;
       c.max_time = c.any_complete ? std::max(c.max_time, r.exploration_time) : r.exploration_time;
@@ -230,14 +223,7 @@ class Sampler {
     for (std::size_t p = 0; p < r.verdicts.size(); ++p) {
       const ExecutionVerdict& v = r.verdicts[p];
       ClaimTotals& totals = report.claims[p];
-      if (v.verdict == Verdict::not_applicable) continue;
-      ++totals.instances;
-      totals.executions += 1;
-      if (v.verdict == Verdict::holds) ++totals.holds;
-      if (v.verdict == Verdict::unknown) ++totals.unknown;
-      if (v.verdict != Verdict::fails) continue;
-      ++totals.fails;
-      ++row.violations[totals.id];
+      if (!count_verdict(totals, row, v.verdict, 1)) continue;
       const Graph& g = item.instance.graph;
       const Key key{g.edge_count(), g.vertex_count(), c.model.robots(), v.time, item.position, unit};
       if (totals.smallest && !(key < keys_[p])) continue;

@@ -16,6 +16,25 @@ Verdict ClaimTotals::verdict() const {
   return Verdict::not_applicable;
 }
 
+void mark_incomplete(SweepReport& report, const std::string& why) {
+  report.complete = false;
+  if (report.stopped_by.find(why) == std::string::npos)
+    report.stopped_by += (report.stopped_by.empty() ? "" : ",") + why;
+}
+
+bool count_verdict(ClaimTotals& totals, Row& row, Verdict verdict, Uint128 executions) {
+  if (verdict == Verdict::not_applicable) return false;
+  ++totals.instances;
+  totals.executions += executions;
+  if (verdict != Verdict::unknown) ++row.decided[totals.id];
+  if (verdict == Verdict::holds) ++totals.holds;
+  if (verdict == Verdict::unknown) ++totals.unknown;
+  if (verdict != Verdict::fails) return false;
+  ++totals.fails;
+  ++row.violations[totals.id];
+  return true;
+}
+
 namespace {
 
 // Returns true iff a is a smaller counterexample than b.
@@ -68,7 +87,7 @@ class Sweep {
     while (true) {
       if (stop_ || error_) return false;
       if (options_.deadline && std::chrono::steady_clock::now() > *options_.deadline) {
-        mark_incomplete("time-limit");
+        mark_incomplete(report_, "time-limit");
         stop_ = true;
         return false;
       }
@@ -79,12 +98,6 @@ class Sweep {
       ++report_.instances;
       return true;
     }
-  }
-
-  void mark_incomplete(const std::string& why) {
-    report_.complete = false;
-    if (report_.stopped_by.find(why) == std::string::npos)
-      report_.stopped_by += (report_.stopped_by.empty() ? "" : ",") + why;
   }
 
   void work() {
@@ -125,7 +138,7 @@ class Sweep {
       ++report_.searches;
       if (!r.complete) {
         ++row.incomplete;
-        mark_incomplete(r.stopped_by);
+        mark_incomplete(report_, r.stopped_by);
       }
       row.executions += r.summary.executions;
       row.states += r.summary.states;
@@ -137,15 +150,7 @@ class Sweep {
       for (std::size_t p = 0; p < r.properties.size(); ++p) {
         const PropertyResult& pr = r.properties[p];
         ClaimTotals& totals = report_.claims[p];
-        if (pr.verdict == Verdict::not_applicable) continue;
-        ++totals.instances;
-        totals.executions += r.summary.executions;
-        if (pr.verdict != Verdict::unknown) ++row.decided[totals.id];
-        if (pr.verdict == Verdict::holds) ++totals.holds;
-        if (pr.verdict == Verdict::unknown) ++totals.unknown;
-        if (pr.verdict != Verdict::fails) continue;
-        ++totals.fails;
-        ++row.violations[totals.id];
+        if (!count_verdict(totals, row, pr.verdict, r.summary.executions)) continue;
         FoundCounterexample found{item.instance.name, item.instance.family, item.instance.size,
                                   item.instance.graph, k, rules, *pr.counterexample, item.position};
         if (!totals.smallest || smaller(found, *totals.smallest)) totals.smallest = std::move(found);

@@ -42,10 +42,7 @@ InstanceFeed feed_of(const std::vector<SweepInstance>& all) {
 struct AllClaims {
   std::vector<const properties::Claim*> claims = properties::parse_claims("all");
   std::vector<const Property*> props = properties::properties_of(claims);
-  std::vector<ClaimLabel> labels;
-  AllClaims() {
-    for (const properties::Claim* c : claims) labels.push_back({c->id, scope_name(c->scope), c->statement});
-  }
+  std::vector<ClaimLabel> labels = properties::labels_of(claims);
 };
 
 // Returns the totals of the claim with this id.

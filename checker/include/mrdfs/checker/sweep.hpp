@@ -143,6 +143,16 @@ struct SweepReport {
   std::size_t jobs = 1;
 };
 
+// Marks the report incomplete, adding `why` ("max-states", "time-limit", ...)
+// to stopped_by once.
+void mark_incomplete(SweepReport& report, const std::string& why);
+
+// Counts a claim's verdict on one search (or one sampled run) covering
+// `executions` executions into the claim's totals and its row. Returns true
+// iff the verdict is `fails`; the caller then keeps the counterexample if it is
+// the smallest.
+bool count_verdict(ClaimTotals& totals, Row& row, Verdict verdict, Uint128 executions);
+
 // Searches every instance of the feed with every robot count and variant and
 // evaluates every property. Requires properties to be thread-safe (they are
 // stateless). Rethrows the first exception a worker hit (e.g. ModelLimit).

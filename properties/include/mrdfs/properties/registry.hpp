@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "mrdfs/checker/property.hpp"
+#include "mrdfs/checker/report.hpp"
 
 namespace mrdfs::properties {
 
@@ -33,5 +34,8 @@ std::vector<const Claim*> parse_claims(std::string_view list);
 
 // Returns the properties of the given claims, in the same order.
 std::vector<const checker::Property*> properties_of(std::span<const Claim* const> chosen);
+
+// Returns the report labels (id, scope, statement) of the given claims, in the same order.
+std::vector<checker::ClaimLabel> labels_of(std::span<const Claim* const> chosen);
 
 }  // namespace mrdfs::properties
