@@ -10,6 +10,9 @@
 // Holds: every pair agrees. Not applicable on graphs, r = 0, or on overflow.
 #include <fmt/format.h>
 
+#include <map>
+#include <tuple>
+
 #include "claims.hpp"
 #include "mrdfs/model/bounds.hpp"
 
@@ -39,7 +42,14 @@ class Lemma5 final : public checker::Property {
   }
 
   bool over_all_executions(const Model& model, const checker::InstanceSummary&) const override {
-    return !first_difference(recursion_, model.robots(), model.graph().radius());
+    // A sweep asks for the same few (k, r) on every instance; each thread
+    // remembers the pairs it has checked (O(k^3 r^2) work each) and their answer.
+    thread_local std::map<std::tuple<Lemma5Recursion, std::uint64_t, std::uint64_t>, bool> checked;
+    const auto key = std::tuple{recursion_, std::uint64_t{model.robots()}, std::uint64_t{model.graph().radius()}};
+    auto it = checked.find(key);
+    if (it == checked.end())
+      it = checked.emplace(key, !first_difference(recursion_, std::get<1>(key), std::get<2>(key))).first;
+    return it->second;
   }
   std::string explain_over_all(const Model& model, const checker::InstanceSummary&) const override {
     auto [k, r] = *first_difference(recursion_, model.robots(), model.graph().radius());
