@@ -5,12 +5,15 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <random>
 
 #include "commands.hpp"
 #include "mrdfs/checker/draw.hpp"
 #include "mrdfs/checker/trace.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/simulate.hpp"
+#include "mrdfs/model/events.hpp"
 #include "options.hpp"
 #include "output.hpp"
 
@@ -30,13 +33,86 @@ struct SimulateOptions {
   std::uint64_t max_steps = 0;
 };
 
+// Async: one run of events, the next event drawn by --policy (first: the
+// lowest robot acts first; random: any possible event, faults included).
+int run_simulate_events(const SimulateOptions& o, const Model& model) {
+  if (o.policy != "first" && o.policy != "random")
+    throw InputError("--policy " + o.policy + ": under async the policy is first or random (it chooses who acts)");
+  if (!o.trace.empty())
+    throw InputError("--trace: asynchronous runs are written in trace format v2 (one event per line), which "
+                     "`mrdfs simulate` does not write yet; use --dot-dir or --json");
+  const WorldLayout& L = model.layout();
+  const std::uint64_t max_events = o.max_steps ? o.max_steps : 16 * model.graph().edge_count() * model.robots() + 64;
+  std::mt19937_64 rng(o.seed);
+  const bool table = !o.json && !o.no_table;
+  if (table) std::cout << fmt::format("{:>6}  {:>5}  {:<6}  {}\n", "event", "robot", "kind", "what");
+  if (!o.dot_dir.empty()) make_directory(o.dot_dir);
+  World world;
+  EventRunSummary summary = run_events(
+      model, o.policy == "random" ? &rng : nullptr, max_events, world,
+      [&](const Event& e, const std::uint8_t* before, const std::uint8_t* after) {
+        static std::uint64_t n = 0;
+        ++n;
+        if (table) {
+          std::string what;
+          switch (e.kind) {
+            case EventKind::choose:
+              what = e.port == kNoPort ? fmt::format("terminates at {}", L.vertex(before, e.robot))
+                                       : fmt::format("at {} takes port {} (to {})", L.vertex(before, e.robot), e.port,
+                                                     model.graph().target(L.vertex(before, e.robot), e.port).neighbour);
+              break;
+            case EventKind::arrive:
+              what = fmt::format("{} > {}{}", L.vertex(before, e.robot), L.vertex(after, e.robot),
+                                 L.status(after, e.robot) == RobotStatus::active ? " (bounces back)" : "");
+              break;
+            case EventKind::crash: what = fmt::format("crashes at {}", L.vertex(before, e.robot)); break;
+            case EventKind::erase: what = fmt::format("finished mark of port {} at {} erased", e.port, e.vertex); break;
+          }
+          std::cout << fmt::format("{:>6}  {:>5}  {:<6}  {}\n", n,
+                                   e.kind == EventKind::erase ? std::string("-") : std::to_string(e.robot),
+                                   event_kind_name(e.kind), what);
+        }
+        if (!o.dot_dir.empty()) {
+          std::string path = fmt::format("{}/event-{:05}.dot", o.dot_dir, n);
+          write_file_atomically(path, [&](std::ostream& out) {
+            write_world_dot(out, model, after, fmt::format("event {}", n));
+          });
+        }
+      });
+  std::uint64_t total = 0;
+  for (std::uint64_t w : summary.work) total += w;
+  if (o.json) {
+    nlohmann::json j = {{"reading", model.rules().variant_name()}, {"complete", summary.complete},
+                        {"events", summary.events},                 {"work", summary.work},
+                        {"total_work", total},                      {"multiplicity", summary.multiplicity}};
+    std::vector<std::string> status;
+    for (RobotStatus st : summary.status)
+      status.push_back(st == RobotStatus::terminated ? "terminated" : st == RobotStatus::crashed ? "crashed" : "live");
+    j["status"] = status;
+    std::cout << j.dump() << '\n';
+  } else {
+    std::cout << fmt::format("{} ({}): {} after {} events; work (edge traversals) per robot:", model.rules().variant_name(),
+                             o.policy, summary.complete ? "every robot has terminated or crashed" : "stopped", summary.events);
+    for (std::size_t i = 0; i < summary.work.size(); ++i)
+      std::cout << fmt::format(" {}{}", summary.work[i], summary.status[i] == RobotStatus::crashed ? " (crashed)" : "");
+    std::cout << fmt::format(", total {}; 2e = {}\n", total, 2 * model.graph().edge_count());
+  }
+  return summary.complete ? 0 : 3;
+}
+
 int run_simulate(const SimulateOptions& o) {
   Graph graph = load_instance(o.graph_file, o.family);
   Rules rules = parse_rules(o.variant, o.algorithm);
   Model model(std::move(graph), o.robots, rules);
+  if (rules.async) return run_simulate_events(o, model);
   auto policy = make_policy(o.policy, o.seed);
   if (!policy) throw InputError("--policy " + o.policy + ": expected first, random or homogeneous");
+  const bool faults = rules.crash > 0 || rules.erase_finished > 0;
+  if (faults && !o.trace.empty())
+    throw InputError("--trace: runs with crashes or erasures are written in trace format v2, which `mrdfs "
+                     "simulate` does not write yet; use --dot-dir or --json");
   const std::uint64_t max_steps = o.max_steps ? o.max_steps : 8 * model.graph().edge_count() + 16;
+  std::mt19937_64 fault_rng(o.seed ^ 0x5EEDFA17u);
 
   std::unique_ptr<AtomicFile> trace;
   if (!o.trace.empty()) {
@@ -50,7 +126,11 @@ int run_simulate(const SimulateOptions& o) {
   World world;
   RunSummary summary = run_policy(model, *policy, max_steps, world, [&](const StepRecord& record,
                                                                         const std::uint8_t* w) {
-    if (table) print_step_table_row(std::cout, model, record, w);
+    if (table) {
+      for (RobotId r : record.crashed) std::cout << fmt::format("  (before t = {}: robot {} crashes)\n", record.time, r);
+      if (record.erased_slot != kNoSlot) std::cout << fmt::format("  (before t = {}: a finished mark is erased, port slot {})\n", record.time, record.erased_slot);
+      print_step_table_row(std::cout, model, record, w);
+    }
     if (trace) {
       TraceStep step{record.time, {}, record.choices};
       for (std::size_t i = 0; i < model.robots(); ++i)
@@ -65,7 +145,7 @@ int run_simulate(const SimulateOptions& o) {
         write_world_dot(out, model, w, fmt::format("t = {}", record.time));
       });
     }
-  });
+  }, faults && o.policy == "random" ? &fault_rng : nullptr);
   if (trace) {
     if (summary.complete) write_trace_end(trace->stream(), summary.exploration_time, summary.finish_times);
     trace->commit();
@@ -84,6 +164,9 @@ void register_simulate(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "simulate",
       "Run MR-DFS once under a deterministic policy and print each step and a summary.\n"
+      "Under async the run is a sequence of events (choose, arrive, crash, erase), one per line;\n"
+      "--policy random draws the interleaving, the crashes (crash:f) and the erasures\n"
+      "(erase-finished:m) from --seed, and first lets the lowest robot act first, without faults.\n"
       "The step table shows, for each time t, every robot's vertex and the move it makes\n"
       "(v>w pP k: from v to w through port P; k = e explore, r retreat by the original\n"
       "entrance edge, b bounce; 'done' = terminates now) and the finished marks made at t\n"

@@ -2,6 +2,7 @@
 add_library(mrdfs_model
   src/bounds.cpp
   src/errors.cpp
+  src/events.cpp
   src/graph.cpp
   src/optimum.cpp
   src/policy.cpp

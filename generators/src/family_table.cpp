@@ -160,7 +160,7 @@ std::vector<FamilyInfo> make_table() {
       [](Values v) {
         const std::size_t capacity = wide_tree_capacity(at(v, 1));
         return v[0] > capacity ? "e=" + std::to_string(v[0]) + " edges do not fit radius " +
-                                     std::to_string(v[1]) + " within degree 254 (expected e <= " +
+                                     std::to_string(v[1]) + " within degree " + std::to_string(kMaxDegree) + " (expected e <= " +
                                      std::to_string(capacity) + ")"
                                : fine();
       },

@@ -92,7 +92,7 @@ Graph long_tree(std::size_t edges, std::size_t branches, std::uint64_t seed) {
 }
 
 std::size_t wide_tree_capacity(std::size_t radius) {
-  // The root has at most 254 children, every other vertex at most 253.
+  // The root has at most kMaxDegree children, every other vertex at most kMaxDegree - 1.
   constexpr std::size_t kLimit = std::numeric_limits<std::size_t>::max() / kMaxDegree;
   std::size_t total = 0, level = kMaxDegree;
   for (std::size_t d = 1; d <= radius && total < kLimit; ++d) {
@@ -108,7 +108,7 @@ Graph wide_tree(std::size_t edges, std::size_t radius, std::uint64_t seed) {
   const std::size_t spine = std::min(radius, edges);
   std::vector<Vertex> parent(edges + 1, 0);
   std::vector<std::size_t> depth(edges + 1, 0), degree(edges + 1, 0);
-  std::vector<Vertex> open;  // the vertices of depth < radius and degree < 254
+  std::vector<Vertex> open;  // the vertices of depth < radius and degree < kMaxDegree
   for (std::size_t v = 1; v <= spine; ++v) {
     parent[v] = vertex(v - 1);
     depth[v] = v;

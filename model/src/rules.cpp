@@ -27,6 +27,18 @@ constexpr std::array kVariants{
                 "the device keeps per exit only \"a robot entered through it\" or its departure "
                 "count; each robot remembers its own entrance and last-left edges",
                 &Rules::compact_device},
+    RuleVariant{"async",
+                "no clock: one robot's event at a time (choose at a vertex, or arrive at the end of "
+                "an edge) in any interleaving; claims measure work (edge traversals), not time",
+                &Rules::async},
+    RuleVariant{"crash",
+                "crash:F: before any step (or event), any robot that has not terminated may crash and "
+                "stop forever where it is; at most F robots crash (F <= k - 1)",
+                nullptr, &Rules::crash, "crash:1"},
+    RuleVariant{"erase-finished",
+                "erase-finished:M: before any step (or event) an adversary may clear one finished mark "
+                "at any vertex, at most M times in a run (erase-finished:inf: no limit); no clock",
+                nullptr, &Rules::erase_finished, "erase-finished:1"},
 };
 
 constexpr std::array kMutations{
@@ -53,6 +65,15 @@ std::span<const RuleVariant> rule_variants() { return kVariants; }
 std::string Rules::variant_name() const {
   std::string name;
   for (const RuleVariant& v : kVariants) {
+    if (v.count != nullptr) {
+      const std::uint8_t n = this->*(v.count);
+      if (n == 0) continue;
+      if (!name.empty()) name += '+';
+      name += std::string(v.name) + ':' +
+              (v.count == &Rules::erase_finished && n == kUnboundedErasures ? std::string("inf")
+                                                                            : std::to_string(n));
+      continue;
+    }
     if (v.flag == nullptr || !(this->*(v.flag))) continue;
     if (!name.empty()) name += '+';
     name += v.name;
@@ -67,23 +88,63 @@ std::string Rules::variant_name() const {
   return name.empty() ? std::string("canonical") : name;
 }
 
-std::optional<Rules> parse_variant(std::string_view text, Algorithm algorithm) {
+namespace {
+
+// Parses the count of "crash:F" or "erase-finished:M" (0..254, or "inf" where
+// `unbounded` allows it); nullopt otherwise.
+std::optional<std::uint8_t> parse_count(std::string_view digits, bool unbounded) {
+  if (unbounded && digits == "inf") return Rules::kUnboundedErasures;
+  if (digits.empty() || digits.size() > 3) return std::nullopt;
+  unsigned n = 0;
+  for (char c : digits) {
+    if (c < '0' || c > '9') return std::nullopt;
+    n = n * 10 + static_cast<unsigned>(c - '0');
+  }
+  if (n > 254) return std::nullopt;
+  return static_cast<std::uint8_t>(n);
+}
+
+}  // namespace
+
+std::optional<Rules> parse_variant(std::string_view text, Algorithm algorithm, std::string* error) {
+  auto fail = [&](std::string why) -> std::optional<Rules> {
+    if (error) *error = std::move(why);
+    return std::nullopt;
+  };
   Rules rules;
   rules.algorithm = algorithm;
   if (text == "canonical") return rules;
-  while (!text.empty()) {
+  const std::string_view whole = text;
+  while (true) {
     std::size_t plus = text.find('+');
-    std::string_view name = text.substr(0, plus);
-    bool found = false;
-    for (const RuleVariant& v : kVariants) {
-      if (v.name == name && v.flag != nullptr) {
-        rules.*(v.flag) = true;
-        found = true;
-      }
+    std::string_view item = text.substr(0, plus);
+    std::size_t colon = item.find(':');
+    std::string_view name = item.substr(0, colon);
+    const RuleVariant* found = nullptr;
+    for (const RuleVariant& v : kVariants)
+      if (v.name == name && (v.flag != nullptr || v.count != nullptr)) found = &v;
+    if (found == nullptr)
+      return fail("unknown rule variant '" + std::string(item) + "' in '" + std::string(whole) + "'");
+    if (found->count != nullptr) {
+      const bool unbounded = found->count == &Rules::erase_finished;
+      std::optional<std::uint8_t> n;
+      if (colon != std::string_view::npos) n = parse_count(item.substr(colon + 1), unbounded);
+      if (!n)
+        return fail("'" + std::string(item) + "': " + std::string(name) + " takes a count, " +
+                    std::string(found->example) + (unbounded ? " (0 to 254, or inf)" : " (0 to 254)"));
+      rules.*(found->count) = *n;
+    } else {
+      if (colon != std::string_view::npos)
+        return fail("'" + std::string(item) + "': " + std::string(name) + " takes no count");
+      rules.*(found->flag) = true;
     }
-    if (!found) return std::nullopt;
-    text = plus == std::string_view::npos ? std::string_view{} : text.substr(plus + 1);
+    if (plus == std::string_view::npos) break;
+    text.remove_prefix(plus + 1);
   }
+  if (rules.async && rules.interleaved)
+    return fail("'" + std::string(whole) +
+                "': interleaved orders the arrivals and choices within one synchronous step, and "
+                "async has no steps");
   return rules;
 }
 

@@ -42,7 +42,7 @@ RunSummary summarize(const Model& model, const std::uint8_t* w, const EdgeUsage&
 }
 
 RunSummary run_policy(const Model& model, Policy& policy, std::uint64_t max_steps, World& world,
-                      const StepObserver& observe) {
+                      const StepObserver& observe, std::mt19937_64* faults) {
   world = model.genesis();
   EdgeUsage usage(model);
   std::uint64_t moves = 0, steps = 0;
@@ -51,12 +51,68 @@ RunSummary run_policy(const Model& model, Policy& policy, std::uint64_t max_step
   // the steps of time taken.
   while (!model.is_final(world.data()) && steps < max_steps) {
     bool genesis = model.layout().phase(world.data()) == Phase::genesis;
+    StepFaults drawn;
+    if (faults) {
+      drawn = random_faults(model, world.data(), *faults);
+      apply_faults(model, world.data(), drawn);
+    }
+    if (model.is_final(world.data())) {  // the last robots that could act crashed
+      ++steps;
+      break;
+    }
     policy_step(model, world.data(), policy, record);
+    record.crashed = drawn.crashed;
+    record.erased_slot = drawn.erased_slot;
     moves += usage.add(record);
     if (!genesis) ++steps;
     if (observe) observe(record, world.data());
   }
   return summarize(model, world.data(), usage, moves, steps);
+}
+
+}  // namespace mrdfs
+
+namespace mrdfs {
+
+EventRunSummary run_events(const Model& model, std::mt19937_64* rng, std::uint64_t max_events, World& world,
+                           const EventObserver& observe) {
+  const WorldLayout& L = model.layout();
+  const std::size_t k = model.robots();
+  world = model.genesis();
+  EventRunSummary summary;
+  summary.work.assign(k, 0);
+  std::vector<std::uint8_t> used(model.graph().edge_count() * k, 0);
+  EventEnumerator enumerator(model);
+  World before;
+  while (!model.is_final(world.data()) && summary.events < max_events) {
+    before = world;
+    Event e;
+    if (rng) {
+      e = random_event(model, world.data(), *rng);
+    } else {
+      bool found = false;
+      enumerator.for_each(world.data(), [&](const Event& candidate, std::span<const std::uint8_t>) {
+        if (!found && candidate.kind != EventKind::crash && candidate.kind != EventKind::erase) {
+          e = candidate;
+          found = true;
+        }
+      });
+      apply_event(model, world.data(), e);
+    }
+    ++summary.events;
+    if (e.kind == EventKind::arrive) {
+      ++summary.work[e.robot];
+      used[model.graph().target(L.vertex(before.data(), e.robot), L.next_port(before.data(), e.robot)).edge * k +
+           e.robot] = 1;
+    }
+    if (observe) observe(e, before.data(), world.data());
+  }
+  summary.complete = model.is_final(world.data());
+  summary.multiplicity.assign(model.graph().edge_count(), 0);
+  for (std::size_t edge = 0; edge < summary.multiplicity.size(); ++edge)
+    for (std::size_t i = 0; i < k; ++i) summary.multiplicity[edge] += used[edge * k + i];
+  for (std::size_t i = 0; i < k; ++i) summary.status.push_back(L.status(world.data(), i));
+  return summary;
 }
 
 }  // namespace mrdfs

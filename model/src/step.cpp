@@ -26,25 +26,26 @@ Port vertex_entrance(const Model& model, const std::uint8_t* w, Vertex v) {
 
 }  // namespace
 
+Port move_robot(const Model& model, std::uint8_t* w, RobotId i) {
+  const WorldLayout& L = model.layout();
+  const PortTarget& t = model.graph().target(L.vertex(w, i), L.next_port(w, i));
+  L.set_vertex(w, i, t.neighbour);
+  L.set_next_port(w, i, kNoPort);
+  return t.back;
+}
+
 void move_robots(const Model& model, std::uint8_t* w, Port* arrival_ports) {
   const WorldLayout& L = model.layout();
-  const Graph& g = model.graph();
   if (L.phase(w) == Phase::genesis) {
     L.set_phase(w, Phase::running);
     for (std::size_t i = 0; i < L.robots; ++i) arrival_ports[i] = kNoPort;
     return;
   }
-  L.set_time(w, L.time(w) + 1);
-  for (std::size_t i = 0; i < L.robots; ++i) {
-    if (L.status(w, i) != RobotStatus::active) {
-      arrival_ports[i] = kNoPort;
-      continue;
-    }
-    const PortTarget& t = g.target(L.vertex(w, i), L.next_port(w, i));
-    L.set_vertex(w, i, t.neighbour);
-    L.set_next_port(w, i, kNoPort);
-    arrival_ports[i] = t.back;
-  }
+  // Without a clock (erase-finished) the time stays 0: it is no part of the state.
+  if (model.rules().timed()) L.set_time(w, L.time(w) + 1);
+  for (std::size_t i = 0; i < L.robots; ++i)
+    arrival_ports[i] = L.status(w, i) == RobotStatus::active ? move_robot(model, w, static_cast<RobotId>(i))
+                                                              : kNoPort;
 }
 
 Arrival arrive(const Model& model, std::uint8_t* w, RobotId i, Port x) {
@@ -137,6 +138,44 @@ Choice choice_kind(const Model& model, const std::uint8_t* w, RobotId i, Port p)
   return p == retreat_port(model, w, i) ? Choice::retreat : Choice::explore;
 }
 
+namespace {
+
+// Whether p at v may ever be eligible again: not the original entrance edge of
+// any robot (entrances are never erased; finished marks may be, under
+// erase-finished). Under others-entrances-eligible every port may be.
+bool may_become_eligible(const Model& model, const std::uint8_t* w, Vertex v, Port p) {
+  const WorldLayout& L = model.layout();
+  const Graph& g = model.graph();
+  if (model.rules().mutation == Mutation::others_entrances_eligible && model.rules().algorithm == Algorithm::graph)
+    return true;
+  const std::uint8_t f = L.flags(w, g.first_slot(v) + p);
+  if (model.rules().algorithm == Algorithm::tree) return (f & kVertexEntrance) == 0;
+  if (model.rules().compact_device) return (f & kEntered) == 0;
+  for (std::size_t r = 0; r < L.robots; ++r)
+    if (L.entrance(w, r, v) == p) return false;
+  return true;
+}
+
+// Under erase-finished:inf a run may go on for ever, and the departure
+// counters with it. The rules compare departures(v, .) only among the edges
+// eligible at v, so subtracting one constant from every edge that may become
+// eligible at v again changes no choice: the model keeps their minimum at 0,
+// and a run that repeats its moves repeats its worlds (a cycle, not an
+// overflow).
+void shift_departures(const Model& model, std::uint8_t* w, Vertex v) {
+  const WorldLayout& L = model.layout();
+  const Graph& g = model.graph();
+  unsigned low = 0x100;
+  for (Port q = 0; q < g.degree(v); ++q)
+    if (may_become_eligible(model, w, v, q)) low = std::min<unsigned>(low, L.departures(w, g.first_slot(v) + q));
+  if (low == 0 || low == 0x100) return;
+  for (Port q = 0; q < g.degree(v); ++q)
+    if (may_become_eligible(model, w, v, q))
+      L.departures(w, g.first_slot(v) + q) = static_cast<std::uint8_t>(L.departures(w, g.first_slot(v) + q) - low);
+}
+
+}  // namespace
+
 void announce(const Model& model, std::uint8_t* w, RobotId i, Port p) {
   const WorldLayout& L = model.layout();
   const Graph& g = model.graph();
@@ -153,6 +192,7 @@ void announce(const Model& model, std::uint8_t* w, RobotId i, Port p) {
         throw ModelLimit("departure counter of port " + std::to_string(p) + " at vertex " +
                          std::to_string(v) + " would exceed 255");
       ++d;
+      if (model.rules().erase_finished == Rules::kUnboundedErasures) shift_departures(model, w, v);
       break;
     }
     case Choice::retreat:

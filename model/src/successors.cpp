@@ -30,12 +30,63 @@ SuccessorEnumerator::SuccessorEnumerator(const Model& model, Enumeration how)
   assignment_.resize(k_);
   used_.resize(k_);
   allowed_.resize(max_degree + 1);
+  faulted_.resize(bytes);
+  MRDFS_INVARIANT(!model.rules().async, "the step enumerator is for synchronous rules (async: EventEnumerator)");
 }
 
-bool SuccessorEnumerator::find(const std::uint8_t* world, std::span<const Port> joint_move, std::uint8_t* out) {
+bool SuccessorEnumerator::faults_possible(const std::uint8_t* world) const {
+  const WorldLayout& L = model_.layout();
+  if (L.phase(world) != Phase::running) return false;
+  if (crash_budget(model_, world) > 0)
+    for (std::size_t i = 0; i < k_; ++i)
+      if (model_.live(world, i)) return true;
+  return erasure_possible(model_, world);
+}
+
+std::size_t SuccessorEnumerator::count(const std::uint8_t* world) {
+  if (faults_possible(world)) return for_each(world, [](std::span<const Port>, std::span<const std::uint8_t>) {});
+  if (!prepare(world)) return 0;
+  std::size_t n = 1;
+  for (const Group& g : groups_) n *= g.option_count;
+  return n;
+}
+
+bool SuccessorEnumerator::select(std::span<const Port> joint_move) {
+  for (std::size_t gi = 0; gi < groups_.size(); ++gi) {
+    const Group& g = groups_[gi];
+    bool found = false;
+    for (std::uint32_t o = 0; o < g.option_count && !found; ++o) {
+      const Port* option = options_.data() + g.first_option + o * g.robot_count;
+      bool same = true;
+      for (std::size_t j = 0; j < g.robot_count && same; ++j) {
+        RobotId r = group_robots_[g.first_robot + j];
+        same = arrival_[r] == Arrival::bounce || option[j] == joint_move[r];
+      }
+      if (same) {
+        odometer_[gi] = o;
+        found = true;
+      }
+    }
+    if (!found) return false;
+  }
+  return true;
+}
+
+bool SuccessorEnumerator::find(const std::uint8_t* world, std::span<const Port> joint_move, std::uint8_t* out,
+                               std::uint32_t erased_slot) {
+  if (!faults_possible(world)) {
+    // Straight to the one successor: each group's option for its robots.
+    faults_ = StepFaults{};
+    if (erased_slot != kNoSlot || !prepare(world) || !select(joint_move)) return false;
+    build(world);
+    if (!std::equal(joint_move_.begin(), joint_move_.end(), joint_move.begin(), joint_move.end())) return false;
+    std::copy(out_.begin(), out_.end(), out);
+    return true;
+  }
   bool found = false;
   for_each(world, [&](std::span<const Port> jm, std::span<const std::uint8_t> s) {
-    if (!found && std::equal(jm.begin(), jm.end(), joint_move.begin(), joint_move.end())) {
+    if (!found && faults_.erased_slot == erased_slot &&
+        std::equal(jm.begin(), jm.end(), joint_move.begin(), joint_move.end())) {
       std::copy(s.begin(), s.end(), out);
       found = true;
     }
@@ -44,8 +95,12 @@ bool SuccessorEnumerator::find(const std::uint8_t* world, std::span<const Port> 
 }
 
 bool SuccessorEnumerator::prepare(const std::uint8_t* world) {
-  if (model_.is_final(world)) return false;
   const WorldLayout& L = model_.layout();
+  // The same world as last time (the equivalence claims and certification
+  // ask about the successors of one world many times): nothing to redo.
+  if (prepared_valid_ && std::equal(world, world + L.bytes, prepared_.begin())) return prepared_result_;
+  prepared_valid_ = false;
+  if (model_.is_final(world)) return false;
   std::copy(world, world + L.bytes, post_.begin());
   move_robots(model_, post_.data(), arrival_port_.data());
   const bool interleaved = model_.rules().interleaved;
@@ -92,6 +147,9 @@ bool SuccessorEnumerator::prepare(const std::uint8_t* world) {
   if (interleaved)
     for (std::size_t i = 0; i < k_; ++i)
       arrival_[i] = arrive(model_, post_.data(), static_cast<RobotId>(i), arrival_port_[i]);
+  prepared_.assign(world, world + L.bytes);
+  prepared_valid_ = true;
+  prepared_result_ = true;
   return true;
 }
 

@@ -29,6 +29,12 @@ Model::Model(Graph graph, std::size_t robots, Rules rules)
     throw InputError("Algorithm 2 runs on trees only, and this graph has " +
                      std::to_string(graph_.vertex_count()) + " vertices and " +
                      std::to_string(graph_.edge_count()) + " edges");
+  if (rules_.crash >= robots)
+    throw InputError("crash:" + std::to_string(rules_.crash) + " lets " + std::to_string(rules_.crash) +
+                     " robots crash, but k = " + std::to_string(robots) +
+                     ": at least one must survive (crash:f needs f <= k - 1)");
+  if (rules_.async && rules_.interleaved)
+    throw InputError("async with interleaved: interleaved orders one synchronous step, and async has no steps");
   layout_ = WorldLayout(graph_.vertex_count(), graph_.slot_count(), robots);
 }
 
@@ -42,13 +48,19 @@ World Model::genesis() const {
       layout_.entrance(w.data(), i, v) = kNotVisited;
       layout_.last_left(w.data(), i, v) = kNoPort;
     }
+    if (rules_.async) {
+      // The time-0 arrival at root (SEMANTICS.md step 4), then ready to choose.
+      layout_.entrance(w.data(), i, graph_.root()) = kNoEntrance;
+      layout_.set_status(w.data(), i, RobotStatus::ready);
+    }
   }
+  if (rules_.async) layout_.set_phase(w.data(), Phase::running);
   return w;
 }
 
 bool Model::is_final(const std::uint8_t* world) const {
   for (std::size_t i = 0; i < layout_.robots; ++i)
-    if (layout_.status(world, i) == RobotStatus::active) return false;
+    if (live(world, i)) return false;
   return layout_.phase(world) == Phase::running;
 }
 

@@ -217,9 +217,9 @@ TEST(RandomFamilies, WideTreesHaveExactlyTheirRadiusAndManyLeaves) {
     EXPECT_GE(leaves(g), 50u);
   }
   EXPECT_EQ(wide_tree(2, 3, 1).radius(), 2u);  // min(radius, e)
-  EXPECT_EQ(wide_tree(254, 1, 1), star(254));  // radius 1 fills the root
-  EXPECT_EQ(wide_tree_capacity(1), 254u);
-  EXPECT_EQ(wide_tree_capacity(2), 254u + 254u * 253u);
+  EXPECT_EQ(wide_tree(253, 1, 1), star(253));  // radius 1 fills the root
+  EXPECT_EQ(wide_tree_capacity(1), 253u);
+  EXPECT_EQ(wide_tree_capacity(2), 253u + 253u * 252u);
   const Graph full = wide_tree(wide_tree_capacity(2), 2, 1);
   EXPECT_EQ(max_degree(full), kMaxDegree);
 }

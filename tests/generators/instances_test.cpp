@@ -48,7 +48,7 @@ std::vector<Instance> all_instances(const std::vector<std::string>& specs) {
 TEST(InstanceLanguage, BadSpecsNameTheTokenAndWhatWasExpected) {
   EXPECT_EQ(parse_error("trees:e=1..x"), "trees:e=1..x: 'x' is not a number (expected e=N or e=A..B)");
   EXPECT_EQ(parse_error("trees"), "trees: e is missing (expected e=N or e=A..B)");
-  EXPECT_EQ(parse_error("trees:e=300"), "trees:e=300: e=300 is out of range (expected e in 0..254)");
+  EXPECT_EQ(parse_error("trees:e=300"), "trees:e=300: e=300 is out of range (expected e in 0..253)");
   EXPECT_EQ(parse_error("trees:e=5..3"), "trees:e=5..3: '5..3' is an empty range (expected A..B with A <= B)");
   EXPECT_EQ(parse_error("trees:x=3"),
             "trees:x=3: 'x' is not a parameter of trees (expected e=..., index=I)");

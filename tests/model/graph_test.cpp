@@ -80,10 +80,10 @@ TEST(Graph, RejectsBadRootsAndEndpoints) {
 
 TEST(Graph, RejectsDegreeAboveTheModelLimit) {
   std::vector<Edge> star;
-  for (Vertex v = 1; v <= 255; ++v) star.push_back({0, v});
-  EXPECT_THROW(Graph::from_edges(256, star), ModelLimit);
+  for (Vertex v = 1; v <= 254; ++v) star.push_back({0, v});
+  EXPECT_THROW(Graph::from_edges(255, star), ModelLimit);
   star.pop_back();
-  EXPECT_EQ(Graph::from_edges(255, star).degree(0), 254u);
+  EXPECT_EQ(Graph::from_edges(254, star).degree(0), 253u);
 }
 
 }  // namespace

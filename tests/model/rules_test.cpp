@@ -8,11 +8,15 @@ namespace {
 
 TEST(Rules, EveryNamedVariantParsesToItsFlagAndBack) {
   for (const RuleVariant& v : rule_variants()) {
-    auto rules = parse_variant(v.name);
-    ASSERT_TRUE(rules.has_value()) << v.name;
-    EXPECT_EQ(rules->variant_name(), v.name);
+    const std::string_view name = v.example.empty() ? v.name : v.example;
+    auto rules = parse_variant(name);
+    ASSERT_TRUE(rules.has_value()) << name;
+    EXPECT_EQ(rules->variant_name(), name);
     if (v.flag) {
       EXPECT_TRUE((*rules).*(v.flag)) << v.name;
+    }
+    if (v.count) {
+      EXPECT_EQ((*rules).*(v.count), 1) << v.name;
     }
   }
 }

@@ -24,8 +24,9 @@ using RobotId = std::uint8_t;
 
 // A port value that names no edge: "none", e.g. the original entrance at root.
 inline constexpr Port kNoPort = 0xFF;
-// The largest degree the compact state can represent (ports 0..253).
-inline constexpr std::size_t kMaxDegree = 254;
+// The largest degree the compact state can represent (ports 0..252; 0xFD..0xFF
+// are marks: kCrashed, kNoEntrance, kNoPort).
+inline constexpr std::size_t kMaxDegree = 253;
 
 struct Edge {
   Vertex u;
@@ -48,7 +49,7 @@ class Graph {
   // Builds the graph on vertices 0..vertex_count-1 with the given edges, in
   // order (edge i has id i; ports follow this order). Throws InputError naming
   // `source` for a self-loop, a repeated edge, an endpoint out of range, a root
-  // out of range, a disconnected graph, zero vertices, or a degree above 254.
+  // out of range, a disconnected graph, zero vertices, or a degree above 253.
   static Graph from_edges(std::size_t vertex_count, std::vector<Edge> edges, Vertex root = 0,
                           const std::string& source = "graph");
 

@@ -64,6 +64,8 @@ struct StepRecord {
   std::vector<Port> arrival_port;     // the port each robot arrived through
   std::vector<Arrival> arrival;       // how each arrival was classified
   StepChoices choices;                // the announcements, by vertex
+  std::vector<RobotId> crashed;       // robots that crashed before the step (crash:f)
+  std::uint32_t erased_slot = 0xFFFFFFFFu;  // the finished mark cleared before it (erase-finished), or none
 };
 
 // Performs one step of `world` in place, resolving every choice with the

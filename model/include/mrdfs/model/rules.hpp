@@ -4,6 +4,7 @@
 // `rule_variants()` below.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
@@ -52,26 +53,50 @@ struct Rules {
   bool compact_device = false;
   // A seeded fault (mutation analysis only).
   Mutation mutation = Mutation::none;
-  // Room for the fault models (crash, erase-finished) and async: later issues.
+
+  // The readings beyond the synchronous model (SEMANTICS.md, "Beyond the
+  // synchronous model").
+  // async: no clock; one robot's event (choose or arrive) at a time, in any
+  // interleaving.
+  bool async = false;
+  // crash:f: at most f robots crash (stop forever where they are).
+  std::uint8_t crash = 0;
+  // erase-finished:m: an adversary clears at most m finished marks
+  // (kUnboundedErasures: erase-finished:inf, no limit and no budget in the state).
+  std::uint8_t erase_finished = 0;
+
+  static constexpr std::uint8_t kUnboundedErasures = 0xFF;
 
   friend bool operator==(const Rules&, const Rules&) = default;
 
+  // Returns true iff the world carries a clock: synchronous steps and no
+  // erasures. Without one the state space may have cycles (SEMANTICS.md:
+  // "The clock is then no part of the state").
+  bool timed() const { return !async && erase_finished == 0; }
+
   // The variant's name as listed in rule_variants(), e.g. "canonical",
-  // "literal-bounce", or "literal-bounce+interleaved" for a combination.
+  // "literal-bounce", or "literal-bounce+interleaved" or "async+crash:1" for a
+  // combination.
   std::string variant_name() const;
 };
 
 struct RuleVariant {
   std::string_view name;
   std::string_view summary;
-  bool Rules::*flag;  // nullptr for "canonical"
+  bool Rules::*flag;                      // nullptr for "canonical" and the counted readings
+  std::uint8_t Rules::*count = nullptr;   // crash:f, erase-finished:m
+  std::string_view example = {};          // a name that parses, e.g. "crash:1" (empty: `name`)
 };
 
 // The table of named rule variants (SEMANTICS.md, "Named rule variants").
 std::span<const RuleVariant> rule_variants();
 
-// Parses "canonical" or a '+'-separated list of variant names; nullopt if a
-// name is unknown (the caller reports it as bad input).
-std::optional<Rules> parse_variant(std::string_view text, Algorithm algorithm = Algorithm::graph);
+// Parses "canonical" or a '+'-separated list of variant names ("crash:F",
+// "erase-finished:M" or "erase-finished:inf" for the counted readings); nullopt
+// if a name is unknown, a count is not a number from 0 to 254, or the
+// combination has no meaning (async with interleaved). If `error` is given it
+// receives a sentence naming the offending text.
+std::optional<Rules> parse_variant(std::string_view text, Algorithm algorithm = Algorithm::graph,
+                                   std::string* error = nullptr);
 
 }  // namespace mrdfs

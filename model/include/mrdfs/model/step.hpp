@@ -14,6 +14,10 @@
 
 namespace mrdfs {
 
+// A joint-move entry for a robot that crashes before the step (crash:f): it
+// takes no edge, now or ever.
+inline constexpr Port kCrashed = 0xFD;
+
 // How a robot's arrival at a vertex is classified (SEMANTICS.md step 2).
 enum class Arrival : std::uint8_t {
   none,         // the robot did not move (it has terminated)
@@ -29,9 +33,14 @@ enum class Choice : std::uint8_t {
   terminate,  // no eligible edge, at root: the robot terminates
 };
 
+// Moves robot i (active) through its next port to the neighbour and returns
+// the port it arrives by there (step 1 for one robot; async: the travel of an
+// arrive event).
+Port move_robot(const Model& model, std::uint8_t* world, RobotId i);
+
 // Step 1. Requires a world that is not final. Moves every active robot through
-// its next port, advances time by one (a genesis world only becomes running, at
-// time 0, and its robots do not move) and writes each robot's arrival port
+// its next port, advances time by one (not without a clock: Rules::timed(); a
+// genesis world only becomes running, at time 0, and its robots do not move) and writes each robot's arrival port
 // (kNoPort for a robot that did not traverse an edge) into arrival_ports[0..k).
 void move_robots(const Model& model, std::uint8_t* world, Port* arrival_ports);
 

@@ -21,6 +21,13 @@
 //    eligible port. Interleaved rules always use `literal`.
 // The two are cross-checked in tests/model/successors_test.cpp.
 //
+// Under crash:f and erase-finished:m the faults come before a step
+// (SEMANTICS.md): every set of crashes within the budget and every erasure (or
+// none) is listed, each followed by every joint move of the step. A robot
+// that crashes before the step has kCrashed in the joint move; the erasure of
+// the successor being visited is `erased_slot()`. The fault-free successors
+// come first.
+//
 // Steady state is allocation-free: all buffers belong to the enumerator and
 // only grow.
 #pragma once
@@ -29,6 +36,7 @@
 #include <span>
 #include <vector>
 
+#include "mrdfs/model/events.hpp"
 #include "mrdfs/model/step.hpp"
 #include "mrdfs/model/world.hpp"
 
@@ -41,21 +49,38 @@ class SuccessorEnumerator {
   // Requires model to outlive the enumerator.
   explicit SuccessorEnumerator(const Model& model, Enumeration how = Enumeration::fast);
 
-  // Calls visit(joint_move, successor) once per distinct joint move from
-  // `world` (none if it is final). joint_move[i] is the port robot i takes in
-  // the next step (kNoPort: it has terminated). Both spans are valid only
-  // during the call. Returns the number of successors.
+  // Calls visit(joint_move, successor) once per distinct joint move (and
+  // faults) from `world` (none if it is final). joint_move[i] is the port
+  // robot i takes in the next step (kNoPort: it has terminated or crashed
+  // earlier; kCrashed: it crashes now). Both spans are valid only during the
+  // call. Returns the number of successors. Requires a synchronous model.
   template <class Visit>
   std::size_t for_each(const std::uint8_t* world, Visit&& visit);
 
+  // During a visit: the slot whose finished mark was erased before this
+  // successor's step (kNoSlot: none).
+  std::uint32_t erased_slot() const { return faults_.erased_slot; }
+
   // Copies into `out` the successor of `world` whose joint move is
-  // `joint_move` and returns true, or returns false if the model allows no
-  // such joint move. `out` must hold layout().bytes bytes.
-  bool find(const std::uint8_t* world, std::span<const Port> joint_move, std::uint8_t* out);
+  // `joint_move` (with the erasure `erased_slot`, kNoSlot for none) and
+  // returns true, or returns false if the model allows no such joint move.
+  // `out` must hold layout().bytes bytes.
+  bool find(const std::uint8_t* world, std::span<const Port> joint_move, std::uint8_t* out,
+            std::uint32_t erased_slot = kNoSlot);
+
+  // Returns the number of successors of `world` without building them (as
+  // for_each would count them).
+  std::size_t count(const std::uint8_t* world);
 
   const Model& model() const { return model_; }
 
  private:
+  // The successors of one step from `world`, with no faults before it.
+  template <class Visit>
+  std::size_t for_each_step(const std::uint8_t* world, Visit& visit);
+  // Returns true iff some fault may happen before the next step of `world`.
+  bool faults_possible(const std::uint8_t* world) const;
+
   struct Group {
     Vertex vertex;
     std::uint32_t first_robot;    // index into group_robots_
@@ -75,6 +100,9 @@ class SuccessorEnumerator {
   void add_option(Group& group, const Port* ports);
   // Writes the successor for the current odometer position into out_.
   void build(const std::uint8_t* world);
+  // After prepare: sets the odometer to the options that give `joint_move`;
+  // false if some group has no such option.
+  bool select(std::span<const Port> joint_move);
 
   const Model& model_;
   Enumeration how_;
@@ -99,10 +127,63 @@ class SuccessorEnumerator {
   std::vector<std::uint8_t> stack_;
   std::vector<std::uint8_t> used_;
   std::vector<Port> allowed_;
+  // Faults: the world after them, the faults of the successor being visited.
+  std::vector<std::uint8_t> faulted_;
+  StepFaults faults_;
+  std::vector<RobotId> live_;
+  // The world prepare() last prepared, and its result.
+  std::vector<std::uint8_t> prepared_;
+  bool prepared_valid_ = false;
+  bool prepared_result_ = false;
 };
 
 template <class Visit>
 std::size_t SuccessorEnumerator::for_each(const std::uint8_t* world, Visit&& visit) {
+  faults_ = StepFaults{};
+  if (!faults_possible(world)) return for_each_step(world, visit);
+  const WorldLayout& L = model_.layout();
+  live_.clear();
+  for (std::size_t i = 0; i < k_; ++i)
+    if (model_.live(world, i)) live_.push_back(static_cast<RobotId>(i));
+  const std::size_t budget = crash_budget(model_, world);
+  const bool erasing = erasure_possible(model_, world);
+  std::size_t count = 0;
+  // Every crash set within the budget (as a bit mask over the live robots), and
+  // for each, no erasure or one of every finished mark.
+  for (std::uint64_t mask = 0; mask < (std::uint64_t{1} << live_.size()); ++mask) {
+    if (static_cast<std::size_t>(__builtin_popcountll(mask)) > budget) continue;
+    for (std::uint32_t slot = kNoSlot;; slot = slot == kNoSlot ? 0 : slot + 1) {
+      if (slot != kNoSlot && (!erasing || slot >= L.slots)) break;
+      if (slot != kNoSlot && !(L.flags(world, slot) & kFinished)) continue;
+      faults_.crashed.clear();
+      for (std::size_t b = 0; b < live_.size(); ++b)
+        if (mask >> b & 1) faults_.crashed.push_back(live_[b]);
+      faults_.erased_slot = slot;
+      std::copy(world, world + L.bytes, faulted_.begin());
+      apply_faults(model_, faulted_.data(), faults_);
+      auto mark = [&](std::span<const Port> move, std::span<const std::uint8_t> successor) {
+        for (RobotId r : faults_.crashed) joint_move_[r] = kCrashed;
+        (void)move;  // joint_move_ itself, with the crashes marked
+        visit(std::span<const Port>(joint_move_.data(), k_), successor);
+      };
+      if (model_.is_final(faulted_.data())) {
+        // The crashes stopped the last robots that could act: the step moves nobody.
+        std::copy(faulted_.begin(), faulted_.end(), out_.begin());
+        move_robots(model_, out_.data(), arrival_port_.data());
+        std::fill(joint_move_.begin(), joint_move_.end(), kNoPort);
+        ++count;
+        mark(joint_move_, out_);
+      } else {
+        count += for_each_step(faulted_.data(), mark);
+      }
+    }
+  }
+  faults_ = StepFaults{};
+  return count;
+}
+
+template <class Visit>
+std::size_t SuccessorEnumerator::for_each_step(const std::uint8_t* world, Visit& visit) {
   if (!prepare(world)) return 0;
   std::size_t count = 0;
   const std::size_t groups = groups_.size();

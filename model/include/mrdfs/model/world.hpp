@@ -3,7 +3,9 @@
 // The checker stores millions of worlds, so a world is a fixed-length array of
 // bytes whose layout depends only on the instance (n vertices, e edges, k robots):
 //
-//   header   8 bytes       time (u32), phase (u8: 0 = genesis, 1 = running), 3 zero bytes
+//   header   8 bytes       time (u32), phase (u8: 0 = genesis, 1 = running), crashes so far (u8),
+//                          erasures so far (u8; 0 under erase-finished:inf), async: 1 iff the last
+//                          event was an erasure (one erasure per point), else 0
 //   ports    4e bytes      per port slot (2e slots, see Graph::first_slot): flags (u8), departures (u8)
 //   robots   k * (12 + 2n) per robot: vertex (u32), next port (u8), status (u8), 2 zero bytes,
 //                          finish time (u32); then per vertex: original entrance (u8), last left (u8)
@@ -35,7 +37,11 @@ inline constexpr std::uint8_t kVertexEntrance = 4;  // Algorithm 2: x is v's ori
 inline constexpr Port kNotVisited = 0xFF;  // robot has never been at v
 inline constexpr Port kNoEntrance = 0xFE;  // robot has been at v and entered no edge (root)
 
-enum class RobotStatus : std::uint8_t { active = 0, terminated = 1 };
+// active: the robot has chosen its next edge (synchronous: it traverses it in
+// the next step; async: it is travelling through it). ready (async only): it
+// stands at a vertex and must choose. crashed (crash:f): it stopped forever
+// where it was, at its vertex, or on the edge through next_port (async).
+enum class RobotStatus : std::uint8_t { active = 0, terminated = 1, ready = 2, crashed = 3 };
 enum class Phase : std::uint8_t { genesis = 0, running = 1 };
 
 inline constexpr std::size_t kMaxRobots = 254;
@@ -66,6 +72,14 @@ struct WorldLayout {
   void set_time(std::uint8_t* w, std::uint32_t t) const { store32(w, t); }
   Phase phase(const std::uint8_t* w) const { return static_cast<Phase>(w[4]); }
   void set_phase(std::uint8_t* w, Phase p) const { w[4] = static_cast<std::uint8_t>(p); }
+  // The fault budgets used so far (crash:f, erase-finished:m).
+  std::uint8_t crashes(const std::uint8_t* w) const { return w[5]; }
+  void set_crashes(std::uint8_t* w, std::uint8_t n) const { w[5] = n; }
+  std::uint8_t erasures(const std::uint8_t* w) const { return w[6]; }
+  void set_erasures(std::uint8_t* w, std::uint8_t n) const { w[6] = n; }
+  // Async: the last event was an erasure, so the adversary must wait for a robot's event.
+  bool just_erased(const std::uint8_t* w) const { return w[7] != 0; }
+  void set_just_erased(std::uint8_t* w, bool b) const { w[7] = b ? 1 : 0; }
 
   std::uint8_t& flags(std::uint8_t* w, std::size_t slot) const { return w[kHeaderBytes + 2 * slot]; }
   std::uint8_t flags(const std::uint8_t* w, std::size_t slot) const { return w[kHeaderBytes + 2 * slot]; }
@@ -120,8 +134,9 @@ using World = std::vector<std::uint8_t>;
 // An instance of the model: graph, root, k robots and rules. Immutable.
 class Model {
  public:
-  // Requires nothing; throws InputError if robots < 1 or > 254, or if
-  // Algorithm 2 is asked for on a graph that is not a tree.
+  // Requires nothing; throws InputError if robots < 1 or > 254, if
+  // Algorithm 2 is asked for on a graph that is not a tree, or if crash:f has
+  // f >= robots (at least one robot survives).
   Model(Graph graph, std::size_t robots, Rules rules = {});
 
   const Graph& graph() const { return graph_; }
@@ -130,13 +145,23 @@ class Model {
   const WorldLayout& layout() const { return layout_; }
 
   // Returns the genesis world: time 0, all robots at root, before announcing.
+  // Under async every robot is ready at root, its time-0 arrival applied
+  // (SEMANTICS.md: "At the start all k robots are ready at root").
   World genesis() const;
 
-  // Returns true iff every robot has terminated (the world has no successor).
+  // Returns true iff every robot has terminated or crashed (no robot can act;
+  // with no erasure left to make, the world has no successor).
   bool is_final(const std::uint8_t* world) const;
 
-  // Returns the exploration time t_c of a final world (the last finishing time).
+  // Returns the exploration time t_c of a final world (the last finishing
+  // time of a robot that terminated; 0 without a clock).
   std::uint32_t exploration_time(const std::uint8_t* world) const;
+
+  // Returns true iff robot i can still act: it has neither terminated nor crashed.
+  bool live(const std::uint8_t* world, std::size_t robot) const {
+    RobotStatus s = layout_.status(world, robot);
+    return s == RobotStatus::active || s == RobotStatus::ready;
+  }
 
   // Returns true iff port p is eligible at v: not finished at v and not the
   // original entrance edge of any robot to v (SEMANTICS.md; per the rules'
