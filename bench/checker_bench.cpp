@@ -39,7 +39,7 @@ void tree_sweep(benchmark::State& state) {
   std::vector<mrdfs::Model> models;
   for (const mrdfs::Graph& g : trees(edges)) models.emplace_back(g, robots);
   std::uint64_t states = 0;
-  mrdfs::Uint128 executions = 0;
+  mrdfs::checker::Count executions = 0;
   for (auto _ : state) {
     for (const mrdfs::Model& model : models) {
       mrdfs::checker::SearchResult r = mrdfs::checker::search(model, properties, options);
@@ -52,7 +52,7 @@ void tree_sweep(benchmark::State& state) {
   state.counters["states"] =
       benchmark::Counter(static_cast<double>(states), benchmark::Counter::kAvgIterations);
   state.counters["executions"] =
-      benchmark::Counter(static_cast<double>(executions), benchmark::Counter::kAvgIterations);
+      benchmark::Counter(executions.finite() ? executions.value().convert_to<double>() : 0.0, benchmark::Counter::kAvgIterations);
 }
 
 BENCHMARK(tree_sweep)

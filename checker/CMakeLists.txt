@@ -7,9 +7,16 @@ add_library(mrdfs_checker
   src/live.cpp
   src/trace.cpp
   src/search.cpp
+  src/untimed_search.cpp
+  src/engine.cpp
+  src/state.cpp
+  src/canonical.cpp
+  src/automorphisms.cpp
+  src/count.cpp
+  src/pool.cpp
   src/sweep.cpp
   src/report.cpp
 )
 add_library(mrdfs::checker ALIAS mrdfs_checker)
 target_include_directories(mrdfs_checker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mrdfs_checker PUBLIC mrdfs::model nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
+target_link_libraries(mrdfs_checker PUBLIC mrdfs::model nlohmann_json::nlohmann_json Threads::Threads PRIVATE fmt::fmt)

@@ -1,6 +1,8 @@
 // Shared option parsing (see options.hpp).
 #include "options.hpp"
 
+#include "mrdfs/generators/automorphisms.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -16,20 +18,22 @@ namespace mrdfs::cli {
 Rules parse_rules(const std::string& variant, int algorithm) {
   if (algorithm != 1 && algorithm != 2)
     throw InputError(fmt::format("--algorithm {}: expected 1 (graphs) or 2 (trees)", algorithm));
-  auto rules = parse_variant(variant, static_cast<Algorithm>(algorithm));
+  std::string why;
+  auto rules = parse_variant(variant, static_cast<Algorithm>(algorithm), &why);
   if (!rules) {
     std::string names;
-    for (const RuleVariant& v : rule_variants()) names += (names.empty() ? "" : ", ") + std::string(v.name);
-    throw InputError(fmt::format("--variant {}: unknown rule variant (expected one of {}, or several "
-                                 "joined by '+')",
-                                 variant, names));
+    for (const RuleVariant& v : rule_variants())
+      names += (names.empty() ? "" : ", ") + std::string(v.example.empty() ? v.name : v.example);
+    throw InputError(fmt::format("--variant {}: {} (expected one of {}, or several joined by '+')", variant, why,
+                                 names));
   }
   return *rules;
 }
 
 std::string variant_help() {
   std::string text = "Rule variant (SEMANTICS.md); several may be joined by '+':";
-  for (const RuleVariant& v : rule_variants()) text += fmt::format("\n  {:<15} {}", v.name, v.summary);
+  for (const RuleVariant& v : rule_variants())
+    text += fmt::format("\n  {:<17} {}", v.example.empty() ? v.name : v.example, v.summary);
   return text;
 }
 
@@ -98,6 +102,8 @@ checker::InstanceFeed instance_feed(const std::vector<std::string>& specs) {
     out.size = instance.size;
     out.name = std::move(instance.name);
     out.graph = std::move(instance.graph);
+    out.automorphisms.clear();
+    if (!out.graph.is_tree()) out.automorphisms = generators::root_fixing_automorphisms(out.graph);
     return true;
   };
 }
@@ -118,13 +124,15 @@ std::vector<Rules> parse_variants(const std::string& text) {
   while (true) {
     const std::size_t comma = rest.find(',');
     const std::string name(rest.substr(0, comma));
-    std::optional<Rules> rules = parse_variant(name);
+    std::string why;
+    std::optional<Rules> rules = parse_variant(name, Algorithm::graph, &why);
     if (!rules) {
       std::string names;
-      for (const RuleVariant& v : rule_variants()) names += (names.empty() ? "" : ", ") + std::string(v.name);
-      throw InputError(fmt::format("--variant {}: unknown rule variant '{}' (expected a comma-separated list of "
-                                   "{}, or several joined by '+')",
-                                   text, name, names));
+      for (const RuleVariant& v : rule_variants())
+        names += (names.empty() ? "" : ", ") + std::string(v.example.empty() ? v.name : v.example);
+      throw InputError(fmt::format("--variant {}: {} (expected a comma-separated list of {}, or several joined "
+                                   "by '+')",
+                                   text, why, names));
     }
     out.push_back(*rules);
     if (comma == std::string_view::npos) break;

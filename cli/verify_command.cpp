@@ -46,7 +46,7 @@ struct VerifyOptions {
   std::string claims = "all";
   std::size_t jobs = 0;
   std::string json_out;
-  std::string reductions = "robot-symmetry";
+  std::string reductions = "robot-symmetry,automorphisms,partial-order";
   std::uint64_t max_states = 0;
   double time_limit = 0;
   std::string counterexamples_dir;
@@ -70,6 +70,16 @@ nlohmann::json read_report(const std::string& path) {
 // Writes one counterexample as DIR/<claim>.trace.jsonl (the end line only if
 // it ends in a final world) and its violating world drawn as DIR/<claim>.dot.
 void write_counterexample(const std::string& dir, const std::string& claim, const checker::FoundCounterexample& found) {
+  if (found.rules.async || found.rules.crash > 0 || found.rules.erase_finished > 0) {
+    // Events and faults need trace format v2, which is not written yet: the
+    // counterexample is in the JSON report, and here in words.
+    write_file_atomically(dir + "/" + claim + ".txt", [&](std::ostream& out) {
+      out << claim << ": " << checker::counterexample_summary(found) << ": " << found.counterexample.explanation
+          << "\n(the trace of this reading needs trace format v2, which mrdfs does not write yet; the events are in "
+             "the --json report)\n";
+    });
+    return;
+  }
   Model model(found.graph, found.robots, found.rules);
   SuccessorEnumerator enumerator(model);
   World world = model.genesis();
@@ -224,7 +234,8 @@ void register_verify(CLI::App& app) {
   cmd->add_option("--claims", o->claims, claim_help)->capture_default_str();
   cmd->add_option("--jobs", o->jobs, "Worker threads (default: the number of cores)");
   cmd->add_option("--json", o->json_out, "Write the JSON report (docs/report-format.md) to this file");
-  cmd->add_option("--reductions", o->reductions, "Reductions: 'none' or robot-symmetry")->capture_default_str();
+  cmd->add_option("--reductions", o->reductions, "Reductions: 'none' or a comma-separated list of robot-symmetry, automorphisms, partial-order (async only; "
+                  "execution counts are then not counted)")->capture_default_str();
   cmd->add_option("--max-states", o->max_states, "Stop a search after this many states (0: no limit)");
   cmd->add_option("--time-limit", o->time_limit, "Stop the sweep after this many seconds (0: no limit)");
   cmd->add_option("--counterexamples", o->counterexamples_dir,

@@ -16,8 +16,9 @@ ExecutionMonitor::ExecutionMonitor(const Model& model, std::span<const Property*
     if (!property->applies(model)) {
       verdict.verdict = Verdict::not_applicable;
     } else {
-      running.shared = property->shared_monitor_bytes(model);
-      running.per_robot = property->robot_monitor_bytes(model);
+      // One execution: its monitors are exact (nothing to join).
+      running.shared = property->exact_shared_monitor_bytes(model);
+      running.per_robot = property->exact_robot_monitor_bytes(model);
       running.bytes.assign(running.shared + running.per_robot * model.robots(), 0);
       property->start(model, genesis, running.monitor());
     }
@@ -42,7 +43,7 @@ void ExecutionMonitor::step(const std::uint8_t* before, std::span<const Port> jo
     verdicts_[p].time = model_.layout().time(after);
     verdicts_[p].explanation = r.property->explain_step(
         model_, before, joint_move, after,
-        ConstMonitor(Monitor{scratch_.data(), scratch_.data() + r.shared, r.per_robot}));
+        ConstMonitor(Monitor{scratch_.data(), scratch_.data() + r.shared, r.per_robot, true}));
   }
 }
 

@@ -11,8 +11,12 @@
 namespace mrdfs::checker {
 
 std::string counterexample_summary(const FoundCounterexample& found) {
-  return fmt::format("{}, k={}, {}, t={}", found.instance, found.robots, found.rules.variant_name(),
-                     found.counterexample.time);
+  const Counterexample& cx = found.counterexample;
+  // Under async a counterexample is counted in events, not steps; a lasso
+  // says where its loop starts.
+  std::string length = found.rules.async ? fmt::format("events={}", cx.events.size()) : fmt::format("t={}", cx.time);
+  if (cx.loop_start) length += fmt::format(", loop from {}", *cx.loop_start);
+  return fmt::format("{}, k={}, {}, {}", found.instance, found.robots, found.rules.variant_name(), length);
 }
 
 namespace {
@@ -68,8 +72,9 @@ void print_claims_table(std::ostream& out, const SweepReport& report, const std:
                      report.complete ? "" : ", INCOMPLETE (stopped by " + report.stopped_by + ")");
   for (const ClaimTotals& t : report.claims)
     if (t.smallest)
-      out << fmt::format("{} fails on {}: {}\n", t.id, counterexample_summary(*t.smallest),
-                         t.smallest->counterexample.explanation);
+      out << fmt::format("{} {} {}: {}\n", t.id,
+                         t.quantifier == Quantifier::existential ? "is confirmed by a run of" : "fails on",
+                         counterexample_summary(*t.smallest), t.smallest->counterexample.explanation);
 }
 
 namespace {

@@ -1,11 +1,17 @@
-// The exhaustive search of one instance (see search.hpp for the method).
+// The exhaustive search of one instance under a timed reading: layers by
+// time, memory bounded by the widest layer (see search.hpp for the method).
 //
-// States live in one arena of fixed-length byte strings: the world, then the
-// shared monitor bytes of every property, then per robot the robot monitor
-// bytes of every property. Only the layer being built is hashed: worlds of
-// different layers differ in their time, so they never merge. Each state keeps
-// its parent's index; the number of joint-move sequences reaching a state is
-// kept only for the current and the next layer.
+// A layer is stored in kPartitions partitions chosen by the state's hash,
+// each an arena of fixed-length records (the state: world, identity monitors,
+// join monitors) with an open-addressing table of record indices, the number
+// of histories reaching each state (128 bits, or arbitrary precision past
+// that), and the least key (parent's index in its layer, successor ordinal)
+// that reached it. Threads expand slices of the current layer and insert into
+// the next layer's partitions under a lock per partition; sorting each
+// partition by key afterwards makes the next layer's order, and so every
+// index, parent link and first violation, independent of the threads.
+// Once a layer is expanded only its parent links (index and hash, 12 bytes a
+// state) are kept.
 #include "mrdfs/checker/search.hpp"
 
 #include <algorithm>
@@ -13,9 +19,13 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <mutex>
+#include <numeric>
+#include <unordered_map>
 
+#include "engine.hpp"
+#include "mrdfs/checker/pool.hpp"
 #include "mrdfs/model/errors.hpp"
-#include "mrdfs/model/step.hpp"
 
 namespace mrdfs::checker {
 
@@ -32,22 +42,31 @@ std::string_view verdict_name(Verdict verdict) {
 std::string_view scope_name(Scope scope) { return scope == Scope::trees ? "trees" : "graphs"; }
 
 namespace {
-constexpr std::array<std::string_view, 1> kReductionNames{"robot-symmetry"};
+constexpr std::array<std::string_view, 3> kReductionNames{"robot-symmetry", "automorphisms", "partial-order"};
 }  // namespace
 
 std::span<const std::string_view> reduction_names() { return kReductionNames; }
 
-std::string Reductions::names() const { return robot_symmetry ? "robot-symmetry" : "none"; }
+std::string Reductions::names() const {
+  std::string out;
+  const bool on[3] = {robot_symmetry, automorphisms, partial_order};
+  for (std::size_t i = 0; i < 3; ++i)
+    if (on[i]) out += (out.empty() ? "" : ",") + std::string(kReductionNames[i]);
+  return out.empty() ? "none" : out;
+}
 
 std::optional<Reductions> parse_reductions(std::string_view text) {
-  Reductions r;
-  r.robot_symmetry = false;
+  Reductions r{false, false, false};
   if (text == "none") return r;
   while (!text.empty()) {
     std::size_t comma = text.find(',');
     std::string_view name = text.substr(0, comma);
-    if (name == "robot-symmetry")
+    if (name == kReductionNames[0])
       r.robot_symmetry = true;
+    else if (name == kReductionNames[1])
+      r.automorphisms = true;
+    else if (name == kReductionNames[2])
+      r.partial_order = true;
     else
       return std::nullopt;
     if (comma == std::string_view::npos) break;
@@ -58,446 +77,418 @@ std::optional<Reductions> parse_reductions(std::string_view text) {
 
 namespace {
 
-constexpr std::uint32_t kNoState = std::numeric_limits<std::uint32_t>::max();
+using BigInt = boost::multiprecision::cpp_int;
 
-// Returns a 64-bit hash of `bytes` bytes (multiply-rotate over 8-byte words).
-std::uint64_t hash_bytes(const std::uint8_t* p, std::size_t bytes) {
-  std::uint64_t h = 0x243F6A8885A308D3ull ^ bytes;
-  std::size_t i = 0;
-  for (; i + 8 <= bytes; i += 8) {
-    std::uint64_t w;
-    std::memcpy(&w, p + i, 8);
-    h = (h ^ w) * 0x9E3779B97F4A7C15ull;
-    h ^= h >> 29;
-  }
-  if (i < bytes) {
-    std::uint64_t w = 0;
-    std::memcpy(&w, p + i, bytes - i);
-    h = (h ^ w) * 0x9E3779B97F4A7C15ull;
-  }
-  h ^= h >> 32;
-  h *= 0xD6E8FEB86659FD93ull;
-  h ^= h >> 32;
-  return h;
+constexpr std::size_t kPartitions = 64;
+constexpr std::size_t kChunkStates = 1024;
+constexpr std::uint32_t kEmpty = std::numeric_limits<std::uint32_t>::max();
+// Layers smaller than this are expanded by one thread.
+constexpr std::size_t kParallelLayer = 2048;
+constexpr std::size_t kStatesPerChunk = 512;
+
+// The number of histories into a state: 128 bits while it fits.
+struct CountView {
+  Uint128 small = 0;
+  const BigInt* big = nullptr;
+};
+
+BigInt big_of(Uint128 n) {
+  BigInt high = static_cast<std::uint64_t>(n >> 64);
+  return (high << 64) + static_cast<std::uint64_t>(n);
 }
 
-// Where each applicable property's monitor lives inside a state.
-struct StateLayout {
-  std::size_t world_bytes = 0;
-  std::size_t robots = 0;
-  std::size_t block_bytes = 0;     // the world's robot block
-  std::size_t robots_offset = 0;   // of the world's robot blocks
-  std::size_t shared_offset = 0;   // == world_bytes
-  std::size_t robot_monitor_offset = 0;
-  std::size_t robot_stride = 0;    // monitor bytes per robot, all properties
-  std::size_t bytes = 0;
-  std::vector<std::size_t> shared_at;  // per property
-  std::vector<std::size_t> robot_at;   // per property, inside the stride
+// One partition of a layer.
+struct Part {
+  std::size_t record = 0;
+  std::vector<std::unique_ptr<std::uint8_t[]>> chunks;
+  std::uint32_t size = 0;
+  std::vector<std::uint32_t> table;
+  std::size_t mask = 0;
+  std::vector<Uint128> paths;
+  std::unordered_map<std::uint32_t, BigInt> big;
+  std::vector<std::uint64_t> key, hash;
+  std::mutex lock;
 
-  Monitor monitor(std::uint8_t* state, std::size_t p) const {
-    return Monitor{state + shared_offset + shared_at[p], state + robot_monitor_offset + robot_at[p],
-                   robot_stride};
+  std::uint8_t* at(std::uint32_t i) { return chunks[i / kChunkStates].get() + (i % kChunkStates) * record; }
+  CountView count(std::uint32_t i) const {
+    auto it = big.find(i);
+    return it == big.end() ? CountView{paths[i], nullptr} : CountView{0, &it->second};
   }
-  ConstMonitor monitor(const std::uint8_t* state, std::size_t p) const {
-    return monitor(const_cast<std::uint8_t*>(state), p);
+  void reset() {
+    if (std::size_t{size} * 8 < table.size()) {
+      // Few states: clear their slots only.
+      for (std::uint32_t i = 0; i < size; ++i) {
+        std::size_t slot = hash[i] & mask;
+        while (table[slot] != i) slot = (slot + 1) & mask;
+        table[slot] = kEmpty;
+      }
+    } else {
+      std::fill(table.begin(), table.end(), kEmpty);
+    }
+    size = 0;
+    paths.clear();
+    big.clear();
+    key.clear();
+    hash.clear();
+  }
+  void add(std::uint32_t i, const CountView& c) {
+    if (!c.big) {
+      auto it = big.find(i);
+      if (it == big.end()) {
+        Uint128 r;
+        if (!__builtin_add_overflow(paths[i], c.small, &r)) {
+          paths[i] = r;
+          return;
+        }
+        it = big.emplace(i, big_of(paths[i])).first;
+      }
+      it->second += big_of(c.small);
+      return;
+    }
+    auto it = big.find(i);
+    if (it == big.end()) it = big.emplace(i, big_of(paths[i])).first;
+    it->second += *c.big;
+  }
+  void grow() {
+    const std::size_t capacity = table.empty() ? 16 : table.size() * 2;
+    table.assign(capacity, kEmpty);
+    mask = capacity - 1;
+    for (std::uint32_t i = 0; i < size; ++i) {
+      std::size_t h = hash[i] & mask;
+      while (table[h] != kEmpty) h = (h + 1) & mask;
+      table[h] = i;
+    }
   }
 };
 
-// The search of one instance with its scratch buffers.
-class Search {
+class TimedSearch final : public Engine {
  public:
-  Search(const Model& model, std::span<const Property* const> properties, const SearchOptions& options)
-      : model_(model), properties_(properties), options_(options), enumerator_(model, options.enumeration) {
-    const WorldLayout& L = model.layout();
-    layout_.world_bytes = L.bytes;
-    layout_.robots = L.robots;
-    layout_.block_bytes = L.block_bytes;
-    layout_.robots_offset = L.robots_offset;
-    layout_.shared_offset = L.bytes;
-    std::size_t shared = 0, stride = 0;
-    for (const Property* p : properties) {
-      bool on = p->applies(model);
-      applies_.push_back(on);
-      layout_.shared_at.push_back(shared);
-      layout_.robot_at.push_back(stride);
-      if (on) {
-        shared += p->shared_monitor_bytes(model);
-        stride += p->robot_monitor_bytes(model);
-        if (p->observes_steps()) step_properties_.push_back(applies_.size() - 1);
-      }
-    }
-    layout_.robot_monitor_offset = L.bytes + shared;
-    layout_.robot_stride = stride;
-    layout_.bytes = L.bytes + shared + stride * L.robots;
-    current_.resize(layout_.bytes);
-    next_.resize(layout_.bytes);
-    order_.resize(L.robots);
-    failure_.resize(properties.size());
-  }
-
+  using Engine::Engine;
   SearchResult run();
 
  private:
-  struct Failure {
-    bool found = false;
-    bool at_step = false;
-    std::uint32_t parent = kNoState;  // at_step: the state before the violating step
-    std::uint32_t state = kNoState;   // the violating state (its canonical form)
-    std::string explanation;
+  struct Layer {
+    std::array<Part, kPartitions> parts;
+    std::vector<std::uint64_t> order;  // global index -> (partition << 32 | local index)
+    std::uint8_t* state(std::uint32_t g) { return parts[order[g] >> 32].at(static_cast<std::uint32_t>(order[g])); }
+    CountView count(std::uint32_t g) const {
+      return parts[order[g] >> 32].count(static_cast<std::uint32_t>(order[g]));
+    }
+    std::size_t size() const { return order.size(); }
+  };
+  struct Links {
+    std::vector<std::uint32_t> parent;
+    std::vector<std::uint64_t> hash;
+  };
+  // What one worker found while expanding a layer.
+  struct Local {
+    BigInt executions = 0;
+    std::uint64_t final_states = 0;
+    bool any_final = false;
+    std::uint32_t min_time = 0, max_time = 0;
+    std::uint32_t min_state = 0, max_state = 0;
+    std::vector<Seen> seen;
+    bool stopped = false;
   };
 
-  static constexpr std::size_t kChunkShift = 10;  // 1024 states per arena chunk
-  static constexpr std::size_t kChunkMask = (std::size_t{1} << kChunkShift) - 1;
+  void insert(Layer& next, const std::uint8_t* state, const CountView& count, std::uint64_t key);
+  void expand_range(Layer& current, Layer& next, std::uint32_t layer, std::uint32_t begin, std::uint32_t end,
+                    std::size_t worker, Local& local);
+  void finish_layer(Layer& next);
+  std::vector<std::uint32_t> chain(std::uint32_t layer, std::uint32_t state) const;
+  ConcretePath read_chain(std::uint32_t layer, std::uint32_t state, std::optional<std::uint32_t> ordinal);
+  std::optional<Counterexample> read_seen(std::size_t p, const Seen& s);
+  bool needs_exact_rerun(std::size_t p) const;
 
-  const std::uint8_t* state(std::uint32_t index) const {
-    return chunks_[index >> kChunkShift].get() + (index & kChunkMask) * layout_.bytes;
-  }
-  // Returns the arena slot of the next new state; chunks never move, so
-  // pointers to stored states stay valid while states are added.
-  std::uint8_t* tail() {
-    const std::size_t index = parent_.size();
-    if ((index >> kChunkShift) >= chunks_.size())
-      chunks_.push_back(std::make_unique_for_overwrite<std::uint8_t[]>((kChunkMask + 1) * layout_.bytes));
-    return chunks_[index >> kChunkShift].get() + (index & kChunkMask) * layout_.bytes;
-  }
-  void genesis_state(std::uint8_t* out) const;
-  // Copies the monitors of `from` into `to`, whose world is already written.
-  void carry_monitors(const std::uint8_t* from, std::uint8_t* to) const {
-    std::memcpy(to + layout_.world_bytes, from + layout_.world_bytes, layout_.bytes - layout_.world_bytes);
-  }
-  // Writes into `to` the canonical representative of `from` under the active
-  // reductions (`to` and `from` do not overlap).
-  void canonicalize(const std::uint8_t* from, std::uint8_t* to);
-  // Inserts the state written at tail() into the next layer, or merges it
-  // with an equal one; returns its index.
-  std::uint32_t insert_tail(std::uint32_t parent, Uint128 paths);
-  void grow_table();
-  bool limit_hit(std::uint64_t expanded);
-  // Returns the joint moves of a concrete execution prefix reaching the class
-  // of `target`; if `violating` names a property, the last step is a step of
-  // `via` into `target` that violates it. `last` receives the concrete final world state.
-  // `before` receives the concrete state before the last step.
-  std::vector<std::vector<Port>> path_to(std::uint32_t target, std::uint32_t via, std::size_t violating,
-                                         std::vector<std::uint8_t>& last, std::vector<std::uint8_t>& before);
-  // Applies the step properties to `after` (monitors already copied) and
-  // lists the properties the step violates in failed_now_.
-  void apply_steps(const std::uint8_t* before, std::span<const Port> move, std::uint8_t* after);
-
-  const Model& model_;
-  std::span<const Property* const> properties_;
-  SearchOptions options_;
-  SuccessorEnumerator enumerator_;
-  StateLayout layout_;
-  std::vector<bool> applies_;
-  std::vector<std::size_t> step_properties_;
-  std::vector<std::uint8_t> failed_now_;
-
-  std::vector<std::unique_ptr<std::uint8_t[]>> chunks_;
-  std::vector<std::uint32_t> parent_;
-  std::vector<Uint128> current_paths_, next_paths_;
-  std::uint32_t next_begin_ = 0;
-  std::vector<std::uint32_t> table_;
-  std::size_t table_mask_ = 0;
-  std::size_t next_count_ = 0;
-
-  std::vector<std::uint8_t> current_, next_;
-  std::vector<std::uint32_t> order_;
-  std::vector<Failure> failure_;
-  std::string stopped_by_;
+  std::vector<Links> links_;
+  std::uint64_t stored_ = 0;
+  std::vector<std::vector<std::uint32_t>> sorted_;
 };
 
-void Search::genesis_state(std::uint8_t* out) const {
-  World g = model_.genesis();
-  std::memset(out, 0, layout_.bytes);
-  std::memcpy(out, g.data(), g.size());
-  for (std::size_t p = 0; p < properties_.size(); ++p)
-    if (applies_[p]) properties_[p]->start(model_, out, layout_.monitor(out, p));
-}
-
-// Returns true iff block a orders before block b: words compared as
-// integers, a total order that is equality exactly when the bytes are equal
-// (any such order gives a canonical representative; it need not be memcmp's).
-inline bool block_less(const std::uint8_t* a, const std::uint8_t* b, std::size_t bytes) {
-  std::size_t i = 0;
-  for (; i + 8 <= bytes; i += 8) {
-    std::uint64_t x, y;
-    std::memcpy(&x, a + i, 8);
-    std::memcpy(&y, b + i, 8);
-    if (x != y) return x < y;
-  }
-  for (; i < bytes; ++i)
-    if (a[i] != b[i]) return a[i] < b[i];
-  return false;
-}
-
-void Search::canonicalize(const std::uint8_t* from, std::uint8_t* to) {
-  const std::size_t k = layout_.robots;
-  if (!options_.reductions.robot_symmetry || k < 2) {
-    std::memcpy(to, from, layout_.bytes);
-    return;
-  }
-  const std::size_t block = layout_.block_bytes, stride = layout_.robot_stride;
-  const std::uint8_t* blocks = from + layout_.robots_offset;
-  const std::uint8_t* monitors = from + layout_.robot_monitor_offset;
-  auto less = [&](std::uint32_t a, std::uint32_t b) {
-    const std::uint8_t* x = blocks + a * block;
-    const std::uint8_t* y = blocks + b * block;
-    if (block_less(x, y, block)) return true;
-    if (block_less(y, x, block)) return false;
-    return stride != 0 && block_less(monitors + a * stride, monitors + b * stride, stride);
-  };
-  bool sorted = true;
-  for (std::uint32_t i = 1; i < k && sorted; ++i)
-    if (less(i, i - 1)) sorted = false;
-  if (sorted) {
-    std::memcpy(to, from, layout_.bytes);
-    return;
-  }
-  for (std::uint32_t i = 0; i < k; ++i) order_[i] = i;
-  // Insertion sort: k is small.
-  for (std::size_t i = 1; i < k; ++i) {
-    std::uint32_t x = order_[i];
-    std::size_t j = i;
-    while (j > 0 && less(x, order_[j - 1])) {
-      order_[j] = order_[j - 1];
-      --j;
-    }
-    order_[j] = x;
-  }
-  const std::size_t blocks_end = layout_.robots_offset + k * block;
-  std::memcpy(to, from, layout_.robots_offset);
-  for (std::size_t i = 0; i < k; ++i) std::memcpy(to + layout_.robots_offset + i * block, blocks + order_[i] * block, block);
-  std::memcpy(to + blocks_end, from + blocks_end, layout_.robot_monitor_offset - blocks_end);
-  for (std::size_t i = 0; i < k; ++i)
-    std::memcpy(to + layout_.robot_monitor_offset + i * stride, monitors + order_[i] * stride, stride);
-}
-
-void Search::grow_table() {
-  std::size_t capacity = table_.empty() ? 256 : table_.size() * 2;
-  table_.assign(capacity, kNoState);
-  table_mask_ = capacity - 1;
-  for (std::uint32_t i = next_begin_; i < parent_.size(); ++i) {
-    std::size_t h = hash_bytes(state(i), layout_.bytes) & table_mask_;
-    while (table_[h] != kNoState) h = (h + 1) & table_mask_;
-    table_[h] = i;
-  }
-}
-
-std::uint32_t Search::insert_tail(std::uint32_t parent, Uint128 paths) {
-  if (2 * (next_count_ + 1) > table_.size()) grow_table();
-  const std::uint8_t* s = tail();
-  std::size_t h = hash_bytes(s, layout_.bytes) & table_mask_;
-  // A slot holding a state of an earlier layer is free: indices only grow,
-  // so the table needs no clearing between layers.
-  while (table_[h] != kNoState && table_[h] >= next_begin_) {
-    std::uint32_t i = table_[h];
-    if (std::memcmp(state(i), s, layout_.bytes) == 0) {
-      next_paths_[i - next_begin_] += paths;
-      return i;
-    }
-    h = (h + 1) & table_mask_;
-  }
-  MRDFS_INVARIANT(parent_.size() < kNoState, "more than 2^32-1 states");
-  std::uint32_t index = static_cast<std::uint32_t>(parent_.size());
-  parent_.push_back(parent);
-  next_paths_.push_back(paths);
-  table_[h] = index;
-  ++next_count_;
-  return index;
-}
-
-bool Search::limit_hit(std::uint64_t expanded) {
-  const SearchLimits& limits = options_.limits;
-  if (limits.max_states != 0 && parent_.size() > limits.max_states) {
-    stopped_by_ = "max-states";
-    return true;
-  }
-  if (limits.deadline && (expanded & 1023) == 0 && std::chrono::steady_clock::now() > *limits.deadline) {
-    stopped_by_ = "time-limit";
-    return true;
-  }
-  return false;
-}
-
-void Search::apply_steps(const std::uint8_t* before, std::span<const Port> move, std::uint8_t* after) {
-  failed_now_.clear();
-  for (std::size_t p : step_properties_)
-    if (!properties_[p]->step(model_, before, move, after, layout_.monitor(after, p)))
-      failed_now_.push_back(static_cast<std::uint8_t>(p));
-}
-
-std::vector<std::vector<Port>> Search::path_to(std::uint32_t target, std::uint32_t via, std::size_t violating,
-                                               std::vector<std::uint8_t>& last, std::vector<std::uint8_t>& before) {
-  // The chain of canonical states from genesis.
-  std::vector<std::uint32_t> chain;
-  std::uint32_t end = via != kNoState ? via : target;
-  for (std::uint32_t i = end; i != kNoState; i = parent_[i]) chain.push_back(i);
-  std::reverse(chain.begin(), chain.end());
-  if (via != kNoState) chain.push_back(target);
-
-  std::vector<std::vector<Port>> moves;
-  std::vector<std::uint8_t> concrete(layout_.bytes), found(layout_.bytes), candidate(layout_.bytes),
-      canonical(layout_.bytes);
-  genesis_state(concrete.data());
-  before = concrete;
-  for (std::size_t c = 1; c < chain.size(); ++c) {
-    const std::uint8_t* want = state(chain[c]);
-    const bool last_step = c + 1 == chain.size();
-    bool ok = false;
-    std::vector<Port> move_found;
-    enumerator_.for_each(concrete.data(), [&](std::span<const Port> move, std::span<const std::uint8_t> succ) {
-      if (ok) return;
-      std::memcpy(candidate.data(), succ.data(), succ.size());
-      carry_monitors(concrete.data(), candidate.data());
-      bool violates = false;
-      for (std::size_t p : step_properties_)
-        if (!properties_[p]->step(model_, concrete.data(), move, candidate.data(), layout_.monitor(candidate.data(), p)))
-          violates |= p == violating;
-      if (last_step && via != kNoState && !violates) return;
-      canonicalize(candidate.data(), canonical.data());
-      if (std::memcmp(canonical.data(), want, layout_.bytes) != 0) return;
-      ok = true;
-      found = candidate;
-      move_found.assign(move.begin(), move.end());
-    });
-    MRDFS_INVARIANT(ok, "counterexample path: no concrete successor reaches the next canonical state");
-    moves.push_back(std::move(move_found));
-    before = concrete;
-    concrete.swap(found);
-  }
-  last = concrete;
-  return moves;
-}
-
-SearchResult Search::run() {
-  SearchResult result;
-  result.reductions = options_.reductions;
-  InstanceSummary& summary = result.summary;
-  std::uint32_t max_final = kNoState, min_final = kNoState;
-  bool any_final = false;
-
-  genesis_state(current_.data());
-  next_begin_ = 0;
-  next_paths_.clear();
-  canonicalize(current_.data(), tail());
-  insert_tail(kNoState, 1);
-
-  bool stopped = false;
-  std::uint64_t expanded = 0;
-
-  while (next_count_ > 0 && !stopped) {
-    // The next layer becomes the current one.
-    const std::uint32_t begin = next_begin_;
-    const std::uint32_t end = static_cast<std::uint32_t>(parent_.size());
-    current_paths_.swap(next_paths_);
-    next_paths_.clear();
-    next_begin_ = end;
-    next_count_ = 0;
-
-    for (std::uint32_t s = begin; s < end; ++s) {
-      if (limit_hit(expanded)) {
-        stopped = true;
-        break;
+void TimedSearch::insert(Layer& next, const std::uint8_t* state, const CountView& count, std::uint64_t key) {
+  const std::size_t identity = layout_.identity_bytes;
+  const std::uint64_t h = hash_bytes(state, identity);
+  Part& part = next.parts[h >> 58];
+  std::unique_lock<std::mutex> guard(part.lock, std::defer_lock);
+  if (options_.pool) guard.lock();
+  if (2 * (std::size_t{part.size} + 1) > part.table.size()) part.grow();
+  std::size_t slot = h & part.mask;
+  while (part.table[slot] != kEmpty) {
+    const std::uint32_t i = part.table[slot];
+    if (part.hash[i] == h) {
+      std::uint8_t* s = part.at(i);
+      if (std::memcmp(s, state, identity) == 0) {
+        part.add(i, count);
+        part.key[i] = std::min(part.key[i], key);
+        if (layout_.has_join()) join_monitors(layout_, state, s);
+        return;
       }
-      ++expanded;
-      const std::uint8_t* const current = state(s);
-      const Uint128 paths = current_paths_[s - begin];
-      if (model_.is_final(current)) {
-        summary.executions += paths;
-        const std::uint32_t t = model_.exploration_time(current);
-        if (!any_final || t < summary.min_exploration_time) {
-          summary.min_exploration_time = t;
-          min_final = s;
+    }
+    slot = (slot + 1) & part.mask;
+  }
+  MRDFS_INVARIANT(part.size < kEmpty, "more than 2^32-1 states in one partition of a layer");
+  const std::uint32_t i = part.size++;
+  if (i / kChunkStates >= part.chunks.size())
+    part.chunks.push_back(std::make_unique_for_overwrite<std::uint8_t[]>(kChunkStates * part.record));
+  std::memcpy(part.at(i), state, layout_.bytes);
+  part.paths.push_back(count.big ? 0 : count.small);
+  if (count.big) part.big.emplace(i, *count.big);
+  part.key.push_back(key);
+  part.hash.push_back(h);
+  part.table[slot] = i;
+}
+
+void TimedSearch::expand_range(Layer& current, Layer& next, std::uint32_t layer, std::uint32_t begin,
+                               std::uint32_t end, std::size_t worker, Local& local) {
+  Context& c = context(worker);
+  for (std::uint32_t g = begin; g < end; ++g) {
+    if ((g & 255) == 0 && limit_hit(stored_, layer)) {
+      local.stopped = true;
+      return;
+    }
+    const std::uint8_t* s = current.state(g);
+    const CountView count = current.count(g);
+    if (model_.is_final(s)) {
+      local.executions += count.big ? *count.big : big_of(count.small);
+      ++local.final_states;
+      const std::uint32_t t = model_.exploration_time(s);
+      if (!local.any_final || t < local.min_time || (t == local.min_time && g < local.min_state))
+        local.min_time = t, local.min_state = g;
+      if (!local.any_final || t > local.max_time || (t == local.max_time && g < local.max_state))
+        local.max_time = t, local.max_state = g;
+      local.any_final = true;
+      for (std::size_t p = 0; p < properties_.size(); ++p)
+        if (layout_.slots[p].applies && !properties_[p]->at_end(model_, s, layout_.monitor(s, p, exact())))
+          local.seen[p].offer(false, g, layer, g, 0);
+      continue;
+    }
+    expand(c, s, false, nullptr, [&](std::uint32_t ordinal, const std::uint8_t* succ, std::span<const std::uint8_t> failed) {
+      const std::uint64_t key = (std::uint64_t{g} << 32) | ordinal;
+      insert(next, succ, count, key);
+      for (std::uint8_t p : failed) local.seen[p].offer(true, key, layer, g, ordinal);
+    });
+  }
+}
+
+void TimedSearch::finish_layer(Layer& next) {
+  // Each partition in the order of its keys, the partitions one after another.
+  std::vector<std::vector<std::uint32_t>>& sorted = sorted_;
+  sorted.resize(kPartitions);
+  auto sort_part = [&](std::size_t p) {
+    Part& part = next.parts[p];
+    std::vector<std::uint32_t>& idx = sorted[p];
+    idx.resize(part.size);
+    std::iota(idx.begin(), idx.end(), 0u);
+    std::sort(idx.begin(), idx.end(), [&](std::uint32_t a, std::uint32_t b) { return part.key[a] < part.key[b]; });
+  };
+  std::size_t total = 0;
+  for (std::size_t p = 0; p < kPartitions; ++p) total += next.parts[p].size;
+  if (options_.pool && total >= kParallelLayer)
+    options_.pool->parallel_for(kPartitions, options_.worker, [&](std::size_t p, std::size_t) { sort_part(p); });
+  else
+    for (std::size_t p = 0; p < kPartitions; ++p) sort_part(p);
+  next.order.clear();
+  next.order.reserve(total);
+  Links links;
+  links.parent.reserve(total);
+  links.hash.reserve(total);
+  for (std::size_t p = 0; p < kPartitions; ++p)
+    for (std::uint32_t i : sorted[p]) {
+      next.order.push_back((std::uint64_t{p} << 32) | i);
+      links.parent.push_back(static_cast<std::uint32_t>(next.parts[p].key[i] >> 32));
+      links.hash.push_back(next.parts[p].hash[i]);
+    }
+  links_.push_back(std::move(links));
+}
+
+std::vector<std::uint32_t> TimedSearch::chain(std::uint32_t layer, std::uint32_t state) const {
+  std::vector<std::uint32_t> out(layer + 1);
+  out[layer] = state;
+  for (std::uint32_t l = layer; l > 0; --l) out[l - 1] = links_[l].parent[out[l]];
+  return out;
+}
+
+Engine::ConcretePath TimedSearch::read_chain(std::uint32_t layer, std::uint32_t state,
+                                             std::optional<std::uint32_t> ordinal) {
+  const std::vector<std::uint32_t> c = chain(layer, state);
+  return read_back(
+      layer,
+      [&](std::size_t s, std::uint32_t, const std::uint8_t* candidate) {
+        return hash_bytes(candidate, layout_.identity_bytes) == links_[s + 1].hash[c[s + 1]];
+      },
+      ordinal, false);
+}
+
+bool TimedSearch::needs_exact_rerun(std::size_t p) const {
+  if (exact()) return false;
+  const Property& property = *properties_[p];
+  return property.shared_monitor_bytes(model_) + property.robot_monitor_bytes(model_) != 0 ||
+         property.exact_shared_monitor_bytes(model_) != property.shared_monitor_bytes(model_) ||
+         property.exact_robot_monitor_bytes(model_) != property.robot_monitor_bytes(model_);
+}
+
+std::optional<Counterexample> exact_counterexample(const Model& model, const Property* property,
+                                                   const SearchOptions& options) {
+  SearchOptions o = options;
+  o.exact_monitors = true;
+  o.stop_at_first_violation = true;
+  o.record_largest = false;
+  const Property* one[] = {property};
+  SearchResult r = search(model, one, o);
+  if (r.properties[0].verdict == Verdict::fails) return r.properties[0].counterexample;
+  if (r.properties[0].verdict == Verdict::holds) return std::nullopt;
+  Counterexample cx;
+  cx.explanation = "the search found a violation, but reading the execution back stopped at a limit (" +
+                   r.stopped_by + ")";
+  return cx;
+}
+
+std::optional<Counterexample> TimedSearch::read_seen(std::size_t p, const Seen& s) {
+  if (needs_exact_rerun(p)) return exact_counterexample(model_, properties_[p], options_);
+  ConcretePath path = read_chain(s.layer, s.state, s.at_step ? std::optional<std::uint32_t>(s.ordinal) : std::nullopt);
+  Counterexample cx = counterexample_of(path, std::nullopt);
+  cx.explanation = explain(p, path, s.at_step);
+  return cx;
+}
+
+SearchResult TimedSearch::run() {
+  SearchResult result;
+  InstanceSummary& summary = result.summary;
+  std::unique_ptr<WorkerPool> own_pool;
+  if (!options_.pool && options_.threads > 1) {
+    own_pool = std::make_unique<WorkerPool>(options_.threads - 1);
+    options_.pool = own_pool.get();
+    options_.worker = 0;
+  }
+  auto current = std::make_unique<Layer>();
+  auto next = std::make_unique<Layer>();
+  for (Layer* l : {current.get(), next.get()})
+    for (Part& p : l->parts) p.record = layout_.bytes;
+
+  // Layer 0: genesis.
+  {
+    Context& c = context(options_.worker);
+    std::vector<std::uint8_t> g(layout_.bytes);
+    genesis_state(g.data());
+    c.canon->canonicalize(g.data(), c.canonical.data());
+    insert(*next, c.canonical.data(), CountView{1, nullptr}, 0);
+    finish_layer(*next);
+    links_.back().parent[0] = kEmpty;
+  }
+  std::vector<Seen> seen(properties_.size());
+  BigInt executions = 0;
+  bool any_final = false, stopped = false;
+  std::uint32_t min_layer = 0, max_layer = 0, min_state = 0, max_state = 0;
+  std::uint64_t expanded = 0;
+  const std::size_t workers = options_.pool ? options_.pool->workers() : 1;
+  std::vector<Local> locals(workers);
+  for (std::uint32_t layer = 0; next->size() > 0 && !stopped; ++layer) {
+    std::swap(current, next);
+    for (Part& p : next->parts) p.reset();
+    next->order.clear();
+    const std::uint32_t n = static_cast<std::uint32_t>(current->size());
+    stored_ += n;
+    if (limit_hit(stored_, layer)) {
+      stopped = true;
+      break;
+    }
+    result.peak_states = std::max<std::uint64_t>(result.peak_states, n);
+    for (Local& l : locals) {
+      l = Local{};
+      l.seen.assign(properties_.size(), Seen{});
+    }
+    if (options_.pool && n >= kParallelLayer) {
+      const std::size_t chunks = (n + kStatesPerChunk - 1) / kStatesPerChunk;
+      options_.pool->parallel_for(chunks, options_.worker, [&](std::size_t chunk, std::size_t worker) {
+        const std::uint32_t b = static_cast<std::uint32_t>(chunk * kStatesPerChunk);
+        expand_range(*current, *next, layer, b, std::min<std::uint32_t>(n, b + kStatesPerChunk), worker,
+                     locals[worker]);
+      });
+    } else {
+      expand_range(*current, *next, layer, 0, n, options_.worker, locals[options_.worker % workers]);
+    }
+    expanded += n;
+    std::size_t next_states = 0;
+    for (const Part& p : next->parts) next_states += p.size;
+    result.peak_states = std::max<std::uint64_t>(result.peak_states, n + next_states);
+    // Fold the workers' findings: a strictly better time wins, a tie goes
+    // to the earlier layer, then to the smaller index, whichever worker saw it.
+    for (Local& l : locals) {
+      stopped = stopped || l.stopped;
+      executions += l.executions;
+      summary.final_states += l.final_states;
+      if (l.any_final) {
+        if (!any_final || l.min_time < summary.min_exploration_time ||
+            (l.min_time == summary.min_exploration_time && layer == min_layer && l.min_state < min_state)) {
+          summary.min_exploration_time = l.min_time;
+          min_layer = layer;
+          min_state = l.min_state;
         }
-        if (!any_final || t > summary.max_exploration_time) {
-          summary.max_exploration_time = t;
-          max_final = s;
+        if (!any_final || l.max_time > summary.max_exploration_time ||
+            (l.max_time == summary.max_exploration_time && layer == max_layer && l.max_state < max_state)) {
+          summary.max_exploration_time = l.max_time;
+          max_layer = layer;
+          max_state = l.max_state;
         }
         any_final = true;
-        for (std::size_t p = 0; p < properties_.size(); ++p) {
-          if (!applies_[p] || failure_[p].found) continue;
-          if (!properties_[p]->at_end(model_, current, layout_.monitor(current, p))) {
-            failure_[p].found = true;
-            failure_[p].state = s;
-          }
-        }
-        continue;
       }
-      const bool monitors = layout_.bytes != layout_.world_bytes;
-      enumerator_.for_each(current, [&](std::span<const Port> move, std::span<const std::uint8_t> succ) {
-        if (monitors) {
-          std::memcpy(next_.data(), succ.data(), succ.size());
-          carry_monitors(current, next_.data());
-          if (!step_properties_.empty()) apply_steps(current, move, next_.data());
-          canonicalize(next_.data(), tail());
-        } else {
-          canonicalize(succ.data(), tail());
-        }
-        std::uint32_t child = insert_tail(s, paths);
-        for (std::uint8_t p : failed_now_)
-          if (!failure_[p].found) {
-            failure_[p].found = true;
-            failure_[p].at_step = true;
-            failure_[p].parent = s;
-            failure_[p].state = child;
-          }
-      });
+      for (std::size_t p = 0; p < properties_.size(); ++p) seen[p].merge(l.seen[p]);
     }
+    if (stopped) break;
+    if (next_states > 0) finish_layer(*next);
+    if (options_.stop_at_first_violation &&
+        std::any_of(seen.begin(), seen.end(), [](const Seen& s) { return s.found; }))
+      break;
   }
-
+  const bool complete = !stopped && next->size() == 0;
   summary.states = expanded;
-  result.complete = !stopped;
-  result.stopped_by = stopped_by_;
-
-  if (options_.record_largest && result.complete && any_final) {
-    std::vector<std::uint8_t> last, before;
-    result.largest_execution = path_to(max_final, kNoState, properties_.size(), last, before);
+  summary.executions = Count(executions);
+  result.bytes_per_state = layout_.bytes;
+  if (options_.record_largest && complete && any_final) {
+    ConcretePath path = read_chain(max_layer, max_state, std::nullopt);
+    for (const Label& l : path.labels) result.largest_execution.push_back(l.joint_move);
   }
-
-  result.properties.resize(properties_.size());
-  for (std::size_t p = 0; p < properties_.size(); ++p) {
-    PropertyResult& r = result.properties[p];
-    const Property& property = *properties_[p];
-    if (!applies_[p]) {
-      r.verdict = Verdict::not_applicable;
-      continue;
-    }
-    Failure& f = failure_[p];
-    if (!f.found && result.complete && any_final && !property.over_all_executions(model_, summary)) {
-      f.found = true;
-      f.state = property.over_all_witness() == Property::Witness::least_time ? min_final : max_final;
-      f.explanation = property.explain_over_all(model_, summary);
-    }
-    if (!f.found) {
-      r.verdict = result.complete ? Verdict::holds : Verdict::unknown;
-      continue;
-    }
-    r.verdict = Verdict::fails;
-    Counterexample cx;
-    std::vector<std::uint8_t> last;
-    if (f.at_step) {
-      std::vector<std::uint8_t> before;
-      cx.joint_moves = path_to(f.state, f.parent, p, last, before);
-      f.explanation = property.explain_step(model_, before.data(), cx.joint_moves.back(), last.data(),
-                                            layout_.monitor(before.data(), p));
-    } else {
-      std::vector<std::uint8_t> before;
-      cx.joint_moves = path_to(f.state, kNoState, p, last, before);
-      if (f.explanation.empty())
-        f.explanation = property.explain_end(model_, last.data(), layout_.monitor(last.data(), p));
-    }
-    cx.time = model_.layout().time(last.data());
-    cx.explanation = f.explanation;
-    r.counterexample = std::move(cx);
-  }
+  // With stop_at_first_violation only the violated property's verdict means anything.
+  assemble(
+      result, seen, !stopped,
+      [&](std::size_t p, const Seen& s) { return read_seen(p, s); },
+      [&](Property::Witness w) -> std::optional<Counterexample> {
+        if (!any_final || w == Property::Witness::none || w == Property::Witness::lasso) return std::nullopt;
+        const bool least = w == Property::Witness::least_time;
+        ConcretePath path = read_chain(least ? min_layer : max_layer, least ? min_state : max_state, std::nullopt);
+        return counterexample_of(path, std::nullopt);
+      });
+  result.complete = complete;
   return result;
 }
 
 }  // namespace
 
-SearchResult search(const Model& model, std::span<const Property* const> properties, const SearchOptions& options) {
-  Search s(model, properties, options);
+SearchResult timed_search(const Model& model, std::span<const Property* const> properties,
+                          const SearchOptions& options) {
+  TimedSearch s(model, properties, options);
   return s.run();
+}
+
+SearchResult search(const Model& model, std::span<const Property* const> properties, const SearchOptions& options) {
+  try {
+    if (model.rules().timed()) return timed_search(model, properties, options);
+    return untimed_search(model, properties, options);
+  } catch (const ModelLimit& limit) {
+    // The model cannot represent a world of this instance (a departure
+    // counter past 255): the search is incomplete, and says why.
+    SearchResult result;
+    result.complete = false;
+    result.stopped_by = std::string("model-limit: ") + limit.what();
+    result.reductions = options.reductions;
+    result.properties.resize(properties.size());
+    for (std::size_t p = 0; p < properties.size(); ++p)
+      if (!properties[p]->applies(model)) {
+        result.properties[p].verdict = Verdict::not_applicable;
+        result.properties[p].not_applicable_reason = properties[p]->not_applicable_reason(model);
+      }
+    return result;
+  }
 }
 
 }  // namespace mrdfs::checker

@@ -7,9 +7,17 @@
 #include <mutex>
 #include <thread>
 
+#include "mrdfs/checker/pool.hpp"
+
 namespace mrdfs::checker {
 
 Verdict ClaimTotals::verdict() const {
+  if (quantifier == Quantifier::existential) {
+    if (holds > 0) return Verdict::holds;
+    if (unknown > 0) return Verdict::unknown;
+    if (fails > 0) return Verdict::fails;
+    return Verdict::not_applicable;
+  }
   if (fails > 0) return Verdict::fails;
   if (unknown > 0) return Verdict::unknown;
   if (holds > 0) return Verdict::holds;
@@ -22,7 +30,7 @@ void mark_incomplete(SweepReport& report, const std::string& why) {
     report.stopped_by += (report.stopped_by.empty() ? "" : ",") + why;
 }
 
-bool count_verdict(ClaimTotals& totals, Row& row, Verdict verdict, Uint128 executions) {
+bool count_verdict(ClaimTotals& totals, Row& row, Verdict verdict, const Count& executions) {
   if (verdict == Verdict::not_applicable) return false;
   ++totals.instances;
   totals.executions += executions;
@@ -62,6 +70,7 @@ class Sweep {
     for (const Property* p : properties) {
       ClaimTotals t;
       t.id = std::string(p->id());
+      t.quantifier = p->quantifier();
       report_.claims.push_back(t);
     }
     report_.reductions = options.reductions;
@@ -72,9 +81,11 @@ class Sweep {
   SweepReport run() {
     const auto start = std::chrono::steady_clock::now();
     const std::size_t jobs = std::max<std::size_t>(1, options_.jobs);
-    std::vector<std::thread> workers;
-    for (std::size_t j = 0; j < jobs; ++j) workers.emplace_back([this] { work(); });
-    for (std::thread& w : workers) w.join();
+    // One search per worker; a worker whose feed is empty helps the others'
+    // large layers (pool.hpp).
+    WorkerPool pool(jobs - 1);
+    pool_ = &pool;
+    pool.run_on_all([this](std::size_t worker) { work(worker); });
     if (error_) std::rethrow_exception(error_);
     report_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return std::move(report_);
@@ -100,7 +111,7 @@ class Sweep {
     }
   }
 
-  void work() {
+  void work(std::size_t worker) {
     try {
       InstanceResults item;
       while (take(item)) {
@@ -109,12 +120,17 @@ class Sweep {
         item.references.clear();
         for (const Rules& rules : options_.variants)
           for (std::size_t k : options_.robots) {
+            if (rules.crash >= k) continue;  // crash:f needs f + 1 robots
             Model model(item.instance.graph, k, rules);
             SearchOptions search_options;
             search_options.reductions = options_.reductions;
             search_options.limits.max_states = options_.max_states;
             search_options.limits.deadline = options_.deadline;
+            search_options.limits.stop = options_.stop;
             search_options.record_largest = !options_.tightness.empty();
+            search_options.automorphism_generators = item.instance.automorphisms;
+            search_options.pool = pool_;
+            search_options.worker = worker;
             item.combinations.emplace_back(k, rules);
             item.results.push_back(search(model, properties_, search_options));
             std::vector<std::optional<Rational>>& refs = item.references.emplace_back();
@@ -150,7 +166,13 @@ class Sweep {
       for (std::size_t p = 0; p < r.properties.size(); ++p) {
         const PropertyResult& pr = r.properties[p];
         ClaimTotals& totals = report_.claims[p];
-        if (!count_verdict(totals, row, pr.verdict, r.summary.executions)) continue;
+        if (pr.verdict == Verdict::not_applicable && totals.not_applicable_reason.empty())
+          totals.not_applicable_reason = pr.not_applicable_reason;
+        const bool failed = count_verdict(totals, row, pr.verdict, r.summary.executions);
+        // The smallest counterexample (universal) or witness (existential).
+        const bool keep = totals.quantifier == Quantifier::universal ? failed
+                                                                     : pr.verdict == Verdict::holds && pr.counterexample;
+        if (!keep || !pr.counterexample) continue;
         FoundCounterexample found{item.instance.name, item.instance.family, item.instance.size,
                                   item.instance.graph, k, rules, *pr.counterexample, item.position};
         if (!totals.smallest || smaller(found, *totals.smallest)) totals.smallest = std::move(found);
@@ -179,6 +201,7 @@ class Sweep {
   const InstanceFeed& feed_;
   std::span<const Property* const> properties_;
   const SweepOptions& options_;
+  WorkerPool* pool_ = nullptr;
   std::mutex mutex_;
   SweepReport report_;
   std::uint64_t next_position_ = 0;

@@ -3,6 +3,7 @@
 // getcanon off it computes only the group. The Debian library is built with
 // thread-local workspace, so one call per thread at a time is safe.
 #include "automorphism_orbits.hpp"
+#include "mrdfs/generators/automorphisms.hpp"
 
 #include <nauty.h>
 
@@ -48,6 +49,60 @@ std::vector<Vertex> orbit_representatives(std::size_t vertex_count, std::span<co
   for (int v = 0; v < n; ++v)
     if (orbits[static_cast<std::size_t>(v)] == v) representatives.push_back(static_cast<Vertex>(v));
   return representatives;
+}
+
+}  // namespace mrdfs::generators
+
+namespace mrdfs::generators {
+namespace {
+
+// The generators nauty reports, collected by its callback (one search per
+// thread at a time, like the workspace).
+thread_local std::vector<std::vector<Vertex>>* collected = nullptr;
+
+void collect(int, int* perm, int*, int, int, int n) {
+  std::vector<Vertex> map(static_cast<std::size_t>(n));
+  for (int v = 0; v < n; ++v) map[static_cast<std::size_t>(v)] = static_cast<Vertex>(perm[v]);
+  collected->push_back(std::move(map));
+}
+
+}  // namespace
+
+std::vector<std::vector<Vertex>> root_fixing_automorphisms(const Graph& instance) {
+  const std::size_t vertex_count = instance.vertex_count();
+  MRDFS_INVARIANT(vertex_count >= 1 && vertex_count < static_cast<std::size_t>(NAUTY_INFINITY - 2),
+                  "vertex count out of nauty's range");
+  const int n = static_cast<int>(vertex_count);
+  const int m = SETWORDSNEEDED(n);
+  nauty_check(WORDSIZE, m, n, NAUTYVERSIONID);
+  std::vector<graph> adjacency(static_cast<std::size_t>(m) * vertex_count, 0);
+  for (const Edge& e : instance.edges()) {
+    ADDONEEDGE(adjacency.data(), static_cast<int>(e.u), static_cast<int>(e.v), m);
+  }
+  // The root alone in the first cell: automorphisms that fix it.
+  std::vector<int> lab(vertex_count), ptn(vertex_count), orbits(vertex_count);
+  lab[0] = static_cast<int>(instance.root());
+  ptn[0] = 0;
+  int at = 1;
+  for (int v = 0; v < n; ++v)
+    if (static_cast<Vertex>(v) != instance.root()) {
+      lab[static_cast<std::size_t>(at)] = v;
+      ptn[static_cast<std::size_t>(at)] = 1;
+      ++at;
+    }
+  ptn[vertex_count - 1] = 0;
+  DEFAULTOPTIONS_GRAPH(options);
+  options.getcanon = FALSE;
+  options.defaultptn = FALSE;
+  options.userautomproc = collect;
+  statsblk stats;
+  thread_local NautyWorkspace workspace;
+  workspace.used = true;
+  std::vector<std::vector<Vertex>> generators;
+  collected = &generators;
+  densenauty(adjacency.data(), lab.data(), ptn.data(), orbits.data(), &options, &stats, m, n, nullptr);
+  collected = nullptr;
+  return generators;
 }
 
 }  // namespace mrdfs::generators

@@ -13,3 +13,6 @@ mrdfs_test(checker_sweep_tests LABEL unit
 mrdfs_test(checker_live_tests LABEL unit
   SOURCES live_test.cpp
   LIBS mrdfs::checker mrdfs::model)
+mrdfs_test(checker_async_tests LABEL exhaustive
+  SOURCES async_test.cpp
+  LIBS mrdfs::checker mrdfs::properties mrdfs::model)

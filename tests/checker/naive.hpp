@@ -52,7 +52,7 @@ class NaiveEnumerator {
     std::vector<std::vector<std::uint8_t>> monitors;
     for (const checker::Property* p : properties_) {
       std::size_t bytes = 0;
-      if (p->applies(model_)) bytes = p->shared_monitor_bytes(model_) + k * p->robot_monitor_bytes(model_);
+      if (p->applies(model_)) bytes = p->exact_shared_monitor_bytes(model_) + k * p->exact_robot_monitor_bytes(model_);
       monitors.emplace_back(bytes, 0);
     }
     World genesis = model_.genesis();
@@ -90,9 +90,10 @@ class NaiveEnumerator {
 
  private:
   checker::Monitor monitor(std::size_t p, std::vector<std::uint8_t>& bytes) const {
-    std::size_t shared = properties_[p]->applies(model_) ? properties_[p]->shared_monitor_bytes(model_) : 0;
-    std::size_t per_robot = properties_[p]->applies(model_) ? properties_[p]->robot_monitor_bytes(model_) : 0;
-    return checker::Monitor{bytes.data(), bytes.data() + shared, per_robot};
+    // One execution at a time: its monitors are exact.
+    std::size_t shared = properties_[p]->applies(model_) ? properties_[p]->exact_shared_monitor_bytes(model_) : 0;
+    std::size_t per_robot = properties_[p]->applies(model_) ? properties_[p]->exact_robot_monitor_bytes(model_) : 0;
+    return checker::Monitor{bytes.data(), bytes.data() + shared, per_robot, true};
   }
 
   void recurse(const World& world, const std::vector<std::vector<std::uint8_t>>& monitors) {

@@ -13,7 +13,7 @@ const Property* claim(std::string_view id) { return &properties::find_claim(id)-
 
 SearchOptions plain() {
   SearchOptions o;
-  o.reductions.robot_symmetry = false;
+  o.reductions = Reductions{false, false, false};
   return o;
 }
 
@@ -78,7 +78,7 @@ TEST(Search, RobotSymmetryKeepsTheCount) {
   EXPECT_EQ(with.summary.executions, Uint128{6});
   EXPECT_EQ(without.summary.executions, Uint128{6});
   EXPECT_LT(with.summary.states, without.summary.states);
-  EXPECT_EQ(with.reductions.names(), "robot-symmetry");
+  EXPECT_EQ(with.reductions.names(), "robot-symmetry,automorphisms,partial-order");
   EXPECT_EQ(without.reductions.names(), "none");
 }
 
@@ -108,7 +108,10 @@ TEST(Search, LiteralBounceTriangleCounterexamples) {
     ASSERT_EQ(r.properties[1].verdict, Verdict::fails);
     const Counterexample& lemma1 = *r.properties[1].counterexample;
     EXPECT_EQ(lemma1.time, 7u);
-    EXPECT_EQ(lemma1.explanation, "robot 0 traverses 0->1 a second time (in the step to time 7)");
+    // Round the triangle either way: the automorphism 1 <-> 2 maps one onto the other.
+    EXPECT_TRUE(lemma1.explanation == "robot 0 traverses 0->1 a second time (in the step to time 7)" ||
+                lemma1.explanation == "robot 0 traverses 0->2 a second time (in the step to time 7)")
+        << lemma1.explanation;
     EXPECT_EQ(replay(model, lemma1.joint_moves), replay(model, lemma1.joint_moves));
     EXPECT_EQ(r.properties[2].verdict, Verdict::holds);
   }

@@ -20,12 +20,12 @@ std::vector<SweepInstance> instances() {
   for (std::size_t e = 1; e <= 5; ++e) {
     std::size_t index = 0;
     for (Graph& g : test::rooted_trees(e))
-      out.push_back({"trees", e, "test-trees:e=" + std::to_string(e) + ",index=" + std::to_string(index++), g});
+      out.push_back({"trees", e, "test-trees:e=" + std::to_string(e) + ",index=" + std::to_string(index++), g, {}});
   }
   for (std::size_t n = 2; n <= 4; ++n) {
     std::size_t index = 0;
     for (Graph& g : test::all_connected_graphs(n))
-      out.push_back({"graphs", n, "test-graphs:n=" + std::to_string(n) + ",index=" + std::to_string(index++), g});
+      out.push_back({"graphs", n, "test-graphs:n=" + std::to_string(n) + ",index=" + std::to_string(index++), g, {}});
   }
   return out;
 }
@@ -85,6 +85,9 @@ TEST(Sweep, ClaimsTotalsAndSmallestCounterexample) {
       EXPECT_EQ(t.smallest->graph.edge_count(), 2u);
       EXPECT_EQ(t.smallest->robots, 1u);
       EXPECT_EQ(t.smallest->counterexample.time, 4u);
+    } else if (t.id == "crash-tolerance" || t.id == "erasure-nontermination") {
+      EXPECT_EQ(t.verdict(), Verdict::not_applicable) << t.id;  // canonical: no crashes, no erasures
+      EXPECT_FALSE(t.not_applicable_reason.empty()) << t.id;
     } else {
       EXPECT_EQ(t.verdict(), Verdict::holds) << t.id;
       EXPECT_FALSE(t.smallest) << t.id;
@@ -109,7 +112,7 @@ TEST(Sweep, ShardsAddUp) {
   SweepOptions o;
   o.jobs = 2;
   SweepReport whole = sweep(feed_of(all), s.props, o);
-  Uint128 executions = 0;
+  Count executions = 0;
   std::uint64_t count = 0;
   for (std::size_t i = 0; i < 3; ++i) {
     SweepOptions shard = o;
@@ -168,7 +171,7 @@ TEST(Sweep, JsonRowsAndTable) {
   std::ostringstream table;
   print_claims_table(table, r, s.labels);
   EXPECT_NE(table.str().find("claim"), std::string::npos);
-  EXPECT_NE(table.str().find("lemma3-statement     | trees"), std::string::npos) << table.str();
+  EXPECT_NE(table.str().find("lemma3-statement       | trees"), std::string::npos) << table.str();
 }
 
 TEST(Sweep, JunitAndBaseline) {

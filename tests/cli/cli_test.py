@@ -356,7 +356,9 @@ class Verify(unittest.TestCase):
     def test_state_limit_is_incomplete(self):
         with tempfile.TemporaryDirectory() as d:
             report = os.path.join(d, "r.json")
-            r = run("verify", "trees:e=6", "--robots", "3", "--max-states", "10", "--json", report)
+            # Claims that hold: a counterexample found before the limit would exit 1.
+            r = run("verify", "trees:e=6", "--robots", "3", "--max-states", "10", "--claims", "lemma1,theorem1",
+                    "--json", report)
             self.assertEqual(r.returncode, 3, r.stdout + r.stderr)
             self.assertIn("incomplete", r.stdout + r.stderr)
             self.assertTrue(os.path.exists(report))

@@ -58,7 +58,7 @@ class ExecutionMonitor {
     std::vector<std::uint8_t> bytes;  // shared part, then one part per robot
     std::size_t shared = 0;
     std::size_t per_robot = 0;
-    Monitor monitor() { return Monitor{bytes.data(), bytes.data() + shared, per_robot}; }
+    Monitor monitor() { return Monitor{bytes.data(), bytes.data() + shared, per_robot, true}; }
   };
 
   const Model& model_;

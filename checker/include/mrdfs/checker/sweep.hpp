@@ -34,6 +34,9 @@ struct SweepInstance {
   std::size_t size = 0;
   std::string name;    // a spec naming exactly this instance
   Graph graph = Graph::from_edges(1, {});
+  // Generators of the root-fixing automorphism group (vertex maps), for the
+  // automorphisms reduction on graphs that are not trees; may be empty.
+  std::vector<std::vector<Vertex>> automorphisms;
 };
 
 // Stores the next instance and returns true, or returns false at the end.
@@ -66,7 +69,10 @@ struct SweepOptions {
   Reductions reductions;
   std::uint64_t max_states = 0;  // per search; 0: no limit
   std::optional<std::chrono::steady_clock::time_point> deadline;  // for the whole sweep
+  const std::atomic<bool>* stop = nullptr;  // set from outside (SIGINT): stop as at a limit
   std::size_t jobs = 1;
+  // Robot counts that a reading cannot have (crash:f with f >= k) are skipped
+  // for that reading (not applicable), not refused.
   // Only instances whose position p in the feed has p % shard_count == shard_index.
   std::size_t shard_index = 0;
   std::size_t shard_count = 1;
@@ -89,7 +95,7 @@ struct RowKey {
 struct Row {
   std::uint64_t instances = 0;
   std::uint64_t incomplete = 0;  // searches stopped by a limit
-  Uint128 executions = 0;
+  Count executions = 0;
   std::uint64_t states = 0;
   std::uint64_t sum_min_time = 0;
   std::uint64_t sum_max_time = 0;
@@ -114,13 +120,19 @@ struct FoundCounterexample {
 
 struct ClaimTotals {
   std::string id;
+  Quantifier quantifier = Quantifier::universal;
+  // For an existential claim, `smallest` is the smallest witness, and the
+  // claim is confirmed (verdict holds) where any search holds.
+  std::string not_applicable_reason;  // the reason the first search it did not apply to gave
   std::uint64_t instances = 0;       // searches where the claim applies
   std::uint64_t holds = 0, fails = 0, unknown = 0;
-  Uint128 executions = 0;            // over the searches where it applies
+  Count executions = 0;            // over the searches where it applies
   std::optional<FoundCounterexample> smallest;
 
-  // Returns fails if any search failed, else unknown if any was undecided,
-  // else holds if it applied anywhere, else not_applicable.
+  // Universal: returns fails if any search failed, else unknown if any was
+  // undecided, else holds if it applied anywhere, else not_applicable.
+  // Existential: holds if any search found a witness, else unknown if any
+  // was undecided, else fails if it applied anywhere, else not_applicable.
   Verdict verdict() const;
 };
 
@@ -129,7 +141,7 @@ struct SweepReport {
   std::map<RowKey, Row> rows;
   std::uint64_t instances = 0;      // instances taken from the feed (this shard)
   std::uint64_t searches = 0;       // (instance, robots, variant) searches
-  Uint128 executions = 0;
+  Count executions = 0;
   std::uint64_t states = 0;
   bool complete = true;             // no limit was hit
   std::string stopped_by;           // "max-states" and/or "time-limit"
@@ -151,7 +163,7 @@ void mark_incomplete(SweepReport& report, const std::string& why);
 // `executions` executions into the claim's totals and its row. Returns true
 // iff the verdict is `fails`; the caller then keeps the counterexample if it is
 // the smallest.
-bool count_verdict(ClaimTotals& totals, Row& row, Verdict verdict, Uint128 executions);
+bool count_verdict(ClaimTotals& totals, Row& row, Verdict verdict, const Count& executions);
 
 // Searches every instance of the feed with every robot count and variant and
 // evaluates every property. Requires properties to be thread-safe (they are

@@ -1,0 +1,254 @@
+// What the timed and the untimed search share (see engine.hpp).
+#include "engine.hpp"
+
+#include <algorithm>
+
+#include "mrdfs/checker/pool.hpp"
+#include "mrdfs/model/errors.hpp"
+
+namespace mrdfs::checker {
+
+Engine::Engine(const Model& model, std::span<const Property* const> properties, const SearchOptions& options)
+    : model_(model),
+      properties_(properties),
+      options_(options),
+      layout_(model, properties, options.exact_monitors) {
+  for (std::size_t p = 0; p < properties.size(); ++p)
+    if (layout_.slots[p].applies && properties[p]->observes_steps()) step_properties_.push_back(p);
+  por_ = model.rules().async && options.reductions.partial_order && model.rules().erase_finished == 0;
+  horizon_ = options.limits.max_time != 0 ? options.limits.max_time
+                                          : 16 * std::uint64_t{model.graph().edge_count()} + 64;
+  const std::size_t workers = options.pool ? options.pool->workers() : std::max<std::size_t>(1, options.threads);
+  contexts_.resize(std::max(workers, options.worker + 1));
+}
+
+Engine::~Engine() = default;
+
+Engine::Context& Engine::context(std::size_t worker) {
+  std::unique_ptr<Context>& slot = contexts_.at(worker);
+  if (!slot) {
+    slot = std::make_unique<Context>();
+    if (model_.rules().async)
+      slot->events = std::make_unique<EventEnumerator>(model_);
+    else
+      slot->steps = std::make_unique<SuccessorEnumerator>(model_, options_.enumeration);
+    const bool automorphisms = options_.reductions.automorphisms;
+    slot->canon = std::make_unique<Canonicalizer>(model_, layout_, properties_, options_.reductions.robot_symmetry,
+                                                  automorphisms, options_.automorphism_generators);
+    slot->full.resize(layout_.bytes);
+    slot->canonical.resize(layout_.bytes);
+    slot->scratch.resize(layout_.bytes);
+  }
+  return *slot;
+}
+
+void Engine::genesis_state(std::uint8_t* out) const {
+  World g = model_.genesis();
+  std::memset(out, 0, layout_.bytes);
+  std::memcpy(out, g.data(), g.size());
+  for (std::size_t p = 0; p < properties_.size(); ++p)
+    if (layout_.slots[p].applies) properties_[p]->start(model_, out, layout_.monitor(out, p, exact()));
+}
+
+int Engine::local_robot(Context&, const std::uint8_t* w) const {
+  const WorldLayout& L = model_.layout();
+  const Graph& g = model_.graph();
+  if (crash_budget(model_, w) > 0) return -1;
+  Port allowed[256];
+  for (std::size_t i = 0; i < L.robots; ++i) {
+    const RobotId r = static_cast<RobotId>(i);
+    const RobotStatus s = L.status(w, i);
+    if (s == RobotStatus::ready) {
+      // A retreat or a termination: no edge is eligible, and without erasures
+      // none ever becomes eligible again, so the choice is the same whatever
+      // the others do, and it writes only the robot's own memory.
+      if (allowed_ports(model_, w, r, allowed) == 1 && choice_kind(model_, w, r, allowed[0]) != Choice::explore)
+        return static_cast<int>(i);
+    } else if (s == RobotStatus::active) {
+      // An arrival through an edge that no other robot may take at its end
+      // (finished there, or some robot's original entrance): whatever it
+      // marks changes no eligibility, now or later (without erasures marks
+      // only accumulate), and departures are untouched; what it reads is the
+      // robot's own memory. So it commutes with every event of the others.
+      const PortTarget& t = g.target(L.vertex(w, i), L.next_port(w, i));
+      bool invisible = true;
+      for (std::size_t j = 0; j < L.robots && invisible; ++j)
+        if (j != i && model_.eligible_for(w, t.neighbour, t.back, j)) invisible = false;
+      if (invisible) return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+
+Label Engine::label_of(Context& c, const std::uint8_t* state, std::uint32_t ordinal, bool reduce) {
+  Label label;
+  bool found = false;
+  std::vector<std::uint8_t> raw;
+  expand(c, state, reduce, nullptr, [&](std::uint32_t o, const std::uint8_t*, std::span<const std::uint8_t>) {
+    if (o != ordinal) return;
+    label = c.label;
+    raw = c.full;
+    found = true;
+  });
+  MRDFS_INVARIANT(found, "reading a counterexample back: no successor with that ordinal");
+  c.full = raw;
+  return label;
+}
+
+Label Engine::concrete_label(const Symmetry& frame, const std::uint8_t* rep, const std::uint8_t* after,
+                             const Label& label) const {
+  const Symmetry back = inverse(frame);
+  Label out = label;
+  if (model_.rules().async) {
+    out.event = map_event(model_, back, rep, label.event);
+  } else {
+    out.joint_move = map_joint_move(model_, back, after, label.joint_move);
+    out.erased = map_slot(back, label.erased);
+  }
+  return out;
+}
+
+Engine::ConcretePath Engine::read_back(
+    std::size_t steps, const std::function<bool(std::size_t, std::uint32_t, const std::uint8_t*)>& next,
+                                       std::optional<std::uint32_t> last_ordinal, bool last_reduce) {
+  Context& c = context(options_.worker);
+  ConcretePath path;
+  std::vector<std::uint8_t> genesis(layout_.bytes), rep(layout_.bytes);
+  genesis_state(genesis.data());
+  Symmetry frame;
+  c.canon->canonicalize_tracked(genesis.data(), rep.data(), frame);
+  if (frame.vertex_to.empty()) frame = compose(frame, identity_symmetry(model_));
+  path.representatives.push_back(rep);
+  path.frames.push_back(frame);
+  std::vector<Label> rep_labels;
+  std::vector<std::vector<std::uint8_t>> raws;  // each representative's successor on the path
+  for (std::size_t s = 0; s < steps; ++s) {
+    std::optional<std::uint32_t> chosen;
+    expand(c, path.representatives[s].data(), false, nullptr,
+           [&](std::uint32_t o, const std::uint8_t* canonical, std::span<const std::uint8_t>) {
+             if (!chosen && next(s, o, canonical)) chosen = o;
+           });
+    MRDFS_INVARIANT(chosen.has_value(), "reading a counterexample back: no successor reaches the next state");
+    Label label = label_of(c, path.representatives[s].data(), *chosen, false);
+    raws.push_back(c.full);
+    Symmetry g;
+    c.canon->canonicalize_tracked(c.full.data(), rep.data(), g);
+    path.frames.push_back(compose(g, path.frames[s]));
+    path.representatives.push_back(rep);
+    rep_labels.push_back(std::move(label));
+  }
+  std::vector<std::uint8_t> after;
+  if (last_ordinal) {
+    rep_labels.push_back(label_of(c, path.representatives.back().data(), *last_ordinal, last_reduce));
+    after = c.full;  // the violating successor of the last representative, not canonical
+    raws.push_back(after);
+  }
+  // Concrete states: X_s = frames[s]^-1 (representative s).
+  auto concrete = [&](std::size_t s) {
+    std::vector<std::uint8_t> x(layout_.bytes);
+    c.canon->apply(inverse(path.frames[s]), path.representatives[s].data(), x.data());
+    return x;
+  };
+  for (std::size_t s = 0; s < rep_labels.size(); ++s)
+    path.labels.push_back(concrete_label(path.frames[s], path.representatives[s].data(), raws[s].data(), rep_labels[s]));
+  if (last_ordinal) {
+    path.before = concrete(steps);
+    path.last.resize(layout_.bytes);
+    c.canon->apply(inverse(path.frames[steps]), after.data(), path.last.data());
+  } else {
+    path.last = concrete(steps);
+    path.before = steps > 0 ? concrete(steps - 1) : path.last;
+  }
+  return path;
+}
+
+Counterexample Engine::counterexample_of(const ConcretePath& path, std::optional<std::size_t> loop_start) const {
+  Counterexample cx;
+  const bool erasing = model_.rules().erase_finished != 0;
+  for (const Label& l : path.labels) {
+    if (model_.rules().async) {
+      cx.events.push_back(l.event);
+    } else {
+      cx.joint_moves.push_back(l.joint_move);
+      if (erasing) cx.erasures.push_back(l.erased);
+    }
+  }
+  cx.loop_start = loop_start;
+  cx.time = model_.rules().timed() ? model_.layout().time(path.last.data())
+                                   : static_cast<std::uint32_t>(path.labels.size());
+  return cx;
+}
+
+std::string Engine::explain(std::size_t p, const ConcretePath& path, bool at_step) const {
+  const Property& property = *properties_[p];
+  if (!at_step) return property.explain_end(model_, path.last.data(), layout_.monitor(path.last.data(), p, exact()));
+  const Label& l = path.labels.back();
+  if (model_.rules().async)
+    return property.explain_event(model_, path.before.data(), l.event, path.last.data(),
+                                  layout_.monitor(path.before.data(), p, exact()));
+  return property.explain_step(model_, path.before.data(), l.joint_move, path.last.data(),
+                               layout_.monitor(path.before.data(), p, exact()));
+}
+
+bool Engine::limit_hit(std::uint64_t states_stored, std::uint64_t depth) {
+  const SearchLimits& limits = options_.limits;
+  const char* why = nullptr;
+  if (limits.max_states != 0 && states_stored > limits.max_states)
+    why = "max-states";
+  else if (limits.deadline && std::chrono::steady_clock::now() > *limits.deadline)
+    why = "time-limit";
+  else if (limits.stop && limits.stop->load(std::memory_order_relaxed))
+    why = "interrupted";
+  else if (model_.rules().timed() && depth > horizon_)
+    why = "step-limit";
+  if (!why) return false;
+  std::lock_guard<std::mutex> guard(stop_lock_);
+  if (stopped_by_.empty()) stopped_by_ = why;
+  return true;
+}
+
+void Engine::assemble(SearchResult& result, std::vector<Seen>& seen, bool complete,
+                      const std::function<std::optional<Counterexample>(std::size_t, const Seen&)>& read_seen,
+                      const std::function<std::optional<Counterexample>(Property::Witness)>& witness) {
+  result.complete = complete;
+  result.stopped_by = stopped_by_;
+  result.reductions = options_.reductions;
+  result.properties.resize(properties_.size());
+  const bool any_final = result.summary.final_states > 0 || result.summary.nonterminating;
+  for (std::size_t p = 0; p < properties_.size(); ++p) {
+    PropertyResult& r = result.properties[p];
+    const Property& property = *properties_[p];
+    if (!layout_.slots[p].applies) {
+      r.verdict = Verdict::not_applicable;
+      r.not_applicable_reason = property.not_applicable_reason(model_);
+      continue;
+    }
+    if (property.quantifier() == Quantifier::existential) {
+      if (complete && property.over_all_executions(model_, result.summary)) {
+        r.verdict = Verdict::holds;
+        r.counterexample = witness(property.over_all_witness());
+        if (r.counterexample) r.counterexample->explanation = property.explain_over_all(model_, result.summary);
+      } else {
+        r.verdict = complete ? Verdict::fails : Verdict::unknown;
+      }
+      continue;
+    }
+    if (seen[p].found) {
+      if (std::optional<Counterexample> cx = read_seen(p, seen[p])) {
+        r.verdict = Verdict::fails;
+        r.counterexample = std::move(cx);
+        continue;
+      }
+      seen[p].found = false;  // not confirmed in exact mode: no violation
+    }
+    if (complete && any_final && !property.over_all_executions(model_, result.summary)) {
+      r.verdict = Verdict::fails;
+      r.counterexample = witness(property.over_all_witness());
+      if (r.counterexample) r.counterexample->explanation = property.explain_over_all(model_, result.summary);
+      continue;
+    }
+    r.verdict = complete ? Verdict::holds : Verdict::unknown;
+  }
+}
+
+}  // namespace mrdfs::checker

@@ -1,0 +1,253 @@
+// The untimed search (async, crash:f, erase-finished) against independent
+// enumerators, and the readings against each other:
+//  - the naive async enumerator (naive_async.hpp): plain recursion over every
+//    interleaving, where its executions can be enumerated one by one: k = 1
+//    on trees up to 5 edges, k = 2 up to 2 edges and the triangle, k = 3 on
+//    the single edge (671,178 executions). The count grows like the
+//    multinomial of the robots' event counts: 1.6 * 10^11 on the 2-edge trees
+//    with k = 3, 5.9 * 10^27 on the 5-edge trees;
+//  - a memoised counter independent of the checker (recursion over worlds by
+//    their bytes, no reduction, only check_event and apply_event of the
+//    model): every rooted tree up to 4 edges with k = 1..3, 5 edges with
+//    k = 1..2, every connected graph with 3 vertices and k = 1..3 and with 4
+//    vertices and k = 1..2 (the unreduced space of the 5-edge trees with
+//    k = 3 has 5.6 million states, too many for a unit of this label);
+//  - k = 1: async and sync have the same sets of edge sequences;
+//  - crash:0 is the fault-free model;
+//  - every reduction gives the same verdicts; the ones that keep counts give
+//    the same counts, and partial-order reduction says the count is not counted.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "instances.hpp"
+#include "mrdfs/checker/search.hpp"
+#include "mrdfs/model/successors.hpp"
+#include "mrdfs/properties/registry.hpp"
+#include "naive_async.hpp"
+
+namespace mrdfs::checker {
+namespace {
+
+std::string describe(const Graph& g, std::size_t k, const Rules& rules) {
+  std::string s = "k=" + std::to_string(k) + " " + rules.variant_name() + " edges:";
+  for (const Edge& e : g.edges()) s += " " + std::to_string(e.u) + "-" + std::to_string(e.v);
+  return s;
+}
+
+std::vector<const Property*> all_properties() {
+  return properties::properties_of(properties::parse_claims("all"));
+}
+
+Rules reading(const char* name) { return *parse_variant(name); }
+
+bool model_is_async(const char* name) { return reading(name).async; }
+
+SearchResult run(const Model& model, const std::vector<const Property*>& props, Reductions reductions) {
+  SearchOptions o;
+  o.reductions = reductions;
+  return search(model, props, o);
+}
+
+// The number of executions from `w` by memoised recursion over worlds.
+boost::multiprecision::cpp_int count_from(const Model& model, const World& w,
+                                          std::map<World, boost::multiprecision::cpp_int>& memo) {
+  auto it = memo.find(w);
+  if (it != memo.end()) return it->second;
+  boost::multiprecision::cpp_int total = 0;
+  bool any = false;
+  const WorldLayout& L = model.layout();
+  for (std::size_t i = 0; i < model.robots(); ++i) {
+    const RobotId r = static_cast<RobotId>(i);
+    std::vector<Event> candidates{Event{EventKind::arrive, r, kNoPort, 0}, Event{EventKind::crash, r, kNoPort, 0},
+                                  Event{EventKind::choose, r, kNoPort, 0}};
+    for (Port p = 0; p < model.graph().degree(L.vertex(w.data(), i)); ++p)
+      candidates.push_back(Event{EventKind::choose, r, p, 0});
+    for (const Event& e : candidates) {
+      if (check_event(model, w.data(), e)) continue;
+      World next = w;
+      apply_event(model, next.data(), e);
+      total += count_from(model, next, memo);
+      any = true;
+    }
+  }
+  if (!any) total = 1;
+  memo.emplace(w, total);
+  return total;
+}
+
+std::string memoised_count(const Model& model) {
+  std::map<World, boost::multiprecision::cpp_int> memo;
+  return count_from(model, model.genesis(), memo).str();
+}
+
+// Compares the search with and without each reduction against `verdicts`
+// and `executions` (decimal).
+void compare_search(const Model& model, const std::vector<const Property*>& props,
+                    const std::vector<Verdict>& verdicts, const std::string& executions, const std::string& where) {
+  for (Reductions red : {Reductions{false, false, false}, Reductions{true, false, false}, Reductions{true, true, false},
+                         Reductions{true, true, true}}) {
+    SearchResult r = run(model, props, red);
+    const std::string at = where + " reductions " + red.names();
+    ASSERT_TRUE(r.complete) << at;
+    if (red.partial_order && model.rules().async && model.rules().erase_finished == 0 &&
+        r.summary.executions.kind() == Count::Kind::uncounted) {
+      // The reduction explored fewer interleavings: no count, said so.
+    } else {
+      EXPECT_EQ(to_string(r.summary.executions), executions) << at;
+    }
+    for (std::size_t p = 0; p < props.size(); ++p)
+      EXPECT_EQ(r.properties[p].verdict, verdicts[p]) << at << " " << props[p]->id();
+  }
+}
+
+TEST(AsyncNaive, EveryInterleavingOfSmallInstances) {
+  const std::vector<const Property*> props = all_properties();
+  for (std::size_t e = 1; e <= 5; ++e)
+    for (const Graph& g : test::rooted_trees(e))
+      for (std::size_t k = 1; k <= (e == 1 ? 3u : e == 2 ? 2u : 1u); ++k)
+        for (const char* name : {"async", "async+crash:1"}) {
+          Rules rules = reading(name);
+          if (rules.crash >= k) continue;
+          if (k == 3 && rules.crash > 0) continue;  // 10^7 executions and more
+          Model model(g, k, rules);
+          const bool collect = k < 3;
+          test::NaiveAsyncResult naive = test::NaiveAsyncEnumerator(model, props, collect).run();
+          ASSERT_FALSE(naive.too_long);
+          if (collect) {
+            EXPECT_EQ(naive.sequences.size(), static_cast<std::size_t>(naive.executions));
+          }
+          compare_search(model, props, naive.verdicts, to_string(naive.executions), describe(g, k, rules));
+        }
+  Model triangle(Graph::from_edges(3, {{0, 1}, {0, 2}, {1, 2}}), 2, reading("async"));
+  test::NaiveAsyncResult naive = test::NaiveAsyncEnumerator(triangle, props).run();
+  compare_search(triangle, props, naive.verdicts, to_string(naive.executions), "triangle k=2 async");
+}
+
+// The bounds, where one-by-one enumeration cannot go: counts by an
+// independent memoised recursion, verdicts against each reduction.
+TEST(AsyncNaive, MemoisedCountsOnTreesUpToFiveEdgesAndGraphsUpToFourVertices) {
+  const std::vector<const Property*> props = all_properties();
+  std::vector<std::pair<Graph, std::size_t>> instances;  // graph, largest k
+  for (std::size_t e = 1; e <= 5; ++e)
+    for (Graph& g : test::rooted_trees(e)) instances.emplace_back(std::move(g), e <= 4 ? 3 : 2);
+  for (std::size_t n = 3; n <= 4; ++n)
+    for (Graph& g : test::all_connected_graphs(n))
+      if (!g.is_tree()) instances.emplace_back(std::move(g), n == 3 ? 3 : 2);
+  for (const auto& [g, largest] : instances)
+    for (std::size_t k = 1; k <= largest; ++k) {
+      Model model(g, k, reading("async"));
+      const std::string where = describe(g, k, model.rules());
+      SearchResult plain = run(model, props, Reductions{false, false, false});
+      ASSERT_TRUE(plain.complete) << where;
+      EXPECT_EQ(to_string(plain.summary.executions), memoised_count(model)) << where;
+      std::vector<Verdict> verdicts;
+      for (const PropertyResult& pr : plain.properties) verdicts.push_back(pr.verdict);
+      compare_search(model, props, verdicts, to_string(plain.summary.executions), where);
+    }
+}
+
+// k = 1: one robot alone; async and sync traverse the same edge sequences.
+TEST(AsyncReadings, OneRobotAsyncEqualsSync) {
+  for (std::size_t e = 1; e <= 5; ++e)
+    for (const Graph& g : test::rooted_trees(e)) {
+      Model async(g, 1, reading("async"));
+      test::NaiveAsyncResult a = test::NaiveAsyncEnumerator(async, {}, true).run();
+      // The synchronous edge sequences, by recursion over the step enumerator.
+      Model sync(g, 1);
+      std::set<std::vector<std::pair<Vertex, Vertex>>> s;
+      std::vector<std::pair<Vertex, Vertex>> path;
+      SuccessorEnumerator steps(sync);
+      std::function<void(const World&)> walk = [&](const World& w) {
+        if (sync.is_final(w.data())) {
+          s.insert(path);
+          return;
+        }
+        std::vector<World> next;
+        steps.for_each(w.data(), [&](std::span<const Port>, std::span<const std::uint8_t> succ) {
+          next.emplace_back(succ.begin(), succ.end());
+        });
+        for (const World& n : next) {
+          const WorldLayout& L = sync.layout();
+          const bool moved = L.phase(w.data()) == Phase::running;
+          if (moved) path.push_back({L.vertex(w.data(), 0), L.vertex(n.data(), 0)});
+          walk(n);
+          if (moved) path.pop_back();
+        }
+      };
+      walk(sync.genesis());
+      EXPECT_EQ(a.edge_sequences, s) << "e=" << e;
+      EXPECT_FALSE(s.empty());
+    }
+}
+
+// crash:0 lets no robot crash: the fault-free model, sync and async.
+TEST(AsyncReadings, CrashZeroIsFaultFree) {
+  const std::vector<const Property*> props = all_properties();
+  for (std::size_t e = 1; e <= 5; ++e)
+    for (const Graph& g : test::rooted_trees(e))
+      for (std::size_t k = 1; k <= 3; ++k)
+        for (const char* base : {"canonical", "async"}) {
+          Rules plain = reading(base);
+          Rules zero = plain;
+          zero.crash = 0;
+          EXPECT_EQ(reading(base == std::string("canonical") ? "crash:0" : "async+crash:0"), plain);
+          SearchResult a = run(Model(g, k, plain), props, Reductions{});
+          SearchResult b = run(Model(g, k, zero), props, Reductions{});
+          EXPECT_EQ(to_string(a.summary.executions), to_string(b.summary.executions));
+          for (std::size_t p = 0; p < props.size(); ++p) EXPECT_EQ(a.properties[p].verdict, b.properties[p].verdict);
+        }
+}
+
+// Erasures make cycles.
+//  - Async, on the path 0-1-2 with one robot: when the robot is back at 1 and
+//    ready, the adversary clears the finished mark of 1's edge to 2, and the
+//    robot goes 1 -> 2 -> 1 again. With one erasure it does so once and then
+//    terminates; with no limit it may do so for ever.
+//  - Synchronous, the same path terminates whatever the adversary does: a
+//    robot chooses in the step it arrives, and by the time a mark can be
+//    cleared it has left the vertex for good. At a root with two leaves it
+//    does not: while the robot is away at one leaf the adversary clears the
+//    other leaf's mark, and the robot alternates between them for ever.
+// The loop of the lasso is a real cycle of worlds because the model keeps
+// the departure counters of a vertex shifted to a minimum of 0 under
+// erase-finished:inf (step.cpp, shift_departures).
+TEST(AsyncReadings, ErasureGivesALasso) {
+  const Property* termination = &properties::find_claim("termination")->property();
+  const Property* prediction = &properties::find_claim("erasure-nontermination")->property();
+  const Property* props[] = {termination, prediction};
+  const Graph cherry = Graph::from_edges(3, {{0, 1}, {0, 2}});
+  struct Case {
+    const char* reading;
+    Graph graph;
+    bool forever;
+  };
+  const Case cases[] = {
+      {"async+erase-finished:1", test::path(2), false},  {"async+erase-finished:inf", test::path(2), true},
+      {"erase-finished:inf", test::path(2), false},      {"erase-finished:1", cherry, false},
+      {"erase-finished:inf", cherry, true},
+  };
+  for (const Case& c : cases) {
+    const std::string name = std::string(c.reading) + (c.graph.edge_count() == 2 && c.graph.degree(0) == 2 ? " cherry" : " path");
+    for (Reductions red : {Reductions{false, false, false}, Reductions{}}) {
+      SearchOptions options;
+      options.reductions = red;
+      SearchResult r = search(Model(c.graph, 1, reading(c.reading)), props, options);
+      const std::string at = name + " reductions " + red.names();
+      ASSERT_TRUE(r.complete) << at << " " << r.stopped_by;
+      EXPECT_EQ(r.summary.nonterminating, c.forever) << at;
+      EXPECT_EQ(r.properties[0].verdict, c.forever ? Verdict::fails : Verdict::holds) << at;
+      EXPECT_EQ(r.properties[1].verdict, c.forever ? Verdict::holds : Verdict::fails) << at;
+      EXPECT_EQ(r.summary.executions.kind(), c.forever ? Count::Kind::infinite : Count::Kind::finite) << at;
+      if (!c.forever) continue;
+      ASSERT_TRUE(r.properties[0].counterexample) << at;
+      const Counterexample& cx = *r.properties[0].counterexample;
+      ASSERT_TRUE(cx.loop_start) << at;
+      const std::size_t length = model_is_async(c.reading) ? cx.events.size() : cx.joint_moves.size();
+      EXPECT_LT(*cx.loop_start, length) << at;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace mrdfs::checker
