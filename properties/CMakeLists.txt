@@ -24,6 +24,14 @@ add_library(mrdfs_properties
   alg1_equals_alg2.cpp
   compact_device.cpp
   tightness.cpp
+  readings.cpp
+  termination.cpp
+  success.cpp
+  crash_tolerance.cpp
+  erasure_nontermination.cpp
+  sync_in_async.cpp
+  remark1_work.cpp
+  theorem3_work.cpp
 )
 add_library(mrdfs::properties ALIAS mrdfs_properties)
 target_include_directories(mrdfs_properties PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -4,15 +4,24 @@
 //
 // Reading encoded: the executions of the model (its rules) and of the
 // counterpart (the same graph and robots under the counterpart rules) are the
-// same sequences of joint moves. Checked per step by induction: the monitor
-// carries the counterpart's world reached by the same joint moves (its shared
-// part in the shared monitor bytes, robot i's block in robot i's bytes, so it
-// is renamed with the robots). At every step, the model and the counterpart
-// must offer the same number of successors, and the joint move the model takes
-// must be one the counterpart allows. Both sets being equal at every reachable
-// pair of worlds, the execution sets are equal. Counting the successors costs
-// their number, which grows exponentially with k: the claims apply up to
-// kMaxEquivalenceRobots robots.
+// same sequences of joint moves. Checked per step by induction on a pair of
+// worlds reached by the same joint moves: at every step, the model and the
+// counterpart must offer the same number of successors, and the joint move the
+// model takes must be one the counterpart allows. Both sets being equal at
+// every reachable pair of worlds, the execution sets are equal.
+//
+// In the fast search the counterpart's world is not kept: it is computed from
+// the model's world (a projection: Algorithm 2's device is Algorithm 1's
+// without the "last left" edges, the compact device's marks are the finished
+// edges and the original entrances), and each step must take the projection
+// of `before` to the projection of `after`. If that holds at every reachable
+// world, the claim holds (the projection is then the counterpart's world, by
+// induction); the claim's monitor adds nothing to a state. Where it fails (or
+// no projection exists: Algorithm 2 to 1), exact mode decides: its monitor
+// carries the counterpart's world (its shared part in the shared monitor
+// bytes, robot i's block in robot i's bytes, so it is renamed with the
+// robots). Counting successors in exact mode costs their number, which grows
+// exponentially with k: the claims apply up to kMaxEquivalenceRobots robots.
 #pragma once
 
 #include <optional>
@@ -36,11 +45,13 @@ class ExecutionEquivalence final : public checker::Property {
 
   std::string_view id() const override { return id_; }
   bool applies(const Model& model) const override {
-    return model.robots() <= kMaxEquivalenceRobots && counterpart_(model).has_value();
+    return model.robots() <= kMaxEquivalenceRobots && model.rules().timed() && model.rules().crash == 0 &&
+           counterpart_(model).has_value();
   }
+  std::string not_applicable_reason(const Model& model) const override;
   bool observes_steps() const override { return true; }
-  std::size_t shared_monitor_bytes(const Model& model) const override { return model.layout().robots_offset; }
-  std::size_t robot_monitor_bytes(const Model& model) const override { return model.layout().block_bytes; }
+  std::size_t exact_shared_monitor_bytes(const Model& model) const override { return model.layout().robots_offset; }
+  std::size_t exact_robot_monitor_bytes(const Model& model) const override { return model.layout().block_bytes; }
   void start(const Model& model, const std::uint8_t* genesis, checker::Monitor monitor) const override;
   bool step(const Model& model, const std::uint8_t* before, std::span<const Port> joint_move,
             const std::uint8_t* after, checker::Monitor monitor) const override;

@@ -14,7 +14,10 @@ namespace {
 class Lemma2 final : public checker::Property {
  public:
   std::string_view id() const override { return "lemma2"; }
-  bool applies(const Model&) const override { return true; }
+  bool applies(const Model& model) const override { return within(model, kTimeAndFaultFree); }
+  std::string not_applicable_reason(const Model& model) const override {
+    return not_applicable(model, kTimeAndFaultFree, "outside the claim's scope");
+  }
 
   bool at_end(const Model& model, const std::uint8_t* world, checker::ConstMonitor) const override {
     const WorldLayout& L = model.layout();

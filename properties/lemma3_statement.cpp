@@ -20,7 +20,12 @@ namespace {
 class Lemma3Statement final : public checker::Property {
  public:
   std::string_view id() const override { return "lemma3-statement"; }
-  bool applies(const Model& model) const override { return model.graph().is_tree(); }
+  bool applies(const Model& model) const override {
+    return within(model, kFaultFree) && (model.graph().is_tree());
+  }
+  std::string not_applicable_reason(const Model& model) const override {
+    return not_applicable(model, kFaultFree, "the claim speaks of trees");
+  }
 
   bool at_end(const Model& model, const std::uint8_t* world, checker::ConstMonitor) const override {
     TreeUsage usage = tree_usage(model, world);

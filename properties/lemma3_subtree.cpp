@@ -30,7 +30,12 @@ Vertex broken_at(const Model& model, const TreeUsage& usage) {
 class Lemma3Subtree final : public checker::Property {
  public:
   std::string_view id() const override { return "lemma3-subtree"; }
-  bool applies(const Model& model) const override { return model.graph().is_tree(); }
+  bool applies(const Model& model) const override {
+    return within(model, kFaultFree) && (model.graph().is_tree());
+  }
+  std::string not_applicable_reason(const Model& model) const override {
+    return not_applicable(model, kFaultFree, "the claim speaks of trees");
+  }
 
   bool at_end(const Model& model, const std::uint8_t* world, checker::ConstMonitor) const override {
     return broken_at(model, tree_usage(model, world)) == model.graph().root();

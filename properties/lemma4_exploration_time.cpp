@@ -20,7 +20,12 @@ namespace {
 class Lemma4 final : public checker::Property {
  public:
   std::string_view id() const override { return "lemma4"; }
-  bool applies(const Model& model) const override { return model.graph().is_tree(); }
+  bool applies(const Model& model) const override {
+    return within(model, kTimeAndFaultFree) && (model.graph().is_tree());
+  }
+  std::string not_applicable_reason(const Model& model) const override {
+    return not_applicable(model, kTimeAndFaultFree, "the claim speaks of trees");
+  }
 
   bool at_end(const Model& model, const std::uint8_t* world, checker::ConstMonitor) const override {
     const std::uint64_t excess = total_excess_multiplicity(model, tree_usage(model, world));

@@ -31,7 +31,12 @@ bool is_full_nary(const Graph& g) {
 class NarySymmetry final : public checker::Property {
  public:
   std::string_view id() const override { return "nary-symmetry"; }
-  bool applies(const Model& model) const override { return is_full_nary(model.graph()); }
+  bool applies(const Model& model) const override {
+    return within(model, kTimeAndFaultFree) && (is_full_nary(model.graph()));
+  }
+  std::string not_applicable_reason(const Model& model) const override {
+    return not_applicable(model, kTimeAndFaultFree, "the claim speaks of full N-ary trees");
+  }
 
   bool over_all_executions(const Model&, const checker::InstanceSummary& summary) const override {
     return summary.min_exploration_time == summary.max_exploration_time;

@@ -20,7 +20,7 @@ constexpr std::string_view kStepAndEnd = "per step and at the end of each execut
 constexpr std::string_view kOverAll = "over all executions of an instance";
 constexpr std::string_view kArithmetic = "per instance, arithmetic of its k and r";
 
-const std::array<Claim, 20> kClaims{{
+const std::array<Claim, 27> kClaims{{
     {"lemma1", "Each edge is used by each robot at most once in either direction.", Scope::graphs, kPerStep,
      &lemma1_property},
     {"lemma2", "All robots finish their exploration at the same time step.", Scope::graphs, kAtEnd,
@@ -71,6 +71,34 @@ const std::array<Claim, 20> kClaims{{
      "The compact device (per exit: entered-through mark or departure count) gives the same executions as the "
      "canonical device.",
      Scope::graphs, kPerStep, &compact_device_property},
+    {"termination",
+     "Every run ends with every robot that has not crashed terminated (Section VI: \"the algorithm itself makes no "
+     "assumption on synchronization\"; SEMANTICS.md's terms).",
+     Scope::graphs, kOverAll, &termination_property},
+    {"success",
+     "Every vertex is visited, every edge traversed end to end, and every robot that has not crashed terminates at "
+     "the root (Section VI: \"guaranteed to succeed on any graph\").",
+     Scope::graphs, kStepAndEnd, &success_property},
+    {"crash-tolerance",
+     "Under crash:f, f <= k - 1: \"The exploration algorithm will even succeed if some robots are lost or "
+     "destroyed\" (Section VI): success for the robots that survive.",
+     Scope::graphs, kStepAndEnd, &crash_tolerance_property},
+    {"erasure-nontermination",
+     "Under erase-finished:m: \"erasure of finished marks can keep the algorithm from terminating\" (Section VI); "
+     "some fair run never terminates (a lasso).",
+     Scope::graphs, kOverAll, &erasure_nontermination_property},
+    {"sync-in-async",
+     "Every synchronous execution is an asynchronous one (SEMANTICS.md: all arrivals of a step, then the choices "
+     "in announcement order): \"that is artifact of the analysis\" (Section VI).",
+     Scope::graphs, kPerStep, &sync_in_async_property},
+    {"remark1-work",
+     "Remark 1 in work form: no robot makes more than 2e edge traversals (\"never worse than classical "
+     "single-robot DFS\"), the measure that needs no clock.",
+     Scope::graphs, kPerStep, &remark1_work_property},
+    {"theorem3-work",
+     "Theorem 3 in work form: on a tree with k = 2 robots, sum mu(e_i) <= r (\"the subtree used by both robots "
+     "does not branch\"), so the robots do at most 2(e + r) traversals.",
+     Scope::trees, kAtEnd, &theorem3_work_property},
 }};
 
 }  // namespace

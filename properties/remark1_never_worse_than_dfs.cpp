@@ -16,7 +16,10 @@ namespace {
 class Remark1 final : public checker::Property {
  public:
   std::string_view id() const override { return "remark1"; }
-  bool applies(const Model&) const override { return true; }
+  bool applies(const Model& model) const override { return within(model, kTimeAndFaultFree); }
+  std::string not_applicable_reason(const Model& model) const override {
+    return not_applicable(model, kTimeAndFaultFree, "outside the claim's scope");
+  }
 
   bool at_end(const Model& model, const std::uint8_t* world, checker::ConstMonitor) const override {
     return problem(model, world).empty();

@@ -23,7 +23,10 @@ class Remark3 final : public checker::Property {
  public:
   std::string_view id() const override { return "remark3"; }
   bool applies(const Model& model) const override {
-    return model.graph().is_tree() && model.graph().edge_count() <= kMaxOptimumEdges;
+    return within(model, kTimeAndFaultFree) && (model.graph().is_tree() && model.graph().edge_count() <= kMaxOptimumEdges);
+  }
+  std::string not_applicable_reason(const Model& model) const override {
+    return not_applicable(model, kTimeAndFaultFree, fmt::format("the claim speaks of trees with at most {} edges (the exact offline optimum)", kMaxOptimumEdges));
   }
 
   Witness over_all_witness() const override { return Witness::least_time; }

@@ -3,10 +3,13 @@
 //
 // Reading encoded: every execution ends with (a) every edge traversed by some
 // robot in some direction, (b) every robot terminated at the root, and
-// (c) t_c <= 2e. The monitor keeps one shared bit per edge, set when a robot
-// traverses it.
+// (c) t_c <= 2e. The monitor keeps one shared bit per edge, "not traversed
+// yet", cleared when a robot traverses it: joined over the histories that
+// reach a state (bitwise or) a bit says "some history has not traversed it".
 // Holds: every execution satisfies (a), (b) and (c).
 #include <fmt/format.h>
+
+#include <cstring>
 
 #include "claims.hpp"
 
@@ -16,22 +19,40 @@ namespace {
 class Theorem1 final : public checker::Property {
  public:
   std::string_view id() const override { return "theorem1"; }
-  bool applies(const Model&) const override { return true; }
+  bool applies(const Model& model) const override { return within(model, kTimeAndFaultFree); }
+  std::string not_applicable_reason(const Model& model) const override {
+    return not_applicable(model, kTimeAndFaultFree, "outside the claim's scope");
+  }
   bool observes_steps() const override { return true; }
   std::size_t shared_monitor_bytes(const Model& model) const override {
     return (model.graph().edge_count() + 7) / 8;
   }
 
-  bool step(const Model& model, const std::uint8_t* before, std::span<const Port>, const std::uint8_t*,
+  void start(const Model& model, const std::uint8_t*, checker::Monitor monitor) const override {
+    for (EdgeId edge = 0; edge < model.graph().edge_count(); ++edge)
+      monitor.shared[edge / 8] = static_cast<std::uint8_t>(monitor.shared[edge / 8] | (1u << (edge % 8)));
+  }
+
+  bool step(const Model& model, const std::uint8_t* before, std::span<const Port> joint_move, const std::uint8_t*,
             checker::Monitor monitor) const override {
     const WorldLayout& L = model.layout();
     if (L.phase(before) != Phase::running) return true;
     for (std::size_t i = 0; i < model.robots(); ++i) {
-      if (L.status(before, i) != RobotStatus::active) continue;
+      if (L.status(before, i) != RobotStatus::active || joint_move[i] == kCrashed) continue;
       EdgeId edge = model.graph().target(L.vertex(before, i), L.next_port(before, i)).edge;
-      monitor.shared[edge / 8] = static_cast<std::uint8_t>(monitor.shared[edge / 8] | (1u << (edge % 8)));
+      monitor.shared[edge / 8] = static_cast<std::uint8_t>(monitor.shared[edge / 8] & ~(1u << (edge % 8)));
     }
     return true;
+  }
+
+  void transform_monitor(const Model& model, const checker::Symmetry& symmetry, checker::ConstMonitor in,
+                         checker::Monitor out) const override {
+    std::memset(out.shared, 0, shared_monitor_bytes(model));
+    for (EdgeId edge = 0; edge < model.graph().edge_count(); ++edge)
+      if (in.shared[edge / 8] & (1u << (edge % 8))) {
+        const EdgeId to = symmetry.identity_graph ? edge : symmetry.edge_to[edge];
+        out.shared[to / 8] = static_cast<std::uint8_t>(out.shared[to / 8] | (1u << (to % 8)));
+      }
   }
 
   bool at_end(const Model& model, const std::uint8_t* world, checker::ConstMonitor monitor) const override {
@@ -50,7 +71,7 @@ class Theorem1 final : public checker::Property {
     const Graph& g = model.graph();
     std::string out;
     for (EdgeId edge = 0; edge < g.edge_count(); ++edge)
-      if (!(monitor.shared[edge / 8] & (1u << (edge % 8))))
+      if (monitor.shared[edge / 8] & (1u << (edge % 8)))
         out += fmt::format("{}edge {}-{} is never traversed", out.empty() ? "" : "; ", g.edge(edge).u,
                            g.edge(edge).v);
     for (std::size_t i = 0; i < model.robots(); ++i)

@@ -26,7 +26,12 @@ std::optional<std::int64_t> excess_bound(const Model& model) {
 class Theorem2Excess final : public checker::Property {
  public:
   std::string_view id() const override { return "theorem2-excess"; }
-  bool applies(const Model& model) const override { return model.graph().is_tree() && excess_bound(model); }
+  bool applies(const Model& model) const override {
+    return within(model, kFaultFree) && (model.graph().is_tree() && excess_bound(model));
+  }
+  std::string not_applicable_reason(const Model& model) const override {
+    return not_applicable(model, kFaultFree, "the claim speaks of trees (where its bound fits 64 bits)");
+  }
 
   bool at_end(const Model& model, const std::uint8_t* world, checker::ConstMonitor) const override {
     const std::uint64_t excess = total_excess_multiplicity(model, tree_usage(model, world));

@@ -20,7 +20,10 @@ class Theorem3Competitive final : public checker::Property {
  public:
   std::string_view id() const override { return "theorem3-competitive"; }
   bool applies(const Model& model) const override {
-    return model.graph().is_tree() && model.robots() == 2 && model.graph().edge_count() <= kMaxOptimumEdges;
+    return within(model, kTimeAndFaultFree) && (model.graph().is_tree() && model.robots() == 2 && model.graph().edge_count() <= kMaxOptimumEdges);
+  }
+  std::string not_applicable_reason(const Model& model) const override {
+    return not_applicable(model, kTimeAndFaultFree, fmt::format("the claim speaks of trees with at most {} edges and k = 2", kMaxOptimumEdges));
   }
 
   bool over_all_executions(const Model& model, const checker::InstanceSummary& summary) const override {

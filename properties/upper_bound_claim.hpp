@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "claims.hpp"
 #include "mrdfs/checker/property.hpp"
 #include "mrdfs/model/bounds.hpp"
 
@@ -25,7 +26,12 @@ class UpperBoundClaim final : public checker::Property {
       : id_(id), bound_(bound), strict_(strict), name_(name) {}
 
   std::string_view id() const override { return id_; }
-  bool applies(const Model& model) const override { return bound_(model).has_value(); }
+  bool applies(const Model& model) const override {
+    return within(model, kTimeAndFaultFree) && (bound_(model).has_value());
+  }
+  std::string not_applicable_reason(const Model& model) const override {
+    return not_applicable(model, kTimeAndFaultFree, "the claim speaks of trees (of its k, where its bound fits 64 bits)");
+  }
 
   bool at_end(const Model& model, const std::uint8_t* world, checker::ConstMonitor) const override {
     const Rational t{model.exploration_time(world), 1};

@@ -62,7 +62,10 @@ TEST(Claims, Lemma1) {
   checker::PropertyResult broken = check("lemma1", triangle(), 1, variant("literal-bounce"));
   ASSERT_EQ(broken.verdict, Verdict::fails);
   EXPECT_EQ(broken.counterexample->time, 7u);
-  EXPECT_NE(broken.counterexample->explanation.find("0->1"), std::string::npos);
+  // Round the triangle either way (the automorphism 1 <-> 2).
+  EXPECT_TRUE(broken.counterexample->explanation.find("0->1") != std::string::npos ||
+              broken.counterexample->explanation.find("0->2") != std::string::npos)
+      << broken.counterexample->explanation;
 }
 
 TEST(Claims, Lemma2) {
@@ -164,13 +167,18 @@ TEST(Claims, Theorem3) {
 
 // The spider with legs 1..4 and four robots under no-preference: root-edge
 // counts 4,3,2,1 would still meet the proof's bound j..j-d+1; what breaks it
-// is a robot entering a fourth leg that three others share the rest of:
-// the shortest violation has counts 3,2,2,2 at the root.
+// is a robot entering a fourth leg when the others share the rest: the
+// shortest violations have counts 3,2,2,2 or 2,2,2,2 at the root (which one
+// is reported depends on the search's order).
 TEST(Claims, SpiderUnderNoPreference) {
   checker::PropertyResult r = check("lemma3-proof", spider(), 4, variant("no-preference"));
   ASSERT_EQ(r.verdict, Verdict::fails);
-  EXPECT_NE(r.counterexample->explanation.find("vertex 0 is visited by j = 4 robots and has d = 4 outgoing edges used by 3,2,2,2"),
-            std::string::npos) << r.counterexample->explanation;
+  const std::string& why = r.counterexample->explanation;
+  EXPECT_TRUE(why.find("vertex 0 is visited by j = 4 robots and has d = 4 outgoing edges used by 3,2,2,2") !=
+                  std::string::npos ||
+              why.find("vertex 0 is visited by j = 4 robots and has d = 4 outgoing edges used by 2,2,2,2") !=
+                  std::string::npos)
+      << why;
   EXPECT_EQ(check("lemma3-proof", spider(), 4).verdict, Verdict::holds);
 }
 

@@ -279,7 +279,7 @@ TEST(KnownRefutation, Lemma2FailsOnSampledRunsOfK4WithAPendantEdge) {
   checker::InstanceFeed feed = [&](checker::SweepInstance& out) {
     if (given) return false;
     given = true;
-    out = checker::SweepInstance{"file", 5, "k4-with-pendant", g};
+    out = checker::SweepInstance{"file", 5, "k4-with-pendant", g, {}};
     return true;
   };
   std::vector<const checker::Property*> properties{&find_claim("lemma2")->property(),
