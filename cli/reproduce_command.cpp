@@ -1,34 +1,30 @@
 // `mrdfs reproduce`: the paper's Section V experiments (Figs. 6-10), written
-// as CSV, gnuplot scripts and PNG/SVG plots (reproduce.hpp holds the
-// experiments; this file holds the options, the files and the gnuplot run).
+// as CSV, gnuplot scripts and PNG/SVG plots. The experiments and the gnuplot
+// run are the library experiments/ (mrdfs/experiments/section5.hpp,
+// gnuplot.hpp); this file holds the options, the progress line, the files
+// and what is printed.
 #include <fmt/format.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <chrono>
-#include <cstdio>
-#include <filesystem>
 #include <future>
 #include <iostream>
 #include <memory>
 #include <thread>
 
 #include "commands.hpp"
+#include "mrdfs/experiments/gnuplot.hpp"
+#include "mrdfs/experiments/section5.hpp"
 #include "mrdfs/model/errors.hpp"
-#include "mrdfs/model/policy.hpp"
 #include "output.hpp"
-#include "reproduce.hpp"
-
-extern char** environ;
 
 namespace mrdfs::cli {
 
 namespace {
 
-using reproduce::Figure;
-using reproduce::Settings;
+using experiments::Figure;
+using experiments::PlotResult;
+using experiments::Settings;
 
 struct ReproduceOptions {
   std::string figure;
@@ -39,69 +35,15 @@ struct ReproduceOptions {
   bool no_plots = false, runs = false, quiet = false;
 };
 
-// Returns the figure numbers that `name` (fig6..fig10 or all) asks for.
-std::vector<int> parse_figures(const std::string& name) {
-  if (name == "all") {
-    auto numbers = reproduce::figure_numbers();
-    return std::vector<int>(numbers.begin(), numbers.end());
-  }
-  for (int number : reproduce::figure_numbers())
-    if (name == fmt::format("fig{}", number)) return {number};
-  throw InputError(fmt::format("reproduce {}: unknown figure (expected fig6, fig7, fig8, fig9, fig10 or all)", name));
-}
-
-// Returns `text` as a single-quoted gnuplot string.
-std::string gnuplot_string(const std::string& text) {
-  std::string quoted = "'";
-  for (char c : text) quoted += c == '\'' ? std::string("''") : std::string(1, c);
-  return quoted + "'";
-}
-
-enum class PlotResult { drawn, missing, failed };
-
-// Runs `gnuplot -e "data=...; out=..." script`, which writes <stem>.png and
-// <stem>.svg under temporary names; renames them into place only if gnuplot
-// succeeds, so no half-drawn image is left behind.
-PlotResult plot(const std::string& program, const std::string& directory, const std::string& name) {
-  const std::string stem = directory + "/" + name;
-  const std::string temporary = fmt::format("{}.partial.{}", stem, ::getpid());
-  const std::string assignments =
-      fmt::format("data = {}; out = {}", gnuplot_string(stem + ".csv"), gnuplot_string(temporary));
-  const std::string script = stem + ".gp";
-  std::vector<char*> argv = {const_cast<char*>(program.c_str()), const_cast<char*>("-e"),
-                             const_cast<char*>(assignments.c_str()), const_cast<char*>(script.c_str()), nullptr};
-  pid_t pid = 0;
-  int spawned = ::posix_spawnp(&pid, program.c_str(), nullptr, nullptr, argv.data(), environ);
-  auto remove_partials = [&] {
-    std::remove((temporary + ".png").c_str());
-    std::remove((temporary + ".svg").c_str());
-  };
-  if (spawned != 0) return spawned == ENOENT ? PlotResult::missing : PlotResult::failed;
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    remove_partials();
-    return WIFEXITED(status) && WEXITSTATUS(status) == 127 ? PlotResult::missing : PlotResult::failed;
-  }
-  for (const char* format : {".png", ".svg"}) {
-    if (std::rename((temporary + format).c_str(), (stem + format).c_str()) != 0) {
-      remove_partials();
-      return PlotResult::failed;
-    }
-  }
-  return PlotResult::drawn;
-}
-
 // Runs the figure while reporting progress on stderr (a rewritten line on a
 // terminal, a line every 10 seconds otherwise).
 void run_with_progress(Figure& figure, const Settings& settings, bool keep_runs, bool quiet) {
   std::atomic<std::size_t> done{0};
-  const std::size_t total = reproduce::run_count(figure);
+  const std::size_t total = experiments::run_count(figure);
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
   const auto start = std::chrono::steady_clock::now();
   auto job = std::async(std::launch::async,
-                        [&] { reproduce::run_figure(figure, settings, keep_runs, done); });
+                        [&] { experiments::run_figure(figure, settings, keep_runs, done); });
   auto last_line = start;
   while (job.wait_for(std::chrono::milliseconds(250)) != std::future_status::ready) {
     if (quiet) continue;
@@ -123,31 +65,22 @@ void run_with_progress(Figure& figure, const Settings& settings, bool keep_runs,
 
 // Prints the points whose runs break a bound; returns how many there are.
 std::size_t report_violations(const Figure& figure) {
-  std::size_t bad = 0;
-  for (const reproduce::Point& p : figure.points) {
-    auto say = [&](std::size_t count, const char* what) {
-      if (count == 0) return;
-      ++bad;
-      std::cout << fmt::format("  COUNTEREXAMPLE {} {} k={} e={}: {} of {} runs {}\n", figure.name, p.panel, p.robots,
-                               p.edges, count, p.runs, what);
-    };
-    say(p.below_lower_bound, "below the lower bound max(2e/k, 2r)");
-    say(p.above_theorem2, "above Theorem 2's bound");
-    say(p.above_theorem3, "above Theorem 3's bound e + r");
-    say(p.incomplete, "not finished within 4e + 16 steps");
+  const std::vector<experiments::BoundViolation> violations = experiments::bound_violations(figure);
+  for (const experiments::BoundViolation& v : violations) {
+    const experiments::Point& p = figure.points[v.point];
+    std::cout << fmt::format("  COUNTEREXAMPLE {} {} k={} e={}: {} of {} runs {}\n", figure.name, p.panel, p.robots,
+                             p.edges, v.runs, p.runs, v.bound);
   }
-  return bad;
+  return violations.size();
 }
 
 int run_reproduce(const ReproduceOptions& o) {
-  const std::vector<int> numbers = parse_figures(o.figure);
+  const std::vector<int> numbers = experiments::figures_named(o.figure);
   Settings settings = o.settings;
   settings.jobs = o.jobs != 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
-  if (!make_policy(settings.policy, 1))
-    throw InputError("--policy " + settings.policy + ": expected first, random or homogeneous");
   // Every figure is planned (and its settings checked) before anything runs.
   std::vector<Figure> figures;
-  for (int number : numbers) figures.push_back(reproduce::plan_figure(number, settings));
+  for (int number : numbers) figures.push_back(experiments::plan_figure(number, settings));
   make_directory(o.out);
   { AtomicFile probe(o.out + "/.mrdfs-reproduce-probe"); }  // throws InputError if the directory is not writable
 
@@ -163,23 +96,23 @@ int run_reproduce(const ReproduceOptions& o) {
     run_with_progress(figure, settings, o.runs, o.quiet);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - figure_start).count();
     const std::string stem = o.out + "/" + figure.name;
-    write_file_atomically(stem + ".csv", [&](std::ostream& out) { reproduce::write_csv(out, figure); });
+    write_file_atomically(stem + ".csv", [&](std::ostream& out) { experiments::write_csv(out, figure); });
     write_file_atomically(stem + ".gp",
-                          [&](std::ostream& out) { reproduce::write_gnuplot_script(out, figure, settings); });
+                          [&](std::ostream& out) { experiments::write_gnuplot_script(out, figure, settings); });
     std::vector<std::string> written = {stem + ".csv", stem + ".gp"};
     if (o.runs) {
-      write_file_atomically(stem + "-runs.csv", [&](std::ostream& out) { reproduce::write_runs_csv(out, figure); });
+      write_file_atomically(stem + "-runs.csv", [&](std::ostream& out) { experiments::write_runs_csv(out, figure); });
       written.push_back(stem + "-runs.csv");
     }
     std::cout << fmt::format("{}: {} points, {} runs, {:.1f} s; ", figure.name, figure.points.size(),
-                             reproduce::run_count(figure), seconds);
+                             experiments::run_count(figure), seconds);
     const std::size_t bad = report_violations(figure);
     if (bad == 0)
       std::cout << "every run within its bounds (lower bound <= t_c <= Theorem 2"
                 << (figure.number == 10 ? ", Theorem 3" : "") << ")\n";
     counterexample = counterexample || bad != 0;
     if (!o.no_plots && !plots_skipped) {
-      switch (plot(o.gnuplot, o.out, figure.name)) {
+      switch (experiments::plot(o.gnuplot, o.out, figure.name)) {
         case PlotResult::drawn:
           written.push_back(stem + ".png");
           written.push_back(stem + ".svg");
@@ -202,13 +135,13 @@ int run_reproduce(const ReproduceOptions& o) {
     for (const std::string& path : written) std::cout << ' ' << path;
     std::cout << '\n';
     if (figure.number == 10) {
-      using reproduce::TreeKind;
+      using experiments::TreeKind;
       std::cout << fmt::format(
           "two robots against single-robot DFS (mean of 1 - t_c / 2e over the {} trees of Fig. 10 per kind):\n"
           "  wide trees: t_c {:.1f}% below 2e (the paper: about 50%)\n"
           "  long trees: t_c {:.1f}% below 2e (the paper: about 30%)\n",
-          settings.trees * settings.points, 100 * reproduce::two_robot_reduction(figure, TreeKind::wide_tree),
-          100 * reproduce::two_robot_reduction(figure, TreeKind::long_tree));
+          settings.trees * settings.points, 100 * experiments::two_robot_reduction(figure, TreeKind::wide_tree),
+          100 * experiments::two_robot_reduction(figure, TreeKind::long_tree));
     }
     std::cout << std::flush;
   }

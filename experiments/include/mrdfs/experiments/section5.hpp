@@ -1,8 +1,9 @@
 // The experiments of the paper's Section V ("Simulation results", Figs. 6-10),
 // as tables of points: which trees, which numbers of robots, and per point the
-// mean exploration time next to the paper's bounds. `mrdfs reproduce` runs
-// them (reproduce_command.cpp) and writes each figure as CSV and a gnuplot
-// script; docs/reproduction.md compares the result with the paper.
+// mean exploration time next to the paper's bounds; each figure written as CSV
+// and as a gnuplot script (gnuplot.hpp draws it). `mrdfs reproduce`
+// (cli/reproduce_command.cpp) parses its options, calls these and writes the
+// files; docs/reproduction.md compares the result with the paper.
 #pragma once
 
 #include <atomic>
@@ -14,7 +15,7 @@
 #include <string_view>
 #include <vector>
 
-namespace mrdfs::cli::reproduce {
+namespace mrdfs::experiments {
 
 // The kinds of tree Section V simulates on (docs/generators.md, "Families").
 enum class TreeKind { long_tree, wide_tree, nary };
@@ -74,8 +75,13 @@ struct Figure {
 // The figure numbers, in order.
 std::span<const int> figure_numbers();
 
+// Returns the figure numbers that `name` asks for: fig6..fig10 one, all
+// every one in order. Throws InputError naming `name` otherwise.
+std::vector<int> figures_named(const std::string& name);
+
 // Returns figure `number` (6..10) with its points laid out but not yet run.
-// Throws InputError if the settings give an instance out of a family's range.
+// Throws InputError if the settings give an instance out of a family's range
+// or name an unknown policy.
 Figure plan_figure(int number, const Settings& settings);
 
 // Returns the number of runs the figure's points take in all.
@@ -94,6 +100,17 @@ void write_runs_csv(std::ostream& out, const Figure& figure);
 // variable `data`) and draws figN.png and figN.svg (or `out`.png and `out`.svg).
 void write_gnuplot_script(std::ostream& out, const Figure& figure, const Settings& settings);
 
+// A point some of whose runs break one of the paper's bounds.
+struct BoundViolation {
+  std::size_t point = 0;            // index into Figure::points
+  std::size_t runs = 0;             // how many of the point's runs break it
+  std::string_view bound;           // "below the lower bound max(2e/k, 2r)", ...
+};
+
+// Returns, point by point, every bound that some run of a run figure breaks
+// (lower bound, Theorem 2, Theorem 3, the step limit); empty if none.
+std::vector<BoundViolation> bound_violations(const Figure& figure);
+
 // The two-robot saving against single-robot DFS (1 - t_c / 2e), averaged over
 // every run of the points of `kind` with k = 2.
 double two_robot_reduction(const Figure& figure, TreeKind kind);
@@ -101,4 +118,4 @@ double two_robot_reduction(const Figure& figure, TreeKind kind);
 // The column names of the CSV, for tests and docs.
 std::span<const std::string_view> csv_columns();
 
-}  // namespace mrdfs::cli::reproduce
+}  // namespace mrdfs::experiments

@@ -1,5 +1,5 @@
 // The experiments of Section V of Brass, Cabrera-Mora, Gasparri, Xiao,
-// "Multi-Robot Tree and Graph Exploration" (see reproduce.hpp).
+// "Multi-Robot Tree and Graph Exploration" (see section5.hpp).
 //
 // The paper's figures, by their captions:
 //  - Fig. 6: long trees of growing e, k = 2, 3, 5, 20 (panels a-d); the mean
@@ -16,7 +16,7 @@
 // execution of the reference model (canonical rules) under a seeded policy;
 // the seeds of a tree and of its run derive from the base seed, the family,
 // e and the tree's number, so a figure does not depend on the thread count.
-#include "reproduce.hpp"
+#include "mrdfs/experiments/section5.hpp"
 
 #include <fmt/format.h>
 
@@ -29,9 +29,10 @@
 #include "mrdfs/generators/families.hpp"
 #include "mrdfs/model/bounds.hpp"
 #include "mrdfs/model/errors.hpp"
+#include "mrdfs/model/policy.hpp"
 #include "mrdfs/model/simulate.hpp"
 
-namespace mrdfs::cli::reproduce {
+namespace mrdfs::experiments {
 
 namespace {
 
@@ -178,7 +179,7 @@ struct Outcome {
 Outcome run_once(const Graph& tree, std::size_t robots, const std::string& policy_name, std::uint64_t seed) {
   Model model(tree, robots, Rules{});
   std::unique_ptr<Policy> policy = make_policy(policy_name, seed);
-  MRDFS_INVARIANT(policy != nullptr, "the policy name was checked by the command");
+  MRDFS_INVARIANT(policy != nullptr, "the policy name was checked by plan_figure and run_figure");
   World world;
   // Theorem 1 bounds t_c by 2e on trees; the slack lets a violation show.
   const std::uint64_t max_steps = 4 * tree.edge_count() + 16;
@@ -198,10 +199,18 @@ std::span<const int> figure_numbers() { return kFigures; }
 
 std::span<const std::string_view> csv_columns() { return kColumns; }
 
+std::vector<int> figures_named(const std::string& name) {
+  if (name == "all") return std::vector<int>(std::begin(kFigures), std::end(kFigures));
+  for (int number : kFigures)
+    if (name == fmt::format("fig{}", number)) return {number};
+  throw InputError(fmt::format("reproduce {}: unknown figure (expected fig6, fig7, fig8, fig9, fig10 or all)", name));
+}
+
 Figure plan_figure(int number, const Settings& s) {
   Figure f;
   f.number = number;
   f.name = fmt::format("fig{}", number);
+  if (!make_policy(s.policy, 1)) throw InputError("--policy " + s.policy + ": expected first, random or homogeneous");
   if (s.trees == 0) throw InputError("--trees 0: expected at least 1 tree per point");
   if (s.nary_runs == 0) throw InputError("--nary-runs 0: expected at least 1 run per point");
   switch (number) {
@@ -340,6 +349,21 @@ void run_figure(Figure& f, const Settings& s, bool keep_runs, std::atomic<std::s
     p.theorem3_mean = theorem3 / n;
     p.reduction_mean = reduction / n;
   }
+}
+
+std::vector<BoundViolation> bound_violations(const Figure& figure) {
+  std::vector<BoundViolation> out;
+  for (std::size_t i = 0; i < figure.points.size(); ++i) {
+    const Point& p = figure.points[i];
+    auto add = [&](std::size_t runs, std::string_view bound) {
+      if (runs != 0) out.push_back(BoundViolation{i, runs, bound});
+    };
+    add(p.below_lower_bound, "below the lower bound max(2e/k, 2r)");
+    add(p.above_theorem2, "above Theorem 2's bound");
+    add(p.above_theorem3, "above Theorem 3's bound e + r");
+    add(p.incomplete, "not finished within 4e + 16 steps");
+  }
+  return out;
 }
 
 double two_robot_reduction(const Figure& figure, TreeKind kind) {
@@ -537,4 +561,4 @@ void write_gnuplot_script(std::ostream& out, const Figure& f, const Settings& s)
   out << "  set output\n}\n";
 }
 
-}  // namespace mrdfs::cli::reproduce
+}  // namespace mrdfs::experiments

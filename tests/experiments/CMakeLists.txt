@@ -1,0 +1,3 @@
+mrdfs_test(experiments_section5_tests LABEL unit
+  SOURCES section5_test.cpp
+  LIBS mrdfs::experiments mrdfs::model)
