@@ -1,0 +1,12 @@
+# The findings page (docs/findings.md) from the JSON reports of verify and
+# prove; reading reports and replaying their counterexamples, which the HTML
+# report (html/) shares.
+add_library(mrdfs_findings
+  src/reports.cpp
+  src/counterexample.cpp
+  src/page.cpp
+)
+add_library(mrdfs::findings ALIAS mrdfs_findings)
+target_include_directories(mrdfs_findings PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(mrdfs_findings PUBLIC mrdfs::checker mrdfs::model nlohmann_json::nlohmann_json
+                      PRIVATE mrdfs::generators fmt::fmt)

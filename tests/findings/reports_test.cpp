@@ -1,0 +1,69 @@
+// Reading reports (findings/reports.hpp): ranges, where a claim was decided,
+// the variant x claim matrix, Remark 3's worst ratios, and messages that
+// name the file and the missing field.
+#include <gtest/gtest.h>
+
+#include "mrdfs/model/errors.hpp"
+#include "reports.hpp"
+
+namespace mrdfs::findings {
+namespace {
+
+TEST(Reports, RangesJoinConsecutiveValues) {
+  EXPECT_EQ(ranges({1, 2, 3, 5, 7, 8}), "1..3, 5, 7..8");
+  EXPECT_EQ(ranges({4}), "4");
+  EXPECT_EQ(ranges({}), "");
+}
+
+TEST(Reports, CheckedOnListsSizesAndRobotsPerFamilyUnderOneVariant) {
+  const Report r = test::two_variant_report();
+  EXPECT_EQ(checked_on(r.json["rows"], "lemma1", "canonical"), "trees e = 1..2, k = 1..2");
+  EXPECT_EQ(checked_on(r.json["rows"], "lemma3-statement", "canonical"), "trees e = 1..2, k = 1");
+  EXPECT_EQ(checked_on(r.json["rows"], "lemma1", "no-preference"), "trees e = 2, k = 1");
+  EXPECT_EQ(checked_on(r.json["rows"], "lemma3-statement", "no-preference"), "nowhere");
+}
+
+TEST(Reports, VariantMatrixCountsDecidedAndFailingSearches) {
+  const VariantMatrix m = variant_matrix(test::two_variant_report());
+  EXPECT_EQ(m.variants, (std::vector<std::string>{"canonical", "no-preference"}));
+  EXPECT_EQ(m.claims, (std::vector<std::string>{"lemma1", "lemma3-statement"}));
+  EXPECT_EQ(m.cell("lemma1", "canonical").decided, 5u);
+  EXPECT_EQ(m.cell("lemma1", "canonical").fails, 0u);
+  EXPECT_EQ(m.cell("lemma1", "no-preference").fails, 2u);
+  EXPECT_EQ(m.cell("lemma3-statement", "canonical").fails, 1u);
+  EXPECT_EQ(m.cell("lemma3-statement", "no-preference").decided, 0u);
+  EXPECT_EQ(m.cell("theorem1", "canonical").decided, 0u);
+}
+
+TEST(Reports, MovesAndReplayCommandAreWrittenOut) {
+  const nlohmann::json cx = test::star_counterexample();
+  EXPECT_EQ(moves_text(cx["joint_moves"]), "0:(0) 1:(0) 2:(1) 3:(0) 4:(-)");
+  EXPECT_EQ(replay_command(cx, "lemma3-statement"),
+            "mrdfs verify trees:e=2,index=1 --robots 1 --variant canonical --claims lemma3-statement "
+            "--counterexamples DIR");
+}
+
+TEST(Reports, Remark3TakesTheWorstOptRatioPerRobotCount) {
+  // docs/findings/verify.json: with k = 2 the worst is 3/2 (Theorem 3 attained), with k = 3 5/3.
+  const auto worst = remark3_worst(test::read_report(test::docs("findings/verify.json")));
+  ASSERT_EQ(worst.count(2), 1u);
+  EXPECT_EQ(worst.at(2).ratio, "3/2");
+  EXPECT_EQ(worst.at(3).ratio, "5/3");
+  EXPECT_EQ(worst.at(1).ratio, "1");
+  EXPECT_TRUE(remark3_worst(test::two_variant_report()).empty());
+}
+
+TEST(Reports, AMissingFieldIsNamedWithItsFile) {
+  Report r{nlohmann::json::parse(R"({"version": 1})"), "bad.json"};
+  try {
+    variant_matrix(r);
+    FAIL() << "a report without rows was read";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "bad.json: missing \"rows\"");
+  }
+  r.json["version"] = 7;
+  EXPECT_THROW(check_verify_report(r), InputError);
+}
+
+}  // namespace
+}  // namespace mrdfs::findings
