@@ -29,6 +29,7 @@
 #include "mrdfs/checker/search.hpp"
 #include "mrdfs/checker/sweep.hpp"
 #include "mrdfs/checker/trace.hpp"
+#include "mrdfs/html/page.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/successors.hpp"
 #include "mrdfs/properties/registry.hpp"
@@ -54,6 +55,7 @@ struct VerifyOptions {
   std::string junit_out;
   std::string baseline;
   bool tightness = false;
+  std::string html_out;
 };
 
 // Reads a JSON report written by --json, or throws InputError naming the file.
@@ -181,6 +183,8 @@ void run_verify(const VerifyOptions& o) {
     write_file_atomically(o.json_out, [&](std::ostream& out) { out << j.dump(2) << '\n'; });
   if (!o.junit_out.empty())
     write_file_atomically(o.junit_out, [&](std::ostream& out) { checker::write_junit(out, report, labels); });
+  if (!o.html_out.empty())
+    write_file_atomically(o.html_out, [&](std::ostream& out) { out << html::report_page({{j, "mrdfs verify"}, {}, "mrdfs verify"}); });
   bool baseline_differs = false;
   if (baseline) {
     std::vector<std::string> differences = checker::compare_rows(*baseline, j);
@@ -232,6 +236,8 @@ void register_verify(CLI::App& app) {
                   "(replay it with mrdfs replay) and CLAIM.dot, the violating world drawn (dot -Tsvg)");
   cmd->add_option("--shard", o->shard, "Check only instances i, i+N, i+2N, ... of the feed (i/N)")
       ->capture_default_str();
+  cmd->add_option("--html", o->html_out,
+                  "Write the HTML report (docs/html-report.md: tables, counterexamples animated) to this file");
   cmd->add_option("--junit", o->junit_out, "Write a JUnit XML report (one test case per claim) to this file");
   cmd->add_option("--baseline", o->baseline,
                   "Compare the rows with an earlier --json report (known findings): they do not fail the\nrun; any difference (a new failure, a finding that no longer reproduces) exits with 1");

@@ -14,3 +14,8 @@ foreach(part compiler model generators checker properties proofs cli)
     add_subdirectory(${part})
   endif()
 endforeach()
+
+# The libraries behind the commands: the Section V experiments, the findings page, the HTML report.
+foreach(part experiments findings html)
+  add_subdirectory(${part})
+endforeach()

@@ -278,6 +278,11 @@ nlohmann::json report_json(const SweepReport& report, const std::vector<ClaimLab
       cx["time"] = f.counterexample.time;
       cx["explanation"] = f.counterexample.explanation;
       cx["joint_moves"] = joint_moves_json(f.counterexample);
+      // The instance itself, as in a trace's header: a page can draw and
+      // replay the counterexample without regenerating the instance.
+      nlohmann::json edges = nlohmann::json::array();
+      for (const Edge& e : f.graph.edges()) edges.push_back({e.u, e.v});
+      cx["graph"] = {{"vertices", f.graph.vertex_count()}, {"edges", edges}, {"root", f.graph.root()}};
       cj["smallest_counterexample"] = cx;
     } else {
       cj["smallest_counterexample"] = nullptr;

@@ -1,0 +1,38 @@
+// Where an instance is drawn: a Graphviz layout (`dot`, through libgvc, in
+// process) computed when the page is written. The root is at the top and
+// every edge runs from the endpoint nearer the root, so a tree reads as the
+// paper draws one; an edge between vertices at the same depth does not rank.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "mrdfs/model/graph.hpp"
+
+namespace mrdfs::html {
+
+// A point in the page's SVG coordinates (y grows downwards).
+struct Point {
+  double x = 0, y = 0;
+};
+
+struct EdgeDrawing {
+  Vertex tail = 0, head = 0;  // the path runs from tail to head
+  std::string path;           // an SVG path ("M x,y C ...")
+};
+
+struct GraphLayout {
+  double width = 0, height = 0;       // the SVG's view box, margins included
+  double vertex_radius = 0;
+  std::vector<Point> vertices;        // by vertex
+  std::vector<EdgeDrawing> edges;     // by edge id
+};
+
+// Returns the layout of `graph`. Throws InputError if Graphviz cannot lay
+// it out (no `dot` layout plugin installed).
+GraphLayout layout_graph(const Graph& graph);
+
+// Returns the DOT text the layout is computed from (for tests and docs).
+std::string layout_dot(const Graph& graph);
+
+}  // namespace mrdfs::html
