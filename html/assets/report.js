@@ -96,14 +96,27 @@
       const now = this.frames[f].robots[i], next = this.frames[g].robots[i];
       const p0 = this.place(f, i), p1 = this.place(g, i);
       const onEdge = r => r.vertex === undefined;
-      let point = null;
+      // The edge it travels on, from which end, and how far along at 0 and at 1.
+      let route = null;
       if (next.arrived) {
-        point = this.pointOnEdge(next.arrived.edge, next.arrived.from, (onEdge(now) ? 0.5 : 0) + (onEdge(now) ? 0.5 : 1) * a);
+        route = {edge: next.arrived.edge, from: next.arrived.from, s0: onEdge(now) ? 0.5 : 0, s1: 1};
       } else if (onEdge(next) && !onEdge(now)) {
-        point = this.pointOnEdge(next.edge, next.from, 0.5 * a);
+        route = {edge: next.edge, from: next.from, s0: 0, s1: 0.5};
       } else if (onEdge(next) && onEdge(now) && now.edge === next.edge && now.from !== next.from) {
         // A bounce while travelling: to the far end and straight back.
-        point = this.pointOnEdge(now.edge, now.from, 0.5 + 0.5 * (1 - Math.abs(2 * a - 1)));
+        route = {edge: now.edge, from: now.from, s0: 0.5, s1: 0.5, bounce: true};
+      }
+      let point = null;
+      if (route) {
+        const s = route.bounce ? 0.5 + 0.5 * (1 - Math.abs(2 * a - 1)) : route.s0 + (route.s1 - route.s0) * a;
+        point = this.pointOnEdge(route.edge, route.from, s);
+        // Robots keep to the right of their way, so that two crossing one edge
+        // in opposite directions (SEMANTICS.md step 1) pass side by side.
+        const ahead = this.pointOnEdge(route.edge, route.from, Math.min(1, s + 0.02));
+        const behind = this.pointOnEdge(route.edge, route.from, Math.max(0, s - 0.02));
+        const dx = ahead[0] - behind[0], dy = ahead[1] - behind[1], norm = Math.hypot(dx, dy) || 1;
+        const side = this.radius * 0.4 * Math.sin(Math.PI * a);
+        point = [point[0] - dy / norm * side, point[1] + dx / norm * side];
       }
       const blend = (u, v) => [u[0] + (v[0] - u[0]) * a, u[1] + (v[1] - u[1]) * a];
       const offset = blend(p0.offset, p1.offset);

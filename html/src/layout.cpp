@@ -67,8 +67,13 @@ GraphLayout layout_graph(const Graph& graph) {
   Context context;
   std::unique_ptr<Agraph_t, int (*)(Agraph_t*)> g(agmemread(dot.c_str()), agclose);
   MRDFS_INVARIANT(g != nullptr, "Graphviz could not read the DOT text it was given");
-  if (gvLayout(context.gvc, g.get(), "dot") != 0)
-    throw InputError("Graphviz: cannot lay out the instance with `dot` (is the graphviz package installed?)");
+  // A tree reads best in ranks from the root (dot); a graph with cycles as a
+  // spring model with straight edges (neato), where dot would bend the edges
+  // between vertices of one rank around the others.
+  const char* engine = graph.is_tree() ? "dot" : "neato";
+  if (gvLayout(context.gvc, g.get(), engine) != 0)
+    throw InputError(fmt::format("Graphviz: cannot lay out the instance with `{}` (is the graphviz package installed?)",
+                                 engine));
   char* data = nullptr;
   unsigned int length = 0;
   const int rendered = gvRenderData(context.gvc, g.get(), "json0", &data, &length);

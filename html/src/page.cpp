@@ -20,6 +20,13 @@ namespace {
 
 using findings::field;
 
+// Returns the name a report is shown by: its file's name without the
+// directory, so that a page does not depend on where it was written from.
+std::string shown_name(const std::string& file) {
+  const std::size_t slash = file.rfind('/');
+  return slash == std::string::npos ? file : file.substr(slash + 1);
+}
+
 // Returns text with the HTML special characters escaped.
 std::string escape(std::string_view text) {
   std::string out;
@@ -115,7 +122,7 @@ void write_matrix(std::ostream& out, const findings::Report& r) {
       << fmt::format("<p>From <code>{}</code>: per claim and rule variant (<code>mrdfs help variants</code>), "
                      "\u201cholds\u201d or the number of searches on which it fails; \u2014 where it was not "
                      "decided.</p>\n",
-                     escape(r.file))
+                     escape(shown_name(r.file)))
       << "<table class=\"matrix\">\n<thead><tr><th>claim</th>";
   for (const std::string& v : m.variants) out << "<th>" << escape(v) << "</th>";
   out << "</tr></thead>\n<tbody>\n";
@@ -250,7 +257,7 @@ std::string report_page(const PageInput& input) {
   std::ostringstream out;
   out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
          "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-      << fmt::format("<title>mrdfs report: {}</title>\n", escape(r.file)) << "<style>\n"
+      << fmt::format("<title>mrdfs report: {}</title>\n", escape(shown_name(r.file))) << "<style>\n"
       << kReportCss << "</style>\n</head>\n<body>\n<header>\n<h1>mrdfs-verify report</h1>\n";
   write_summary(out, r);
   out << "<nav><a href=\"#claims\">claims</a> \u00b7 <a href=\"#variants\">rule variants</a>";
@@ -275,8 +282,8 @@ std::string report_page(const PageInput& input) {
   out << "</section>\n</main>\n"
       << fmt::format("<footer>Written by <code>{}</code> from <code>{}</code> (mrdfs-verify; docs/html-report.md)."
                      "</footer>\n",
-                     escape(input.generator), escape(r.file));
-  nlohmann::json data = {{"report", r.file}, {"animations", nlohmann::json::array()}};
+                     escape(input.generator), escape(shown_name(r.file)));
+  nlohmann::json data = {{"report", shown_name(r.file)}, {"animations", nlohmann::json::array()}};
   for (const auto& [a, cx] : animations) data["animations"].push_back(animation_json(a));
   out << "<script type=\"application/json\" id=\"mrdfs-data\">" << script_json(data) << "</script>\n"
       << "<script>\n" << kReportJs << "</script>\n</body>\n</html>\n";

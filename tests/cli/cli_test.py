@@ -398,10 +398,13 @@ class Findings(unittest.TestCase):
             r = run("findings", os.path.join(self.REPORTS, "verify.json"),
                     "--variants", os.path.join(self.REPORTS, "variants.json"),
                     "--proofs", os.path.join(self.REPORTS, "prove.json"),
-                    "--figures", os.path.join(d, "findings"), "--out", page)
+                    "--figures", os.path.join(d, "findings"), "--html", os.path.join(d, "findings.html"),
+                    "--out", page)
             self.assertEqual(r.returncode, 0, r.stderr)
             with open(page) as f, open(os.path.join(self.DOCS, "findings.md")) as g:
                 self.assertEqual(f.read(), g.read(), "docs/findings.md is stale: run scripts/findings")
+            with open(os.path.join(d, "findings.html")) as f, open(os.path.join(self.DOCS, "findings.html")) as g:
+                self.assertEqual(f.read(), g.read(), "docs/findings.html is stale: run scripts/findings")
             for dot in os.listdir(os.path.join(d, "findings")):
                 with open(os.path.join(d, "findings", dot)) as f, open(os.path.join(self.REPORTS, dot)) as g:
                     self.assertEqual(f.read(), g.read(), dot)
@@ -435,6 +438,50 @@ class Findings(unittest.TestCase):
             self.assertEqual(r.returncode, 2)
             self.assertIn('missing "rows"', r.stderr)
             self.assertFalse(os.path.exists(out))
+
+
+class Report(unittest.TestCase):
+    """The HTML report: mrdfs report REPORT.json --html and mrdfs verify --html."""
+
+    def test_verify_and_report_write_the_same_page_of_a_run(self):
+        with tempfile.TemporaryDirectory() as d:
+            r = run("verify", "trees:e=1..3", "--robots", "1..2", "--json", os.path.join(d, "r.json"),
+                    "--html", os.path.join(d, "verify.html"))
+            self.assertEqual(r.returncode, 1, r.stderr)  # lemma3-statement fails on trees:e=2
+            r = run("report", os.path.join(d, "r.json"), "--html", os.path.join(d, "report.html"))
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("wrote " + os.path.join(d, "report.html"), r.stdout)
+            with open(os.path.join(d, "verify.html")) as f:
+                verify_page = f.read()
+            with open(os.path.join(d, "report.html")) as f:
+                report_page = f.read()
+            self.assertIn('<article class="counterexample" id="cx-lemma3-statement"', report_page)
+            # The same tables and animations; only the source named on the page differs.
+            strip = lambda page: page.replace("r.json", "X").replace("mrdfs verify", "X").replace("mrdfs report", "X")
+            self.assertEqual(strip(verify_page), strip(report_page))
+            self.assertEqual(sorted(os.listdir(d)), ["r.json", "report.html", "verify.html"])
+
+    def test_bad_input_writes_nothing(self):
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "page.html")
+            r = run("report", "/nonexistent.json", "--html", out)
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("cannot read", r.stderr)
+            r = run("report", os.path.join(SOURCE, "docs", "findings", "verify.json"))
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("expected --html OUT.html", r.stderr)
+            bad = os.path.join(d, "bad.json")
+            with open(os.path.join(SOURCE, "docs", "findings", "verify.json")) as f:
+                report = json.load(f)
+            for claim in report["claims"]:
+                if claim["id"] == "lemma2":
+                    claim["smallest_counterexample"]["joint_moves"][3] = [0, 0]
+            with open(bad, "w") as f:
+                json.dump(report, f)
+            r = run("report", bad, "--html", out)
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertIn("counterexample of lemma2 on graphs:n=5,index=46: step t = 3", r.stderr)
+            self.assertEqual(sorted(os.listdir(d)), ["bad.json"])
 
 
 class Claims(unittest.TestCase):

@@ -1,7 +1,7 @@
-// Where an instance is drawn: a Graphviz layout (`dot`, through libgvc, in
-// process) computed when the page is written. The root is at the top and
-// every edge runs from the endpoint nearer the root, so a tree reads as the
-// paper draws one; an edge between vertices at the same depth does not rank.
+// Where an instance is drawn: a Graphviz layout (through libgvc, in process)
+// computed when the page is written. A tree is laid out by `dot` with the
+// root at the top and every edge running from the endpoint nearer the root,
+// as the paper draws trees; a graph with cycles by `neato` (straight edges).
 #pragma once
 
 #include <string>
