@@ -171,6 +171,32 @@ TEST(Sweep, JsonRowsAndTable) {
   EXPECT_NE(table.str().find("lemma3-statement     | trees"), std::string::npos) << table.str();
 }
 
+TEST(Sweep, CounterexampleRecordsItsGraph) {
+  // The smallest counterexample of lemma3-statement is on the star 0-1, 0-2
+  // (docs/findings.md); the report holds the graph as a trace header does.
+  AllClaims s;
+  std::vector<SweepInstance> all = instances();
+  SweepReport r = sweep(feed_of(all), s.props, SweepOptions{});
+  nlohmann::json j = report_json(r, s.labels, {});
+  bool found = false;
+  for (const nlohmann::json& c : j["claims"]) {
+    if (c["smallest_counterexample"].is_null()) continue;
+    found = true;
+    const nlohmann::json& cx = c["smallest_counterexample"];
+    ASSERT_TRUE(cx.contains("graph")) << c["id"];
+    for (const ClaimTotals& t : r.claims)
+      if (t.id == c["id"]) {
+        const Graph& g = t.smallest->graph;
+        EXPECT_EQ(cx["graph"]["vertices"], g.vertex_count());
+        EXPECT_EQ(cx["graph"]["root"], g.root());
+        ASSERT_EQ(cx["graph"]["edges"].size(), g.edge_count());
+        for (EdgeId e = 0; e < g.edge_count(); ++e)
+          EXPECT_EQ(cx["graph"]["edges"][e], (nlohmann::json{g.edge(e).u, g.edge(e).v}));
+      }
+  }
+  EXPECT_TRUE(found);
+}
+
 TEST(Sweep, JunitAndBaseline) {
   AllClaims s;
   std::vector<SweepInstance> all = instances();

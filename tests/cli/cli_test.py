@@ -325,6 +325,17 @@ class Verify(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
         self.assertIn("every row agrees", r.stdout)
 
+    def test_each_shard_agrees_with_its_pinned_baseline(self):
+        # docs/ci.md's job matrix: shard i of 2 of the default sweep against docs/baselines/default-shard-i-of-2.json.
+        for i in range(2):
+            baseline = os.path.join(SOURCE, "docs", "baselines", "default-shard-%d-of-2.json" % i)
+            r = run("verify", "--shard", "%d/2" % i, "--baseline", baseline)
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            self.assertIn("every row agrees", r.stdout)
+        # A shard is not the whole sweep: against the unsharded baseline its rows differ.
+        r = run("verify", "--shard", "0/2", "--baseline", os.path.join(SOURCE, "docs", "baselines", "default.json"))
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+
     def test_counterexample_replays(self):
         with tempfile.TemporaryDirectory() as d:
             r = run("verify", "graphs:n=5,index=46", "--robots", "2", "--claims", "lemma2",

@@ -43,7 +43,7 @@ TEST(Layout, ATreeIsDrawnRootFirstWithEveryVertexInside) {
   EXPECT_NE(path.find(" C"), std::string::npos) << "a B-spline in between";
 }
 
-TEST(Layout, AGraphWithACycleIsLaidOut) {
+TEST(Layout, AGraphWithCyclesIsLaidOutWithoutOverlaps) {
   const Graph k4 = Graph::from_edges(4, {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}});
   const GraphLayout layout = layout_graph(k4);
   ASSERT_EQ(layout.edges.size(), 6u);
