@@ -72,9 +72,6 @@ void print_claims_table(std::ostream& out, const SweepReport& report, const std:
                          t.smallest->counterexample.explanation);
 }
 
-namespace {
-
-// Returns text with the five XML special characters escaped.
 std::string xml_escape(std::string_view text) {
   std::string out;
   for (char c : text) {
@@ -89,8 +86,6 @@ std::string xml_escape(std::string_view text) {
   }
   return out;
 }
-
-}  // namespace
 
 void write_junit(std::ostream& out, const SweepReport& report, const std::vector<ClaimLabel>& labels) {
   std::size_t failures = 0, skipped = 0;

@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "mrdfs/checker/report.hpp"
 #include "mrdfs/findings/counterexample.hpp"
 #include "mrdfs/html/assets.hpp"
 #include "mrdfs/html/frames.hpp"
@@ -28,20 +29,7 @@ std::string shown_name(const std::string& file) {
 }
 
 // Returns text with the HTML special characters escaped.
-std::string escape(std::string_view text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string escape(std::string_view text) { return checker::xml_escape(text); }
 
 // Returns JSON that can stand inside a <script> element: '<' is written as
 // \u003c, so that no "</script>" or "<!--" can end or open anything.

@@ -59,6 +59,10 @@ nlohmann::json tightness_json(const SweepReport& report);
 // Returns "4/3", or "2" for an integer, in lowest terms.
 std::string rational_text(Rational x);
 
+// Returns text with the five XML special characters escaped (also right for
+// HTML text and attribute values).
+std::string xml_escape(std::string_view text);
+
 // Returns "trees:e=2,index=0, k=1, canonical, t=4" for the table.
 std::string counterexample_summary(const FoundCounterexample& found);
 
