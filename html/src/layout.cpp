@@ -12,6 +12,8 @@
 #include <cstdlib>
 #include <map>
 #include <memory>
+#include <mutex>
+#include <utility>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -40,17 +42,23 @@ std::vector<Point> parse_points(const std::string& text) {
   return out;
 }
 
-struct Context {
-  GVC_t* gvc = gvContext();
-  ~Context() { gvFreeContext(gvc); }
-};
+// Returns the one Graphviz context of the process, and the lock that every
+// use of it holds: Graphviz is not thread-safe, and its text layout plugin
+// (2.42) keeps a cache across contexts that reads freed memory once a
+// context has been freed, so the context lives as long as the process.
+std::pair<GVC_t*, std::unique_lock<std::mutex>> graphviz() {
+  static std::mutex mutex;
+  std::unique_lock<std::mutex> lock(mutex);
+  static GVC_t* const context = gvContext();
+  return {context, std::move(lock)};
+}
 
 }  // namespace
 
 std::string layout_dot(const Graph& graph) {
   std::string dot = fmt::format(
       "graph instance {{\n  graph [nodesep=0.6, ranksep=0.7];\n"
-      "  node [shape=circle, fixedsize=true, width={0}, height={0}];\n",
+      "  node [shape=circle, fixedsize=true, width={0}, height={0}, label=\"\"];\n",
       kVertexInches);
   for (Vertex v = 0; v < graph.vertex_count(); ++v) dot += fmt::format("  {};\n", v);
   for (EdgeId id = 0; id < graph.edge_count(); ++id) {
@@ -64,20 +72,20 @@ std::string layout_dot(const Graph& graph) {
 
 GraphLayout layout_graph(const Graph& graph) {
   const std::string dot = layout_dot(graph);
-  Context context;
+  auto [gvc, lock] = graphviz();
   std::unique_ptr<Agraph_t, int (*)(Agraph_t*)> g(agmemread(dot.c_str()), agclose);
   MRDFS_INVARIANT(g != nullptr, "Graphviz could not read the DOT text it was given");
   // A tree reads best in ranks from the root (dot); a graph with cycles as a
   // spring model with straight edges (neato), where dot would bend the edges
   // between vertices of one rank around the others.
   const char* engine = graph.is_tree() ? "dot" : "neato";
-  if (gvLayout(context.gvc, g.get(), engine) != 0)
+  if (gvLayout(gvc, g.get(), engine) != 0)
     throw InputError(fmt::format("Graphviz: cannot lay out the instance with `{}` (is the graphviz package installed?)",
                                  engine));
   char* data = nullptr;
   unsigned int length = 0;
-  const int rendered = gvRenderData(context.gvc, g.get(), "json0", &data, &length);
-  gvFreeLayout(context.gvc, g.get());
+  const int rendered = gvRenderData(gvc, g.get(), "json0", &data, &length);
+  gvFreeLayout(gvc, g.get());
   if (rendered != 0 || data == nullptr)
     throw InputError("Graphviz: cannot render the layout as json0 (is the graphviz package installed?)");
   const nlohmann::json j = nlohmann::json::parse(std::string(data, length));
