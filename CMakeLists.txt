@@ -31,6 +31,7 @@ if(MRDFS_ASAN)
 endif()
 
 include(cmake/Dependencies.cmake)
+include(cmake/Install.cmake)
 
 add_subdirectory(model)
 add_subdirectory(generators)

@@ -11,5 +11,9 @@ add_library(mrdfs_checker
   src/report.cpp
 )
 add_library(mrdfs::checker ALIAS mrdfs_checker)
-target_include_directories(mrdfs_checker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(mrdfs_checker PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(mrdfs_checker PUBLIC mrdfs::model nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
+# sweep.cpp and sample.cpp run worker threads.
+target_link_libraries(mrdfs_checker PRIVATE Threads::Threads)
+mrdfs_install_library(mrdfs_checker checker)

@@ -20,3 +20,4 @@ add_executable(mrdfs
 target_compile_definitions(mrdfs PRIVATE MRDFS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(mrdfs PRIVATE mrdfs::properties mrdfs::proofs mrdfs::checker mrdfs::generators mrdfs::model
                       CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+install(TARGETS mrdfs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

@@ -23,9 +23,11 @@ add_library(mrdfs_generators
   src/instance_language_help.cpp
 )
 add_library(mrdfs::generators ALIAS mrdfs_generators)
-target_include_directories(mrdfs_generators PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+target_include_directories(mrdfs_generators PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(mrdfs_generators PUBLIC mrdfs::model PRIVATE PkgConfig::NAUTY)
+mrdfs_install_library(mrdfs_generators generators)
 
 # RapidCheck generators of rooted trees and graphs, header-only, kept apart so
 # that the main library does not depend on RapidCheck.

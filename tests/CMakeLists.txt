@@ -14,3 +14,6 @@ foreach(part compiler model generators checker properties proofs cli)
     add_subdirectory(${part})
   endif()
 endforeach()
+
+# The installed package (cmake/Install.cmake).
+add_subdirectory(install)
