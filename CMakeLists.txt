@@ -39,6 +39,7 @@ add_subdirectory(checker)
 add_subdirectory(proofs)
 add_subdirectory(properties)
 add_subdirectory(cli)
+add_subdirectory(python)
 
 include(CTest)
 if(BUILD_TESTING)

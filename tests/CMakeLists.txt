@@ -15,5 +15,8 @@ foreach(part compiler model generators checker properties proofs cli)
   endif()
 endforeach()
 
-# The installed package (cmake/Install.cmake).
+# The installed package (cmake/Install.cmake) and the Python module (python/).
 add_subdirectory(install)
+if(TARGET mrdfs_python)
+  add_subdirectory(python)
+endif()

@@ -10,6 +10,8 @@ Algorithm 1 of Brass et al. says. Standard library only.
 Run it by hand against the suite:
     mrdfs certify --exec "python3 examples/python/mrdfs_robots.py" trees:e=1..5 --robots 1..3
 The protocol is in docs/certify-protocol.md.
+test_mrdfs_robots.py certifies the same Robot class in process, with the
+Python module mrdfs (docs/python.md): no subprocess, the same observations.
 """
 import json
 import sys

@@ -1,0 +1,220 @@
+// The Python module `mrdfs` (docs/python.md): mrdfs-verify's reference model
+// and certification for a user's pytest, in process. It declares the names,
+// arguments and documentation; calls.cpp does the work.
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "calls.hpp"
+#include "mrdfs/model/errors.hpp"
+
+namespace py = pybind11;
+using namespace pybind11::literals;
+
+namespace mrdfs::python {
+
+namespace {
+
+// A trace argument is the JSON Lines text itself (it starts with '{') or a
+// path to a file holding it (str or os.PathLike). Returns (text, source).
+std::pair<std::string, std::string> trace_text(const py::object& trace) {
+  std::string path;
+  if (py::isinstance<py::str>(trace)) {
+    std::string text = trace.cast<std::string>();
+    std::size_t first = text.find_first_not_of(" \t\r\n");
+    if (first != std::string::npos && text[first] == '{') return {text, "<trace>"};
+    path = text;
+  } else if (py::hasattr(trace, "__fspath__")) {
+    path = py::str(py::module_::import("os").attr("fspath")(trace)).cast<std::string>();
+  } else {
+    throw py::type_error("trace: expected the JSON Lines text of a trace, or a path to a trace file");
+  }
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot read this file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return {text.str(), path};
+}
+
+std::vector<std::string> specs_of(const py::object& instances) {
+  if (py::isinstance<py::str>(instances)) return {instances.cast<std::string>()};
+  std::vector<std::string> specs;
+  for (const py::handle& spec : instances) {
+    if (!py::isinstance<py::str>(spec)) throw py::type_error("instances: expected a spec or a list of specs (str)");
+    specs.push_back(spec.cast<std::string>());
+  }
+  return specs;
+}
+
+std::vector<std::size_t> robots_of(const py::object& robots) {
+  std::vector<long long> ks;
+  if (py::isinstance<py::int_>(robots))
+    ks.push_back(robots.cast<long long>());
+  else
+    for (const py::handle& k : robots) {
+      if (!py::isinstance<py::int_>(k)) throw py::type_error("robots: expected a number of robots or a list of them");
+      ks.push_back(k.cast<long long>());
+    }
+  std::vector<std::size_t> out;
+  for (long long k : ks) {
+    if (k < 1) throw InputError(fmt::format("robots: {} robots: expected 1 to 254", k));
+    out.push_back(static_cast<std::size_t>(k));
+  }
+  return out;
+}
+
+std::string name_of(const py::object& robot_class) {
+  if (py::hasattr(robot_class, "__qualname__")) {
+    std::string name = py::str(robot_class.attr("__qualname__")).cast<std::string>();
+    if (py::hasattr(robot_class, "__module__") && !robot_class.attr("__module__").is_none())
+      name = py::str(robot_class.attr("__module__")).cast<std::string>() + "." + name;
+    return name;
+  }
+  return py::repr(robot_class).cast<std::string>();
+}
+
+std::string orders_words(const Certificate& c) {
+  if (c.all_announcement_orders) return "every announcement order";
+  return c.orders == "sample" ? "announcement orders sampled" : "runs capped by max_runs";
+}
+
+}  // namespace
+
+PYBIND11_MODULE(mrdfs, m) {
+  m.doc() =
+      "mrdfs-verify's reference model of Multi-Robot Depth-First Search (Brass et al.) in Python:\n"
+      "simulate and replay executions, certify traces, and certify your own robots in process\n"
+      "under every announcement order (docs/python.md).";
+  m.attr("__version__") = MRDFS_VERSION;
+  py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
+
+  py::class_<Execution>(m, "Execution", "One execution of MR-DFS, simulated or replayed.")
+      .def_readonly("instance", &Execution::instance, "The spec simulated, or the trace's source")
+      .def_readonly("robots", &Execution::robots, "k")
+      .def_readonly("edges", &Execution::edges, "The graph's edges (u, v) by edge id; ports follow this order")
+      .def_readonly("root", &Execution::root)
+      .def_readonly("variant", &Execution::variant)
+      .def_readonly("algorithm", &Execution::algorithm, "1 (graphs) or 2 (trees)")
+      .def_readonly("policy", &Execution::policy, "Who resolved the choices (a trace's header says)")
+      .def_readonly("complete", &Execution::complete, "True iff every robot terminated")
+      .def_readonly("exploration_time", &Execution::exploration_time, "t_c, the last finishing time")
+      .def_readonly("finish_times", &Execution::finish_times, "By robot")
+      .def_readonly("multiplicity", &Execution::multiplicity, "By edge id: how many distinct robots used it")
+      .def_readonly("moves", &Execution::moves, "Edge traversals by all robots together")
+      .def_readonly("steps", &Execution::steps, "Steps of time taken")
+      .def_readonly("positions", &Execution::positions, "positions[t][i]: robot i's vertex at time t")
+      .def_readonly("trace", &Execution::trace, "The execution as a JSON Lines trace (docs/trace-format.md)")
+      .def("__repr__", [](const Execution& x) {
+        return fmt::format("<mrdfs.Execution {} k={} {}: {}>", x.instance, x.robots, x.variant,
+                           x.complete ? fmt::format("t_c = {}", x.exploration_time)
+                                      : fmt::format("incomplete after {} steps", x.steps));
+      });
+
+  py::class_<DepartureRecord>(m, "Departure", "The first move that departs from the model.")
+      .def_readonly("instance", &DepartureRecord::instance, "The instance spec (live) or the trace's source")
+      .def_readonly("robots", &DepartureRecord::robots, "k")
+      .def_readonly("run", &DepartureRecord::run, "The run's number (live; 0 for a trace)")
+      .def_readonly("time", &DepartureRecord::time, "The time of the announcements that departed")
+      .def_readonly("robot", &DepartureRecord::robot)
+      .def_readonly("vertex", &DepartureRecord::vertex)
+      .def_readonly("device", &DepartureRecord::device, "The device at the vertex before the move, in words")
+      .def_readonly("allowed", &DepartureRecord::allowed, "What the model allowed the robot there")
+      .def_readonly("rule", &DepartureRecord::rule, "The rule broken, with the paper's line")
+      .def_readonly("message", &DepartureRecord::message, "One sentence a user can act on")
+      .def("__repr__", [](const DepartureRecord& d) { return "<mrdfs.Departure " + d.message + ">"; });
+
+  py::class_<TraceVerdict>(m, "TraceCertificate", "The certificate of one trace.")
+      .def_readonly("source", &TraceVerdict::source)
+      .def_readonly("verdict", &TraceVerdict::verdict, "'conforms', 'departs' or 'incomplete'")
+      .def_readonly("conforms", &TraceVerdict::conforms, "Every step is the model's and every robot terminated")
+      .def_readonly("complete", &TraceVerdict::complete, "The trace ends with every robot terminated")
+      .def_readonly("robots", &TraceVerdict::robots)
+      .def_readonly("steps_checked", &TraceVerdict::steps_checked)
+      .def_readonly("departure", &TraceVerdict::departure, "The first departing move, or None")
+      .def_readonly("claims", &TraceVerdict::claims,
+                    "On a trace whose steps conform: claim id -> 'holds', 'fails', 'not applicable' or 'unknown'")
+      .def_readonly("explanations", &TraceVerdict::explanations, "Claim id -> why it fails on this execution")
+      .def("__repr__", [](const TraceVerdict& v) {
+        return fmt::format("<mrdfs.TraceCertificate {} {}: {} steps checked{}>", v.source, v.verdict,
+                           v.steps_checked, v.departure ? ": " + v.departure->message : "");
+      });
+
+  py::class_<Certificate>(m, "Certificate", "The certificate of live, in-process certification.")
+      .def_readonly("implementation", &Certificate::implementation)
+      .def_readonly("instances", &Certificate::instances, "The specs certified on")
+      .def_readonly("robots", &Certificate::robots, "The numbers of robots certified with")
+      .def_readonly("variant", &Certificate::variant)
+      .def_readonly("algorithm", &Certificate::algorithm)
+      .def_readonly("orders", &Certificate::orders, "'all' or 'sample'")
+      .def_readonly("verdict", &Certificate::verdict, "'conforms', 'departs' (a wrong move) or 'fails'")
+      .def_property_readonly("conforms", [](const Certificate& c) { return c.verdict == "conforms"; })
+      .def_readonly("instance_count", &Certificate::instance_count, "Instances streamed")
+      .def_readonly("checks", &Certificate::checks, "Instance x k pairs certified")
+      .def_readonly("runs", &Certificate::runs)
+      .def_readonly("steps", &Certificate::steps, "Steps checked")
+      .def_readonly("decisions", &Certificate::decisions, "Decisions checked")
+      .def_readonly("all_announcement_orders", &Certificate::all_announcement_orders,
+                    "Every announcement order of every check was tried")
+      .def_readonly("departure", &Certificate::departure, "The first wrong move, or None")
+      .def_readonly("failure", &Certificate::failure,
+                    "A raised exception, a malformed answer or a run that does not terminate, or None")
+      .def_readonly("traceback", &Certificate::traceback, "The Python traceback of a raised exception, or None")
+      .def("__repr__", [](const Certificate& c) {
+        std::string what = c.departure ? ": " + c.departure->message
+                           : c.failure ? ": " + *c.failure
+                                       : ", " + orders_words(c);
+        return fmt::format("<mrdfs.Certificate {} {}: {} checks, {} runs, {} steps{}>", c.implementation, c.verdict,
+                           c.checks, c.runs, c.steps, what);
+      });
+
+  m.def(
+      "simulate",
+      [](const std::string& instance, std::size_t robots, const std::string& policy, std::uint64_t seed,
+         const std::string& variant, int algorithm, std::uint64_t max_steps) {
+        return simulate(instance, robots, policy, seed, variant, algorithm, max_steps);
+      },
+      "instance"_a, "robots"_a, py::kw_only(), "policy"_a = "first", "seed"_a = 1, "variant"_a = "canonical",
+      "algorithm"_a = 1, "max_steps"_a = 0,
+      "Runs MR-DFS once on the instance the spec names (mrdfs help instances) with `robots` robots,\n"
+      "every choice resolved by `policy`: 'first', 'random' (seeded) or 'homogeneous'. Stops after\n"
+      "max_steps steps (0: 8e + 16). Returns an Execution; raises InputError for bad arguments.");
+  m.def(
+      "replay", [](const py::object& trace) { auto [text, source] = trace_text(trace); return replay(text, source); },
+      "trace"_a,
+      "Replays a trace (its JSON Lines text, or a path to it) through the model, verifying every step.\n"
+      "Returns an Execution; raises InputError naming the step and the rule where it does not replay.");
+  m.def(
+      "certify_trace",
+      [](const py::object& trace) { auto [text, source] = trace_text(trace); return certify_trace(text, source); },
+      "trace"_a,
+      "Certifies a trace written by another implementation (its JSON Lines text, or a path to it):\n"
+      "is every joint move one the model allows? On a conforming trace, also evaluates the paper's\n"
+      "claims on that execution. Returns a TraceCertificate; raises InputError if it cannot be read.");
+  m.def(
+      "certify",
+      [](py::object robot_class, const py::object& instances, const py::object& robots, const std::string& variant,
+         int algorithm, const std::string& orders, std::uint64_t max_runs, std::uint64_t seed,
+         const py::object& name) {
+        std::string implementation = name.is_none() ? name_of(robot_class) : py::str(name).cast<std::string>();
+        return certify(std::move(robot_class), specs_of(instances), robots_of(robots), variant, algorithm, orders,
+                       max_runs, seed, std::move(implementation));
+      },
+      "robot_class"_a, "instances"_a, "robots"_a = std::vector<int>{1, 2, 3}, py::kw_only(),
+      "variant"_a = "canonical", "algorithm"_a = 1, "orders"_a = "all", "max_runs"_a = 1000, "seed"_a = 1,
+      "name"_a = py::none(),
+      "Certifies your robots in process against the model. robot_class() makes one robot (called k\n"
+      "times at the start of every run, so memories start empty); robot.decide(observation) returns\n"
+      "the port it takes, or None to terminate. The observation is the live protocol's 'decide'\n"
+      "message as a dict (docs/certify-protocol.md). Every instance of `instances` (specs) is played\n"
+      "with each number of robots, under every announcement order (orders='all', at most max_runs\n"
+      "runs per instance and k) or seeded random ones (orders='sample'). Stops at the first wrong\n"
+      "move or failure; an exception raised by decide is a failure of the robots. Returns a Certificate.");
+  m.def("instances", [](const py::object& specs) { return instance_names(specs_of(specs)); }, "specs"_a,
+        "Returns the name of every instance the specs describe (a spec naming exactly it), in order.");
+}
+
+}  // namespace mrdfs::python
