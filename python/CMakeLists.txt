@@ -30,6 +30,9 @@ set_target_properties(mrdfs_python PROPERTIES OUTPUT_NAME mrdfs)
 target_compile_definitions(mrdfs_python PRIVATE MRDFS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(mrdfs_python PRIVATE mrdfs::properties mrdfs::checker mrdfs::generators mrdfs::model
                       fmt::fmt)
+# Keep the static libraries' symbols inside the module, so that another
+# extension in the same interpreter linking its own copy does not bind to ours.
+target_link_options(mrdfs_python PRIVATE -Wl,--exclude-libs,ALL)
 
 set(MRDFS_PYTHON_INSTALL_DIR lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages
     CACHE STRING "Where cmake --install puts the module mrdfs, under the prefix")
