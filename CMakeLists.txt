@@ -31,6 +31,7 @@ if(MRDFS_ASAN)
 endif()
 
 include(cmake/Dependencies.cmake)
+include(cmake/Install.cmake)
 
 add_subdirectory(model)
 add_subdirectory(generators)
@@ -41,6 +42,7 @@ add_subdirectory(experiments)
 add_subdirectory(findings)
 add_subdirectory(html)
 add_subdirectory(cli)
+add_subdirectory(python)
 
 include(CTest)
 if(BUILD_TESTING)

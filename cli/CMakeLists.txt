@@ -22,3 +22,4 @@ target_link_libraries(mrdfs PRIVATE mrdfs::properties mrdfs::proofs mrdfs::check
                       CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
 # The commands' logic: the Section V experiments, the findings page, the HTML report.
 target_link_libraries(mrdfs PRIVATE mrdfs::experiments mrdfs::findings mrdfs::html)
+install(TARGETS mrdfs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

@@ -19,3 +19,8 @@ endforeach()
 foreach(part experiments findings html)
   add_subdirectory(${part})
 endforeach()
+# The installed package (cmake/Install.cmake) and the Python module (python/).
+add_subdirectory(install)
+if(TARGET mrdfs_python)
+  add_subdirectory(python)
+endif()
