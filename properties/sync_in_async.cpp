@@ -115,7 +115,9 @@ std::string replay(const Model& sync, const std::uint8_t* before, std::span<cons
       }
     }
   }
-  if (!order(async, w, pending, joint_move, sync.rules().interleaved))
+  // At genesis every robot is ready at the root: nobody arrives first.
+  const bool arrivals_in_turn = sync.rules().interleaved && L.phase(before) != Phase::genesis;
+  if (!order(async, w, pending, joint_move, arrivals_in_turn))
     return "no order of async choose events gives the joint move";
   if (std::memcmp(w.data(), target.data(), L.bytes) != 0)
     return "the async events end in another world than the synchronous step";

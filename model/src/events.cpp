@@ -47,6 +47,8 @@ void choose_event(const Model& model, std::uint8_t* w, RobotId i, Port p) {
 
 Arrival arrive_event(const Model& model, std::uint8_t* w, RobotId i) {
   const WorldLayout& L = model.layout();
+  MRDFS_INVARIANT(L.status(w, i) == RobotStatus::active && L.next_port(w, i) != kNoPort,
+                  "arrive_event: the robot is not travelling");
   Arrival kind = arrive(model, w, i, move_robot(model, w, i));
   // A bounce has set the way back as the next port: the robot travels on.
   if (kind != Arrival::bounce) L.set_status(w, i, RobotStatus::ready);

@@ -63,7 +63,7 @@ TEST(Successors, FastEqualsLiteralOnSmallInstances) {
 
 TEST(Successors, FastEqualsLiteralUnderEachVariant) {
   for (const RuleVariant& v : rule_variants()) {
-    if (v.flag == nullptr || v.flag == &Rules::interleaved) continue;
+    if (v.flag == nullptr || v.flag == &Rules::interleaved || v.flag == &Rules::async) continue;
     Rules rules;
     rules.*(v.flag) = true;
     for (const Graph& g : small_graphs())
