@@ -16,3 +16,6 @@ mrdfs_test(checker_live_tests LABEL unit
 mrdfs_test(checker_async_tests LABEL exhaustive
   SOURCES async_test.cpp
   LIBS mrdfs::checker mrdfs::properties mrdfs::model)
+mrdfs_test(checker_reductions_tests LABEL exhaustive
+  SOURCES reductions_test.cpp
+  LIBS mrdfs::checker mrdfs::properties mrdfs::generators mrdfs::model)
