@@ -2,13 +2,18 @@
 // of all rooted trees of e edges with k robots, with and without the
 // robot-symmetry reduction, with no claims (the bare search) and with every
 // claim of properties/ (their monitors enlarge the states). One core.
-// Results: docs/performance.md, "Checker".
+// one_instance: one large instance (a full N-ary tree, N = 5, depth 2) with
+// its layers expanded by 1 or 2 threads (issue 13.3), with and without the
+// automorphism reduction. async_instance: the untimed search on a star under
+// async, per reduction (issue 12.2).
+// Results: docs/performance.md, "Checker" and "Issue 13: goals".
 #include <benchmark/benchmark.h>
 
 #include <string>
 #include <vector>
 
 #include "mrdfs/checker/search.hpp"
+#include "mrdfs/generators/automorphisms.hpp"
 #include "mrdfs/generators/instances.hpp"
 #include "mrdfs/properties/registry.hpp"
 
@@ -67,6 +72,73 @@ BENCHMARK(tree_sweep)
     ->Args({10, 3, 0, 0})
     ->Args({8, 4, 1, 0})
     ->Args({8, 4, 0, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(0.5);
+
+// The one graph a spec names.
+mrdfs::Graph graph_of(const std::string& spec) {
+  auto source = mrdfs::generators::InstanceSource::parse({spec});
+  mrdfs::generators::Instance instance{"", 0, "", mrdfs::Graph::from_edges(1, {})};
+  source.next(instance);
+  return instance.graph;
+}
+
+// Arguments: robots, threads, automorphisms (0/1). Every claim.
+void one_instance(benchmark::State& state) {
+  static const mrdfs::Graph nary = graph_of("nary:N=5,r=2");
+  mrdfs::Model model(nary, static_cast<std::size_t>(state.range(0)));
+  mrdfs::checker::SearchOptions options;
+  options.threads = static_cast<std::size_t>(state.range(1));
+  options.reductions.automorphisms = state.range(2) != 0;
+  if (options.reductions.automorphisms) options.automorphism_generators = mrdfs::generators::root_fixing_automorphisms(nary);
+  auto claims = mrdfs::properties::parse_claims("all");
+  std::vector<const mrdfs::checker::Property*> properties = mrdfs::properties::properties_of(claims);
+  std::uint64_t states = 0, peak = 0;
+  for (auto _ : state) {
+    mrdfs::checker::SearchResult r = mrdfs::checker::search(model, properties, options);
+    states += r.summary.states;
+    peak = r.peak_states;
+  }
+  state.counters["states/s"] = benchmark::Counter(static_cast<double>(states), benchmark::Counter::kIsRate);
+  state.counters["states"] = benchmark::Counter(static_cast<double>(states), benchmark::Counter::kAvgIterations);
+  state.counters["peak_states"] = static_cast<double>(peak);
+}
+
+BENCHMARK(one_instance)
+    ->ArgNames({"k", "threads", "automorphisms"})
+    ->Args({3, 1, 1})
+    ->Args({3, 2, 1})
+    ->Args({3, 1, 0})
+    ->Args({3, 2, 0})
+    ->Args({4, 1, 1})
+    ->Args({4, 2, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(0.5);
+
+// Arguments: leaves, robots, reductions (0 robot symmetry, 1 + automorphisms,
+// 2 + partial order). Every claim, under async.
+void async_instance(benchmark::State& state) {
+  const mrdfs::Graph star = graph_of("star:n=" + std::to_string(state.range(0)));
+  mrdfs::Model model(star, static_cast<std::size_t>(state.range(1)), *mrdfs::parse_variant("async"));
+  mrdfs::checker::SearchOptions options;
+  options.reductions = mrdfs::checker::Reductions{true, state.range(2) >= 1, state.range(2) >= 2};
+  options.automorphism_generators = mrdfs::generators::root_fixing_automorphisms(star);
+  auto claims = mrdfs::properties::parse_claims("all");
+  std::vector<const mrdfs::checker::Property*> properties = mrdfs::properties::properties_of(claims);
+  std::uint64_t states = 0;
+  for (auto _ : state) states += mrdfs::checker::search(model, properties, options).summary.states;
+  state.counters["states/s"] = benchmark::Counter(static_cast<double>(states), benchmark::Counter::kIsRate);
+  state.counters["states"] = benchmark::Counter(static_cast<double>(states), benchmark::Counter::kAvgIterations);
+}
+
+BENCHMARK(async_instance)
+    ->ArgNames({"leaves", "k", "reductions"})
+    ->Args({5, 3, 0})
+    ->Args({5, 3, 1})
+    ->Args({5, 3, 2})
+    ->Args({8, 3, 1})
+    ->Args({8, 3, 2})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(0.5);
 

@@ -226,7 +226,7 @@ void register_verify(CLI::App& app) {
   auto o = std::make_shared<VerifyOptions>();
   CLI::App* cmd = app.add_subcommand(
       "verify", "Check the paper's claims exhaustively over every execution of every instance");
-  std::string claim_help = "Claims to check: 'all' or a comma-separated list of:";
+  std::string claim_help = "Claims to check: 'all', 'none' (the bare search) or a comma-separated list of:";
   for (const properties::Claim& c : properties::claims())
     claim_help += fmt::format("\n  {:<17} [{}] {}", c.id, checker::scope_name(c.scope), c.statement);
   std::string variant_help_text = "Rule variants, comma-separated ('+' joins flags):";

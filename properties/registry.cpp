@@ -117,6 +117,7 @@ std::vector<const Claim*> parse_claims(std::string_view list) {
     for (const Claim& c : kClaims) out.push_back(&c);
     return out;
   }
+  if (list == "none") return out;  // the bare search: executions, states and times only
   while (true) {
     std::size_t comma = list.find(',');
     std::string_view id = list.substr(0, comma);
@@ -124,7 +125,7 @@ std::vector<const Claim*> parse_claims(std::string_view list) {
     if (c == nullptr) {
       std::string known;
       for (const Claim& k : kClaims) known += (known.empty() ? "" : ", ") + std::string(k.id);
-      throw InputError("--claims: unknown claim '" + std::string(id) + "'; expected 'all' or a comma-separated list of: " +
+      throw InputError("--claims: unknown claim '" + std::string(id) + "'; expected 'all', 'none' or a comma-separated list of: " +
                        known);
     }
     bool seen = false;
