@@ -9,7 +9,10 @@ add_library(mrdfs_checker
   src/search.cpp
   src/sweep.cpp
   src/report.cpp
+  src/report_reader.cpp
+  src/checkpoint.cpp
 )
 add_library(mrdfs::checker ALIAS mrdfs_checker)
 target_include_directories(mrdfs_checker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mrdfs_checker PUBLIC mrdfs::model nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
+

@@ -62,9 +62,10 @@ void print_claims_table(std::ostream& out, const SweepReport& report, const std:
                      t.smallest ? counterexample_summary(*t.smallest) : std::string("-")});
   }
   print_cells(out, cells, {2, 3});
-  out << fmt::format("{} instances, {} searches, {} executions, {} states, {:.2f} s, reductions: {}, jobs: {}{}\n",
+  out << fmt::format("{} instances, {} searches, {} executions, {} states, {:.2f} s, reductions: {}, jobs: {}{}{}\n",
                      report.instances, report.searches, to_string(report.executions), report.states, report.seconds,
                      report.reductions.names(), report.jobs,
+                     report.ranks > 1 ? fmt::format(", ranks: {}", report.ranks) : std::string(),
                      report.complete ? "" : ", INCOMPLETE (stopped by " + report.stopped_by + ")");
   for (const ClaimTotals& t : report.claims)
     if (t.smallest)
@@ -121,30 +122,6 @@ void write_junit(std::ostream& out, const SweepReport& report, const std::vector
   out << "</testsuite></testsuites>\n";
 }
 
-std::vector<std::string> compare_rows(const nlohmann::json& baseline, const nlohmann::json& current) {
-  auto key = [](const nlohmann::json& row) {
-    return fmt::format("{} size {} k={} {}", row.at("family").get<std::string>(), row.at("size").get<std::size_t>(),
-                       row.at("robots").get<std::size_t>(), row.at("variant").get<std::string>());
-  };
-  std::map<std::string, const nlohmann::json*> before, after;
-  for (const nlohmann::json& row : baseline.at("rows")) before[key(row)] = &row;
-  for (const nlohmann::json& row : current.at("rows")) after[key(row)] = &row;
-  std::vector<std::string> out;
-  for (const auto& [k, row] : before)
-    if (!after.count(k)) out.push_back(k + ": in the baseline only");
-  for (const auto& [k, row] : after) {
-    auto it = before.find(k);
-    if (it == before.end()) {
-      out.push_back(k + ": not in the baseline");
-      continue;
-    }
-    for (const char* field : {"instances", "executions", "sum_min_time", "sum_max_time", "violations"})
-      if (row->at(field) != it->second->at(field))
-        out.push_back(fmt::format("{}: {} {} -> {}", k, field, it->second->at(field).dump(), row->at(field).dump()));
-  }
-  return out;
-}
-
 void print_tightness_table(std::ostream& out, const SweepReport& report) {
   std::vector<std::vector<std::string>> cells;
   std::vector<std::string> header{"family", "size", "k", "variant"};
@@ -175,7 +152,52 @@ nlohmann::json row_key_json(const RowKey& key) {
   return {{"family", key.family}, {"size", key.size}, {"robots", key.robots}, {"variant", key.variant}};
 }
 
+// Returns a row of the report: its key and its totals.
+nlohmann::json row_json(const RowKey& key, const Row& row) {
+  nlohmann::json r = row_key_json(key);
+  r["instances"] = row.instances;
+  r["incomplete"] = row.incomplete;
+  r["executions"] = to_string(row.executions);
+  r["states"] = row.states;
+  r["sum_min_time"] = row.sum_min_time;
+  r["sum_max_time"] = row.sum_max_time;
+  nlohmann::json violations = nlohmann::json::object();
+  for (const auto& [claim, count] : row.violations) violations[claim] = count;
+  r["violations"] = violations;
+  nlohmann::json decided = nlohmann::json::object();
+  for (const auto& [claim, count] : row.decided) decided[claim] = count;
+  r["decided"] = decided;
+  return r;
+}
+
 }  // namespace
+
+nlohmann::json graph_json(const Graph& graph) {
+  nlohmann::json edges = nlohmann::json::array();
+  for (const Edge& e : graph.edges()) edges.push_back({e.u, e.v});
+  return {{"vertices", graph.vertex_count()}, {"edges", edges}, {"root", graph.root()}};
+}
+
+std::vector<std::string> compare_rows(const std::map<RowKey, Row>& baseline, const std::map<RowKey, Row>& current) {
+  auto name = [](const RowKey& key) {
+    return fmt::format("{} size {} k={} {}", key.family, key.size, key.robots, key.variant);
+  };
+  std::vector<std::string> out;
+  for (const auto& [key, row] : baseline)
+    if (!current.contains(key)) out.push_back(name(key) + ": in the baseline only");
+  for (const auto& [key, row] : current) {
+    auto it = baseline.find(key);
+    if (it == baseline.end()) {
+      out.push_back(name(key) + ": not in the baseline");
+      continue;
+    }
+    const nlohmann::json before = row_json(key, it->second), after = row_json(key, row);
+    for (const char* field : {"instances", "executions", "sum_min_time", "sum_max_time", "violations"})
+      if (after.at(field) != before.at(field))
+        out.push_back(fmt::format("{}: {} {} -> {}", name(key), field, before.at(field).dump(), after.at(field).dump()));
+  }
+  return out;
+}
 
 nlohmann::json tightness_json(const SweepReport& report) {
   nlohmann::json t;
@@ -194,6 +216,7 @@ nlohmann::json tightness_json(const SweepReport& report) {
                                              {"time", e.time},
                                              {"reference", rational_text(e.reference)},
                                              {"instance", e.instance},
+                                             {"position", e.position},
                                              {"joint_moves", joint_moves_json(e.joint_moves)}};
     }
     if (!any) continue;
@@ -229,6 +252,11 @@ nlohmann::json report_json(const SweepReport& report, const std::vector<ClaimLab
   j["specs"] = specs;
   j["reductions"] = report.reductions.names();
   j["jobs"] = report.jobs;
+  j["ranks"] = report.ranks;
+  j["robots"] = report.robots;
+  j["variants"] = report.variants;
+  j["max_states"] = report.max_states;
+  j["shard"] = fmt::format("{}/{}", report.shard_index, report.shard_count);
   j["complete"] = report.complete;
   if (!report.complete) j["stopped_by"] = report.stopped_by;
   j["instances"] = report.instances;
@@ -237,22 +265,7 @@ nlohmann::json report_json(const SweepReport& report, const std::vector<ClaimLab
   j["states"] = report.states;
   j["seconds"] = report.seconds;
   nlohmann::json rows = nlohmann::json::array();
-  for (const auto& [key, row] : report.rows) {
-    nlohmann::json r = row_key_json(key);
-    r["instances"] = row.instances;
-    r["incomplete"] = row.incomplete;
-    r["executions"] = to_string(row.executions);
-    r["states"] = row.states;
-    r["sum_min_time"] = row.sum_min_time;
-    r["sum_max_time"] = row.sum_max_time;
-    nlohmann::json violations = nlohmann::json::object();
-    for (const auto& [claim, count] : row.violations) violations[claim] = count;
-    r["violations"] = violations;
-    nlohmann::json decided = nlohmann::json::object();
-    for (const auto& [claim, count] : row.decided) decided[claim] = count;
-    r["decided"] = decided;
-    rows.push_back(r);
-  }
+  for (const auto& [key, row] : report.rows) rows.push_back(row_json(key, row));
   j["rows"] = rows;
   nlohmann::json claims = nlohmann::json::array();
   for (std::size_t c = 0; c < report.claims.size(); ++c) {
@@ -278,6 +291,8 @@ nlohmann::json report_json(const SweepReport& report, const std::vector<ClaimLab
       cx["time"] = f.counterexample.time;
       cx["explanation"] = f.counterexample.explanation;
       cx["joint_moves"] = joint_moves_json(f.counterexample);
+      cx["position"] = f.position;
+      cx["graph"] = graph_json(f.graph);
       cj["smallest_counterexample"] = cx;
     } else {
       cj["smallest_counterexample"] = nullptr;

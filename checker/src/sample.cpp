@@ -116,6 +116,8 @@ class Sampler {
     result_.report.mode = "sampled";
     result_.report.reductions.robot_symmetry = false;
     result_.report.jobs = options.jobs;
+    result_.report.robots = options.robots;
+    for (const Rules& rules : options.variants) result_.report.variants.push_back(rules.variant_name());
   }
 
   SampleResult run() {
@@ -140,6 +142,11 @@ class Sampler {
   bool take(std::shared_ptr<InstanceWork>& item, std::uint64_t& unit) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (stop_ || error_) return false;
+    if (options_.stop && options_.stop->load()) {
+      mark_incomplete(result_.report, "interrupted");
+      stop_ = true;
+      return false;
+    }
     if (options_.deadline && std::chrono::steady_clock::now() > *options_.deadline) {
       mark_incomplete(result_.report, "time-limit");
       stop_ = true;

@@ -316,6 +316,10 @@ bool Search::limit_hit(std::uint64_t expanded) {
     stopped_by_ = "time-limit";
     return true;
   }
+  if (limits.stop && (expanded & 1023) == 0 && limits.stop->load(std::memory_order_relaxed)) {
+    stopped_by_ = "interrupted";
+    return true;
+  }
   return false;
 }
 

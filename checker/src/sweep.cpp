@@ -1,11 +1,18 @@
 // The parallel sweep over instances (see sweep.hpp). Workers share one lock,
-// taken to pull an instance from the feed and to fold a finished instance
-// into the report; the searches themselves run without it.
+// taken to pull an instance from the feed and to merge a finished instance's
+// report into the sweep's; the searches themselves run without it. A
+// checkpoint is copied under the lock and written outside it, by one thread
+// at a time, so that a slow disk does not stall the workers.
 #include "mrdfs/checker/sweep.hpp"
 
+#include <algorithm>
 #include <exception>
 #include <mutex>
+#include <set>
 #include <thread>
+
+#include "mrdfs/checker/checkpoint.hpp"
+#include "mrdfs/model/errors.hpp"
 
 namespace mrdfs::checker {
 
@@ -16,10 +23,33 @@ Verdict ClaimTotals::verdict() const {
   return Verdict::not_applicable;
 }
 
+namespace {
+
+// Returns the reasons of a comma-separated stopped_by, sorted.
+std::set<std::string> reasons_of(std::string_view text) {
+  std::set<std::string> out;
+  while (!text.empty()) {
+    const std::size_t comma = text.find(',');
+    if (comma != 0) out.emplace(text.substr(0, comma));
+    if (comma == std::string_view::npos) break;
+    text.remove_prefix(comma + 1);
+  }
+  return out;
+}
+
+}  // namespace
+
 void mark_incomplete(SweepReport& report, const std::string& why) {
   report.complete = false;
-  if (report.stopped_by.find(why) == std::string::npos)
-    report.stopped_by += (report.stopped_by.empty() ? "" : ",") + why;
+  std::set<std::string> reasons = reasons_of(report.stopped_by);
+  reasons.merge(reasons_of(why));
+  report.stopped_by.clear();
+  for (const std::string& r : reasons) report.stopped_by += (report.stopped_by.empty() ? "" : ",") + r;
+}
+
+bool repeatable(const SweepReport& report) {
+  const std::set<std::string> reasons = reasons_of(report.stopped_by);
+  return !reasons.contains("time-limit") && !reasons.contains("interrupted");
 }
 
 bool count_verdict(ClaimTotals& totals, Row& row, Verdict verdict, Uint128 executions) {
@@ -35,9 +65,6 @@ bool count_verdict(ClaimTotals& totals, Row& row, Verdict verdict, Uint128 execu
   return true;
 }
 
-namespace {
-
-// Returns true iff a is a smaller counterexample than b.
 bool smaller(const FoundCounterexample& a, const FoundCounterexample& b) {
   auto key = [](const FoundCounterexample& c) {
     return std::make_tuple(c.graph.edge_count(), c.graph.vertex_count(), c.robots, c.counterexample.time, c.position);
@@ -45,144 +72,276 @@ bool smaller(const FoundCounterexample& a, const FoundCounterexample& b) {
   return key(a) < key(b);
 }
 
-// The results of one instance, folded into the report at once.
-struct InstanceResults {
-  std::uint64_t position = 0;
-  SweepInstance instance;
-  std::vector<std::pair<std::size_t, Rules>> combinations;
-  std::vector<SearchResult> results;
-  // Per combination, per tightness measure: the reference value.
-  std::vector<std::vector<std::optional<Rational>>> references;
-};
+namespace {
 
-class Sweep {
+// Returns true iff entry a is worse (a larger t_c / reference) than b; ties go
+// to the earlier instance in the feed.
+bool worse(const TightnessEntry& a, const TightnessEntry& b) {
+  return b.ratio < a.ratio || (!(a.ratio < b.ratio) && a.position < b.position);
+}
+
+}  // namespace
+
+SweepReport empty_report(std::span<const Property* const> properties, const SweepOptions& options) {
+  SweepReport report;
+  for (const Property* p : properties) {
+    ClaimTotals t;
+    t.id = std::string(p->id());
+    report.claims.push_back(t);
+  }
+  report.reductions = options.reductions;
+  report.jobs = options.jobs;
+  report.ranks = options.ranks;
+  for (const TightnessMeasure& m : options.tightness) report.tightness_measures.push_back(m.name);
+  report.robots = options.robots;
+  for (const Rules& rules : options.variants) report.variants.push_back(rules.variant_name());
+  report.max_states = options.max_states;
+  report.shard_index = options.shard_index;
+  report.shard_count = options.shard_count;
+  return report;
+}
+
+namespace {
+
+// Folds one search of the instance into its report.
+void fold_search(SweepReport& report, const SweepInstance& instance, std::uint64_t position, std::size_t k,
+                 const Rules& rules, const Model& model, const SearchResult& r, const SweepOptions& options) {
+  Row& row = report.rows[RowKey{instance.family, instance.size, k, rules.variant_name()}];
+  ++row.instances;
+  ++report.searches;
+  if (!r.complete) {
+    ++row.incomplete;
+    mark_incomplete(report, r.stopped_by);
+  }
+  row.executions += r.summary.executions;
+  row.states += r.summary.states;
+  row.sum_min_time += r.summary.min_exploration_time;
+  row.sum_max_time += r.summary.max_exploration_time;
+  report.executions += r.summary.executions;
+  report.states += r.summary.states;
+  // The tightness entries of this search: its largest execution against each
+  // measure's reference.
+  if (r.complete && !r.largest_execution.empty()) {
+    row.tightness.resize(options.tightness.size());
+    for (std::size_t m = 0; m < options.tightness.size(); ++m) {
+      const std::optional<Rational> ref = options.tightness[m].reference(model);
+      if (!ref || ref->p == 0) continue;
+      const std::uint32_t t = r.summary.max_exploration_time;
+      TightnessEntry entry{Rational{t * ref->q, ref->p}, t, *ref, instance.name, position, r.largest_execution};
+      std::optional<TightnessEntry>& worst = row.tightness[m];
+      if (!worst || worse(entry, *worst)) worst = std::move(entry);
+    }
+  }
+  for (std::size_t p = 0; p < r.properties.size(); ++p) {
+    const PropertyResult& pr = r.properties[p];
+    ClaimTotals& totals = report.claims[p];
+    if (!count_verdict(totals, row, pr.verdict, r.summary.executions)) continue;
+    FoundCounterexample found{instance.name, instance.family, instance.size, instance.graph, k, rules,
+                              *pr.counterexample, position};
+    if (!totals.smallest || smaller(found, *totals.smallest)) totals.smallest = std::move(found);
+  }
+}
+
+}  // namespace
+
+void merge_reports(SweepReport& total, const SweepReport& part) {
+  MRDFS_INVARIANT(total.claims.size() == part.claims.size(), "merged reports check different claims");
+  MRDFS_INVARIANT(total.tightness_measures == part.tightness_measures, "merged reports use different measures");
+  for (std::size_t c = 0; c < total.claims.size(); ++c) {
+    ClaimTotals& t = total.claims[c];
+    const ClaimTotals& p = part.claims[c];
+    MRDFS_INVARIANT(t.id == p.id, "merged reports list their claims in different orders");
+    t.instances += p.instances;
+    t.holds += p.holds;
+    t.fails += p.fails;
+    t.unknown += p.unknown;
+    t.executions += p.executions;
+    if (p.smallest && (!t.smallest || smaller(*p.smallest, *t.smallest))) t.smallest = p.smallest;
+  }
+  for (const auto& [key, p] : part.rows) {
+    Row& r = total.rows[key];
+    r.instances += p.instances;
+    r.incomplete += p.incomplete;
+    r.executions += p.executions;
+    r.states += p.states;
+    r.sum_min_time += p.sum_min_time;
+    r.sum_max_time += p.sum_max_time;
+    for (const auto& [claim, count] : p.violations) r.violations[claim] += count;
+    for (const auto& [claim, count] : p.decided) r.decided[claim] += count;
+    if (p.tightness.empty()) continue;
+    r.tightness.resize(total.tightness_measures.size());
+    for (std::size_t m = 0; m < p.tightness.size(); ++m)
+      if (p.tightness[m] && (!r.tightness[m] || worse(*p.tightness[m], *r.tightness[m])))
+        r.tightness[m] = p.tightness[m];
+  }
+  total.instances += part.instances;
+  total.searches += part.searches;
+  total.executions += part.executions;
+  total.states += part.states;
+  total.seconds += part.seconds;
+  if (!part.complete) mark_incomplete(total, part.stopped_by);
+}
+
+SweepReport search_instance(const SweepInstance& instance, std::uint64_t position,
+                            std::span<const Property* const> properties, const SweepOptions& options) {
+  SweepReport report = empty_report(properties, options);
+  report.instances = 1;
+  for (const Rules& rules : options.variants)
+    for (std::size_t k : options.robots) {
+      Model model(instance.graph, k, rules);
+      SearchOptions search_options;
+      search_options.reductions = options.reductions;
+      search_options.limits.max_states = options.max_states;
+      search_options.limits.deadline = options.deadline;
+      search_options.limits.stop = options.stop;
+      search_options.record_largest = !options.tightness.empty();
+      fold_search(report, instance, position, k, rules, model, search(model, properties, search_options), options);
+    }
+  return report;
+}
+
+namespace {
+
+class Sweep final : public SweepDispatch {
  public:
   Sweep(const InstanceFeed& feed, std::span<const Property* const> properties, const SweepOptions& options)
-      : feed_(feed), properties_(properties), options_(options) {
-    for (const Property* p : properties) {
-      ClaimTotals t;
-      t.id = std::string(p->id());
-      report_.claims.push_back(t);
+      : feed_(feed), properties_(properties), options_(options), finished_(empty_report(properties, options)) {
+    MRDFS_INVARIANT(options.shard_count >= 1 && options.shard_index < options.shard_count, "a bad shard");
+    if (options.resume) {
+      merge_reports(finished_, options.resume->finished);
+      done_ = options.resume->done;
+      restored_ = finished_.instances;
     }
-    report_.reductions = options.reductions;
-    report_.jobs = options.jobs;
-    for (const TightnessMeasure& m : options.tightness) report_.tightness_measures.push_back(m.name);
+    last_checkpoint_ = std::chrono::steady_clock::now();
   }
 
   SweepReport run() {
     const auto start = std::chrono::steady_clock::now();
+    const double earlier = finished_.seconds;  // of the runs resumed
     const std::size_t jobs = std::max<std::size_t>(1, options_.jobs);
     std::vector<std::thread> workers;
     for (std::size_t j = 0; j < jobs; ++j) workers.emplace_back([this] { work(); });
+    if (options_.coordinate) {
+      try {
+        options_.coordinate(*this);
+      } catch (...) {
+        fail(std::current_exception());
+      }
+    }
     for (std::thread& w : workers) w.join();
     if (error_) std::rethrow_exception(error_);
-    report_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return std::move(report_);
+    if (options_.checkpoint) write_checkpoint(true);
+    SweepReport report = std::move(finished_);
+    for (const SweepReport& part : unfinished_) merge_reports(report, part);
+    for (const std::string& why : stop_reasons_) mark_incomplete(report, why);
+    report.seconds = earlier + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return report;
   }
 
- private:
-  // Takes the next instance of this shard; false at the end or past the deadline.
-  bool take(InstanceResults& out) {
+  bool take(SweepInstance& instance, std::uint64_t& position) override {
     std::lock_guard<std::mutex> lock(mutex_);
     while (true) {
-      if (stop_ || error_) return false;
-      if (options_.deadline && std::chrono::steady_clock::now() > *options_.deadline) {
-        mark_incomplete(report_, "time-limit");
-        stop_ = true;
+      if (stop_ || error_ || exhausted_) return false;
+      if (options_.stop && options_.stop->load()) return stop("interrupted");
+      if (options_.deadline && std::chrono::steady_clock::now() > *options_.deadline) return stop("time-limit");
+      if (!feed_(instance)) {
+        exhausted_ = true;
         return false;
       }
-      if (!feed_(out.instance)) return false;
-      const std::uint64_t position = next_position_++;
-      if (position % options_.shard_count != options_.shard_index) continue;
-      out.position = position;
-      ++report_.instances;
+      const std::uint64_t p = next_position_++;
+      if (p % options_.shard_count != options_.shard_index) continue;
+      if (done_.contains(p / options_.shard_count)) continue;
+      position = p;
       return true;
     }
   }
 
+  void finish(std::uint64_t position, SweepReport part) override {
+    bool due = false;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      states_ += part.states;
+      ++instances_;
+      if (repeatable(part)) {
+        merge_reports(finished_, part);
+        done_.insert(position / options_.shard_count);
+      } else {
+        // Stopped by the deadline or a signal, here or in another process:
+        // the whole sweep stops, and the instance is searched again on resume.
+        stop_ = true;
+        unfinished_.push_back(std::move(part));
+      }
+      if (options_.progress) options_.progress(restored_ + instances_, states_);
+      const auto now = std::chrono::steady_clock::now();
+      if (options_.checkpoint && now - last_checkpoint_ >= options_.checkpoint_interval) {
+        last_checkpoint_ = now;
+        due = true;
+      }
+    }
+    if (due) write_checkpoint(false);
+  }
+
+  bool stopping() const override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return stop_ || error_ || (options_.stop && options_.stop->load());
+  }
+
+ private:
+  // Stops handing out instances because of `why`; returns false for take().
+  bool stop(const std::string& why) {
+    stop_reasons_.insert(why);
+    stop_ = true;
+    return false;
+  }
+
+  void fail(std::exception_ptr error) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!error_) error_ = error;
+  }
+
   void work() {
     try {
-      InstanceResults item;
-      while (take(item)) {
-        item.combinations.clear();
-        item.results.clear();
-        item.references.clear();
-        for (const Rules& rules : options_.variants)
-          for (std::size_t k : options_.robots) {
-            Model model(item.instance.graph, k, rules);
-            SearchOptions search_options;
-            search_options.reductions = options_.reductions;
-            search_options.limits.max_states = options_.max_states;
-            search_options.limits.deadline = options_.deadline;
-            search_options.record_largest = !options_.tightness.empty();
-            item.combinations.emplace_back(k, rules);
-            item.results.push_back(search(model, properties_, search_options));
-            std::vector<std::optional<Rational>>& refs = item.references.emplace_back();
-            for (const TightnessMeasure& m : options_.tightness) refs.push_back(m.reference(model));
-          }
-        fold(item);
-      }
+      SweepInstance instance;
+      std::uint64_t position = 0;
+      while (take(instance, position))
+        finish(position, search_instance(instance, position, properties_, options_));
     } catch (...) {
+      fail(std::current_exception());
+    }
+  }
+
+  // Hands a copy of the finished part to options.checkpoint. A periodic
+  // checkpoint is skipped while another is being written (the next one
+  // covers it); the final one waits.
+  void write_checkpoint(bool final) {
+    std::unique_lock<std::mutex> writing(checkpoint_mutex_, std::defer_lock);
+    if (final)
+      writing.lock();
+    else if (!writing.try_lock())
+      return;
+    SweepCheckpoint copy;
+    {
       std::lock_guard<std::mutex> lock(mutex_);
-      if (!error_) error_ = std::current_exception();
+      copy.finished = finished_;
+      copy.done = done_;
     }
-  }
-
-  void fold(InstanceResults& item) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    for (std::size_t c = 0; c < item.results.size(); ++c) {
-      const SearchResult& r = item.results[c];
-      const auto& [k, rules] = item.combinations[c];
-      Row& row = report_.rows[RowKey{item.instance.family, item.instance.size, k, rules.variant_name()}];
-      ++row.instances;
-      ++report_.searches;
-      if (!r.complete) {
-        ++row.incomplete;
-        mark_incomplete(report_, r.stopped_by);
-      }
-      row.executions += r.summary.executions;
-      row.states += r.summary.states;
-      row.sum_min_time += r.summary.min_exploration_time;
-      row.sum_max_time += r.summary.max_exploration_time;
-      report_.executions += r.summary.executions;
-      report_.states += r.summary.states;
-      if (r.complete && !r.largest_execution.empty()) fold_tightness(item, c, row);
-      for (std::size_t p = 0; p < r.properties.size(); ++p) {
-        const PropertyResult& pr = r.properties[p];
-        ClaimTotals& totals = report_.claims[p];
-        if (!count_verdict(totals, row, pr.verdict, r.summary.executions)) continue;
-        FoundCounterexample found{item.instance.name, item.instance.family, item.instance.size,
-                                  item.instance.graph, k, rules, *pr.counterexample, item.position};
-        if (!totals.smallest || smaller(found, *totals.smallest)) totals.smallest = std::move(found);
-      }
-    }
-    if (options_.progress) options_.progress(report_.instances, report_.states);
-  }
-
-  // Keeps the combination's largest execution where it beats the row's worst
-  // ratio of a measure (ties: the first in the feed).
-  void fold_tightness(const InstanceResults& item, std::size_t c, Row& row) {
-    const SearchResult& r = item.results[c];
-    row.tightness.resize(options_.tightness.size());
-    for (std::size_t m = 0; m < options_.tightness.size(); ++m) {
-      const std::optional<Rational>& ref = item.references[c][m];
-      if (!ref || ref->p == 0) continue;
-      const std::uint32_t t = r.summary.max_exploration_time;
-      const Rational ratio{t * ref->q, ref->p};
-      std::optional<TightnessEntry>& worst = row.tightness[m];
-      const bool better = !worst || worst->ratio < ratio || (!(ratio < worst->ratio) && item.position < worst->position);
-      if (!better) continue;
-      worst = TightnessEntry{ratio, t, *ref, item.instance.name, item.position, r.largest_execution};
-    }
+    options_.checkpoint(copy);
   }
 
   const InstanceFeed& feed_;
   std::span<const Property* const> properties_;
   const SweepOptions& options_;
-  std::mutex mutex_;
-  SweepReport report_;
+  mutable std::mutex mutex_;
+  std::mutex checkpoint_mutex_;
+  SweepReport finished_;                  // the merge of the finished instances
+  PositionSet done_;                      // their shard-local indices
+  std::vector<SweepReport> unfinished_;   // instances cut short by the deadline or a signal
+  std::set<std::string> stop_reasons_;
   std::uint64_t next_position_ = 0;
-  bool stop_ = false;
+  std::uint64_t restored_ = 0;                // instances done by the runs resumed
+  std::uint64_t instances_ = 0, states_ = 0;  // merged in this run, finished or not
+  std::chrono::steady_clock::time_point last_checkpoint_;
+  bool stop_ = false, exhausted_ = false;
   std::exception_ptr error_;
 };
 

@@ -13,3 +13,6 @@ mrdfs_test(checker_sweep_tests LABEL unit
 mrdfs_test(checker_live_tests LABEL unit
   SOURCES live_test.cpp
   LIBS mrdfs::checker mrdfs::model)
+mrdfs_test(checker_report_reader_tests LABEL unit
+  SOURCES report_reader_test.cpp
+  LIBS mrdfs::checker mrdfs::properties mrdfs::model)

@@ -1,6 +1,8 @@
 // The sweep and its report: the same totals with one or two threads, shards
-// that add up, limits that make the report incomplete, and the JSON fields
-// docs/report-format.md promises.
+// that add up and merge into the whole, limits and signals that make the
+// report incomplete, checkpoints from which a stopped sweep resumes to the
+// report of an uninterrupted one, and the JSON fields docs/report-format.md
+// promises.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -8,9 +10,12 @@
 #include <sstream>
 
 #include "instances.hpp"
+#include "mrdfs/checker/checkpoint.hpp"
 #include "mrdfs/checker/report.hpp"
+#include "mrdfs/checker/report_reader.hpp"
 #include "mrdfs/checker/sweep.hpp"
 #include "mrdfs/properties/registry.hpp"
+#include "mrdfs/properties/tightness.hpp"
 
 namespace mrdfs::checker {
 namespace {
@@ -180,15 +185,137 @@ TEST(Sweep, JunitAndBaseline) {
   EXPECT_NE(xml.str().find("tests=\"" + std::to_string(properties::claims().size()) + "\" failures=\"1\""), std::string::npos)
       << xml.str();
   EXPECT_NE(xml.str().find("name=\"lemma3-statement\"><failure"), std::string::npos) << xml.str();
-  nlohmann::json j = report_json(r, s.labels, {});
-  EXPECT_TRUE(compare_rows(j, j).empty());
-  nlohmann::json changed = j;
-  changed["rows"][0]["executions"] = "12345";
-  std::vector<std::string> differences = compare_rows(j, changed);
+  EXPECT_TRUE(compare_rows(r.rows, r.rows).empty());
+  std::map<RowKey, Row> changed = r.rows;
+  changed.begin()->second.executions = 12345;
+  std::vector<std::string> differences = compare_rows(r.rows, changed);
   ASSERT_EQ(differences.size(), 1u);
-  EXPECT_NE(differences[0].find("executions"), std::string::npos) << differences[0];
-  changed["rows"].erase(0);
-  EXPECT_EQ(compare_rows(j, changed).size(), 1u);
+  EXPECT_NE(differences[0].find("executions \"1\" -> \"12345\""), std::string::npos) << differences[0];
+  changed.erase(changed.begin());
+  differences = compare_rows(r.rows, changed);
+  ASSERT_EQ(differences.size(), 1u);
+  EXPECT_NE(differences[0].find("in the baseline only"), std::string::npos) << differences[0];
+}
+
+// Returns the report as JSON without what may differ between equal sweeps:
+// the time taken, the threads and processes, the shard.
+nlohmann::json without_timings(const SweepReport& r, const std::vector<ClaimLabel>& labels) {
+  nlohmann::json j = report_json(r, labels, {"test"});
+  for (const char* key : {"seconds", "jobs", "ranks", "shard"}) j.erase(key);
+  return j;
+}
+
+TEST(Sweep, MergedShardsEqualTheWholeSweep) {
+  AllClaims s;
+  std::vector<SweepInstance> all = instances();
+  SweepOptions o;
+  o.jobs = 2;
+  o.tightness = properties::tightness_measures();
+  const nlohmann::json whole = without_timings(sweep(feed_of(all), s.props, o), s.labels);
+  SweepReport merged;
+  for (std::size_t i = 0; i < 3; ++i) {
+    SweepOptions shard = o;
+    shard.shard_index = i;
+    shard.shard_count = 3;
+    // Each shard's report goes through its JSON, as `mrdfs merge` reads it.
+    SweepReport part = read_report(report_json(sweep(feed_of(all), s.props, shard), s.labels, {"test"}), "shard").report;
+    if (i == 0)
+      merged = part;
+    else
+      merge_reports(merged, part);
+  }
+  EXPECT_EQ(without_timings(merged, s.labels), whole);
+  EXPECT_TRUE(whole.contains("tightness"));
+}
+
+TEST(Sweep, AStopFlagInterruptsTheSweep) {
+  AllClaims s;
+  std::vector<SweepInstance> all = instances();
+  std::atomic<bool> stop{true};
+  SweepOptions o;
+  o.stop = &stop;
+  SweepReport r = sweep(feed_of(all), s.props, o);
+  EXPECT_FALSE(r.complete);
+  EXPECT_EQ(r.stopped_by, "interrupted");
+  EXPECT_EQ(r.instances, 0u);
+  // A search sees it too.
+  Model model(test::rooted_trees(4).back(), 3);
+  SearchOptions search_options;
+  search_options.limits.stop = &stop;
+  SearchResult result = search(model, s.props, search_options);
+  EXPECT_FALSE(result.complete);
+  EXPECT_EQ(result.stopped_by, "interrupted");
+}
+
+TEST(Sweep, LimitsAreNamedInOneOrder) {
+  SweepReport r;
+  mark_incomplete(r, "time-limit");
+  mark_incomplete(r, "max-states");
+  mark_incomplete(r, "time-limit");
+  EXPECT_EQ(r.stopped_by, "max-states,time-limit");
+  mark_incomplete(r, "interrupted,max-states");
+  EXPECT_EQ(r.stopped_by, "interrupted,max-states,time-limit");
+  EXPECT_FALSE(repeatable(r));
+  SweepReport states;
+  mark_incomplete(states, "max-states");
+  EXPECT_TRUE(repeatable(states));
+}
+
+// Stops a sweep after `after` instances (from the progress callback, as a
+// signal would), keeping its last checkpoint; resumes from that checkpoint,
+// read back from its JSON; and returns both reports.
+std::pair<SweepReport, SweepReport> stop_and_resume(const std::vector<SweepInstance>& all, const AllClaims& s,
+                                                    SweepOptions o, std::uint64_t after) {
+  std::atomic<bool> stop{false};
+  std::optional<nlohmann::json> last;
+  o.stop = &stop;
+  o.checkpoint_interval = std::chrono::duration<double>(0);
+  o.checkpoint = [&](const SweepCheckpoint& c) { last = checkpoint_json(c, s.labels, {"test"}); };
+  o.progress = [&](std::uint64_t instances, std::uint64_t) {
+    if (instances >= after) stop = true;
+  };
+  SweepReport stopped = sweep(feed_of(all), s.props, o);
+  EXPECT_TRUE(last.has_value());
+  ReadReport read = read_report(*last, "checkpoint");
+  SweepCheckpoint checkpoint = read_checkpoint(read, "checkpoint");
+  EXPECT_GE(checkpoint.done.size(), after);
+  EXPECT_LT(checkpoint.done.size(), all.size());
+  SweepOptions again = o;
+  again.stop = nullptr;
+  again.progress = {};
+  again.checkpoint = {};
+  again.resume = &checkpoint;
+  return {stopped, sweep(feed_of(all), s.props, again)};
+}
+
+TEST(Sweep, AResumedSweepEndsWithTheReportOfAnUninterruptedOne) {
+  AllClaims s;
+  std::vector<SweepInstance> all = instances();
+  for (std::size_t jobs : {1, 2}) {
+    SweepOptions o;
+    o.jobs = jobs;
+    o.tightness = properties::tightness_measures();
+    const nlohmann::json whole = without_timings(sweep(feed_of(all), s.props, o), s.labels);
+    for (std::uint64_t after : {1, 40, 70}) {
+      auto [stopped, resumed] = stop_and_resume(all, s, o, after);
+      EXPECT_FALSE(stopped.complete);
+      EXPECT_EQ(stopped.stopped_by, "interrupted");
+      EXPECT_TRUE(resumed.complete) << resumed.stopped_by;
+      EXPECT_EQ(without_timings(resumed, s.labels), whole) << "jobs " << jobs << ", stopped after " << after;
+    }
+  }
+}
+
+TEST(Sweep, AShardResumesToo) {
+  AllClaims s;
+  std::vector<SweepInstance> all = instances();
+  SweepOptions o;
+  o.jobs = 2;
+  o.shard_index = 1;
+  o.shard_count = 2;
+  const nlohmann::json whole = without_timings(sweep(feed_of(all), s.props, o), s.labels);
+  auto [stopped, resumed] = stop_and_resume(all, s, o, 20);
+  EXPECT_EQ(without_timings(resumed, s.labels), whole);
 }
 
 }  // namespace

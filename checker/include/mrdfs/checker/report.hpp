@@ -5,6 +5,7 @@
 #pragma once
 
 #include <iosfwd>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -37,10 +38,15 @@ nlohmann::json report_json(const SweepReport& report, const std::vector<ClaimLab
 // (failure: the smallest counterexample; skipped: not applicable or unknown).
 void write_junit(std::ostream& out, const SweepReport& report, const std::vector<ClaimLabel>& labels);
 
-// Returns the differences between two JSON reports' rows (matched by family,
+// Returns the differences between two reports' rows (matched by family,
 // size, robots, variant): rows missing on either side and rows whose
-// executions, states-independent times or violations differ. Empty if equal.
-std::vector<std::string> compare_rows(const nlohmann::json& baseline, const nlohmann::json& current);
+// instances, executions, sums of times or violations differ (not states,
+// which depend on the reductions). Empty if equal.
+std::vector<std::string> compare_rows(const std::map<RowKey, Row>& baseline, const std::map<RowKey, Row>& current);
+
+// Returns a graph as {"vertices": n, "edges": [[u, v], ...], "root": r}, the
+// edges in port order (as in a trace header, docs/trace-format.md).
+nlohmann::json graph_json(const Graph& graph);
 
 // Returns the joint moves of a counterexample as JSON: a list, per time, of
 // per-robot ports (null for none).

@@ -20,6 +20,7 @@
 // random --seed` with its seed.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -46,6 +47,9 @@ struct SampleOptions {
   // Called now and then from a worker (under the sampler's lock) with the
   // runs and steps done so far; may be empty.
   std::function<void(std::uint64_t runs, std::uint64_t steps)> progress;
+  // Stops drawing runs once true (SIGINT, SIGTERM): the report is incomplete
+  // ("interrupted"). May be null.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct SampleResult {

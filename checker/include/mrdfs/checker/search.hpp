@@ -22,6 +22,7 @@
 //    into its class. The counts stay exact (tests/checker/symmetry_test.cpp).
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <optional>
@@ -55,6 +56,8 @@ std::span<const std::string_view> reduction_names();
 struct SearchLimits {
   std::uint64_t max_states = 0;  // 0: no limit
   std::optional<std::chrono::steady_clock::time_point> deadline;
+  // Stops the search once true (SIGINT, SIGTERM): stopped_by "interrupted".
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct SearchOptions {

@@ -8,9 +8,17 @@
 // variant), and per-claim totals; no instance is held after it is searched.
 // The smallest counterexample of each claim is kept: the least (edges,
 // vertices, robots, counterexample time, position in the feed).
+//
+// Each instance's searches make a report of their own, which is merged into
+// the sweep's (merge_reports): sums, and the least counterexample by that key,
+// so the result depends neither on the order in which instances finish nor on
+// where they were searched. The same merge serves resuming from a checkpoint
+// (checkpoint.hpp), merging shard reports (`mrdfs merge`) and other processes
+// (SweepOptions::coordinate: the MPI layer, distributed.hpp).
 #pragma once
 
 #include <atomic>
+#include <span>
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -60,6 +68,9 @@ struct TightnessEntry {
   std::vector<std::vector<Port>> joint_moves;  // an execution with this t_c
 };
 
+struct SweepCheckpoint;
+class SweepDispatch;
+
 struct SweepOptions {
   std::vector<std::size_t> robots{1, 2, 3};
   std::vector<Rules> variants{Rules{}};
@@ -70,11 +81,28 @@ struct SweepOptions {
   // Only instances whose position p in the feed has p % shard_count == shard_index.
   std::size_t shard_index = 0;
   std::size_t shard_count = 1;
-  // Called now and then from a worker (under the sweep's lock) with the
-  // number of instances searched so far; may be empty.
+  // Called from a worker (under the sweep's lock) after each instance with
+  // the number of instances done (those of a resumed checkpoint included)
+  // and the states expanded in this run; may be empty.
   std::function<void(std::uint64_t instances, std::uint64_t states)> progress;
   // Measures for the tightness table; empty: no table.
   std::vector<TightnessMeasure> tightness;
+  // Stops the sweep once it becomes true (SIGINT, SIGTERM): searches in
+  // progress stop, and the report is incomplete ("interrupted"). May be null.
+  const std::atomic<bool>* stop = nullptr;
+  // Continues a sweep: the instances done there are not searched again, and
+  // its totals are the start of this one's. May be null.
+  const SweepCheckpoint* resume = nullptr;
+  // Called with the finished instances (their totals and shard-local
+  // indices) at most every checkpoint_interval, and once at the end; may be
+  // empty. An instance stopped by the time limit or a signal is not finished.
+  std::function<void(const SweepCheckpoint&)> checkpoint;
+  std::chrono::duration<double> checkpoint_interval{30.0};
+  // Runs on the calling thread while the local workers search, handing
+  // instances to other processes and merging what they send back (the MPI
+  // layer); returns when none of its instances is outstanding. May be empty.
+  std::function<void(SweepDispatch&)> coordinate;
+  std::size_t ranks = 1;  // processes searching, for the report
 };
 
 // The totals of one row: (family, size, robots, variant).
@@ -112,6 +140,10 @@ struct FoundCounterexample {
   std::uint64_t position = 0;  // in the feed
 };
 
+// Returns true iff a is a smaller counterexample than b: by (edges, vertices,
+// robots, counterexample time, position in the feed).
+bool smaller(const FoundCounterexample& a, const FoundCounterexample& b);
+
 struct ClaimTotals {
   std::string id;
   std::uint64_t instances = 0;       // searches where the claim applies
@@ -132,7 +164,7 @@ struct SweepReport {
   Uint128 executions = 0;
   std::uint64_t states = 0;
   bool complete = true;             // no limit was hit
-  std::string stopped_by;           // "max-states" and/or "time-limit"
+  std::string stopped_by;           // "interrupted", "max-states", "time-limit", sorted, comma-separated
   double seconds = 0;
   // "exhaustive" (every execution of every instance, `mrdfs verify`) or
   // "sampled" (random executions, `mrdfs sample`: a claim that holds there
@@ -141,11 +173,55 @@ struct SweepReport {
   std::vector<std::string> tightness_measures;  // the names, in order; empty: no table
   Reductions reductions;
   std::size_t jobs = 1;
+  std::size_t ranks = 1;
+  // The settings the rows depend on, so that reports can be merged and a
+  // checkpoint resumed only with the sweep it belongs to.
+  std::vector<std::size_t> robots;
+  std::vector<std::string> variants;  // variant names
+  std::uint64_t max_states = 0;
+  std::size_t shard_index = 0, shard_count = 1;
 };
 
 // Marks the report incomplete, adding `why` ("max-states", "time-limit", ...)
-// to stopped_by once.
+// to stopped_by once (the reasons kept sorted, so that the text does not
+// depend on which thread hit which limit first).
 void mark_incomplete(SweepReport& report, const std::string& why);
+
+// Returns true iff the report's searches would give the same results again:
+// none was stopped by the time limit or a signal (a state limit is part of
+// the settings). Resuming redoes the instances of reports that are not.
+bool repeatable(const SweepReport& report);
+
+// Merges `part` into `total`: rows, claim totals and counts summed, the
+// smaller counterexample and the worse tightness entry kept, stopped_by
+// joined, seconds added. Requires both to check the same claims in the same
+// order with the same tightness measures.
+void merge_reports(SweepReport& total, const SweepReport& part);
+
+// Returns a report of no instance with the claims and settings of the
+// options (what a checkpoint must share with the run that resumes it).
+SweepReport empty_report(std::span<const Property* const> properties, const SweepOptions& options);
+
+// Returns the report of one instance: every robot count and variant of the
+// options searched and folded, as a sweep folds it (instances = 1). Used by
+// sweep() and by processes searching for another's sweep.
+SweepReport search_instance(const SweepInstance& instance, std::uint64_t position,
+                            std::span<const Property* const> properties, const SweepOptions& options);
+
+// What a coordinator of other processes sees of a running sweep
+// (SweepOptions::coordinate). Thread-safe.
+class SweepDispatch {
+ public:
+  virtual ~SweepDispatch() = default;
+  // Takes the next instance of the shard that is not yet done; false at the
+  // end of the feed or once the sweep stops.
+  virtual bool take(SweepInstance& instance, std::uint64_t& position) = 0;
+  // Merges the report of the instance taken at `position`.
+  virtual void finish(std::uint64_t position, SweepReport part) = 0;
+  // Returns true once the sweep is stopping (a signal, the deadline, an error):
+  // searches elsewhere should stop too.
+  virtual bool stopping() const = 0;
+};
 
 // Counts a claim's verdict on one search (or one sampled run) covering
 // `executions` executions into the claim's totals and its row. Returns true
@@ -154,8 +230,10 @@ void mark_incomplete(SweepReport& report, const std::string& why);
 bool count_verdict(ClaimTotals& totals, Row& row, Verdict verdict, Uint128 executions);
 
 // Searches every instance of the feed with every robot count and variant and
-// evaluates every property. Requires properties to be thread-safe (they are
-// stateless). Rethrows the first exception a worker hit (e.g. ModelLimit).
+// evaluates every property, on options.jobs threads (and wherever
+// options.coordinate sends instances). Requires properties to be thread-safe
+// (they are stateless). Rethrows the first exception a worker hit (e.g.
+// ModelLimit).
 SweepReport sweep(const InstanceFeed& feed, std::span<const Property* const> properties,
                   const SweepOptions& options);
 
