@@ -16,6 +16,9 @@ add_executable(mrdfs
   subprocess_implementation.cpp
   reproduce.cpp
   reproduce_command.cpp
+  merge_command.cpp
+  sweep_runner.cpp
+  long_run.cpp
 )
 target_compile_definitions(mrdfs PRIVATE MRDFS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(mrdfs PRIVATE mrdfs::properties mrdfs::proofs mrdfs::checker mrdfs::generators mrdfs::model

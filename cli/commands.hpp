@@ -23,5 +23,6 @@ void register_mutants(CLI::App& app);
 void register_claims(CLI::App& app);
 void register_findings(CLI::App& app);
 void register_reproduce(CLI::App& app);
+void register_merge(CLI::App& app);
 
 }  // namespace mrdfs::cli

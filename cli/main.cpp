@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
   mrdfs::cli::register_prove(app);
   mrdfs::cli::register_mutants(app);
   mrdfs::cli::register_reproduce(app);
+  mrdfs::cli::register_merge(app);
   register_help(app);
   try {
     app.parse(argc, argv);

@@ -30,8 +30,10 @@
 #include "mrdfs/model/policy.hpp"
 #include "mrdfs/model/simulate.hpp"
 #include "mrdfs/properties/registry.hpp"
+#include "long_run.hpp"
 #include "options.hpp"
 #include "output.hpp"
+#include "sweep_runner.hpp"
 
 namespace mrdfs::cli {
 namespace {
@@ -48,6 +50,7 @@ struct SampleCommandOptions {
   double time_limit = 0;
   std::uint64_t max_steps = 0;
   std::string counterexamples_dir;
+  bool progress = false;
 };
 
 
@@ -108,22 +111,25 @@ void run_sample(const SampleCommandOptions& o) {
   if (!o.counterexamples_dir.empty()) make_directory(o.counterexamples_dir);
 
   checker::InstanceFeed feed = instance_feed(o.specs);
-  const bool progress = isatty(STDERR_FILENO);
-  if (progress) {
-    auto last = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
-    options.progress = [last](std::uint64_t runs, std::uint64_t steps) {
-      auto now = std::chrono::steady_clock::now();
-      if (now - *last < std::chrono::milliseconds(200)) return;
-      *last = now;
-      std::cerr << fmt::format("\rsample: {} runs, {} steps", runs, steps) << std::flush;
-    };
+  // SIGINT and SIGTERM stop the drawing; the runs drawn so far are reported.
+  StopSignals signals;
+  options.stop = &signals.flag();
+  std::optional<ProgressLine> progress;
+  const bool terminal = isatty(STDERR_FILENO) != 0;
+  if (o.progress || terminal) {
+    std::optional<std::uint64_t> total = shard_instance_count(o.specs, 0, 1);
+    const std::uint64_t per_instance = options.runs * options.robots.size() * options.variants.size();
+    if (total && *total > UINT64_MAX / per_instance) total.reset();
+    if (total) *total *= per_instance;
+    progress.emplace("sample", "runs", "steps", total, 0, terminal);
+    options.progress = [&progress](std::uint64_t runs, std::uint64_t steps) { progress->update(runs, steps); };
   }
 
   std::cout << fmt::format("sample: seed {} (give --seed {} to draw the same runs), {} random run{} per "
                            "instance, robot count and variant\n",
                            options.seed, options.seed, options.runs, options.runs == 1 ? "" : "s");
   checker::SampleResult result = checker::sample(feed, props, options);
-  if (progress) std::cerr << "\r\033[K" << std::flush;
+  if (progress) progress->finish();
   const checker::SweepReport& report = result.report;
 
   checker::print_claims_table(std::cout, report, labels);
@@ -149,7 +155,7 @@ void run_sample(const SampleCommandOptions& o) {
   }
   if (any_fails) throw CommandResult{1};
   if (!report.complete) {
-    std::cout << "incomplete: " << report.stopped_by << " was hit; the verdicts above cover the runs drawn\n";
+    std::cout << "incomplete: stopped by " << report.stopped_by << "; the verdicts above cover the runs drawn\n";
     throw CommandResult{3};
   }
   throw CommandResult{0};
@@ -174,8 +180,8 @@ constexpr const char* kSampleDescription =
     "with --claims.\n"
     "\n"
     "Exit status: 0 every claim held on every run, 1 a claim failed on some run, 2 bad usage\n"
-    "or input (--runs 0, k < 1, a bad spec), 3 incomplete (--time-limit or a run cut off at\n"
-    "--max-steps; the partial report is still written).\n"
+    "or input (--runs 0, k < 1, a bad spec), 3 incomplete (--time-limit, SIGINT or SIGTERM, or\n"
+    "a run cut off at --max-steps; the partial report is still written).\n"
     "\n"
     "Examples:\n"
     "  mrdfs sample random-tree:e=300,seed=1..5 --robots 1..20 --runs 10 --seed 7 \\\n"
@@ -211,6 +217,9 @@ void register_sample(CLI::App& app) {
   cmd->add_option("--counterexamples", o->counterexamples_dir,
                   "Write each failing claim's smallest failing run as a trace (with its announcements,\n"
                   "for mrdfs replay) into this directory");
+  cmd->add_flag("--progress", o->progress,
+                "Report progress on stderr (runs done and in all, steps/s, memory, ETA) as plain lines\n"
+                "every 10 s; on by default, rewritten in place, when stderr is a terminal");
   cmd->callback([o] { run_sample(*o); });
 }
 

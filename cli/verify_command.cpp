@@ -12,12 +12,11 @@
 // a difference from it, i.e. a new failure or a finding that went away),
 // 2 bad usage or input, 3 incomplete (a limit was hit; the partial report is
 // still written).
-#include <unistd.h>
-
 #include <fmt/format.h>
 
 #include <charconv>
 #include <chrono>
+#include <fstream>
 #include <map>
 #include <iostream>
 #include <memory>
@@ -26,6 +25,7 @@
 #include "commands.hpp"
 #include "mrdfs/checker/draw.hpp"
 #include "mrdfs/checker/report.hpp"
+#include "mrdfs/checker/report_reader.hpp"
 #include "mrdfs/checker/search.hpp"
 #include "mrdfs/checker/sweep.hpp"
 #include "mrdfs/checker/trace.hpp"
@@ -35,6 +35,7 @@
 #include "mrdfs/properties/tightness.hpp"
 #include "options.hpp"
 #include "output.hpp"
+#include "sweep_runner.hpp"
 
 namespace mrdfs::cli {
 namespace {
@@ -54,17 +55,15 @@ struct VerifyOptions {
   std::string junit_out;
   std::string baseline;
   bool tightness = false;
+  LongRunOptions long_run;
 };
 
-// Reads a JSON report written by --json, or throws InputError naming the file.
-nlohmann::json read_report(const std::string& path) {
-  nlohmann::json j = read_json_file("--baseline", path);
-  if (!j.is_object() || !j.contains("version") || !j.contains("rows") || !j["rows"].is_array())
-    throw InputError("--baseline " + path + ": expected a report of mrdfs verify --json (version, rows)");
-  if (j["version"] != checker::kReportVersion)
-    throw InputError(fmt::format("--baseline {}: report version {}, expected {}", path, j["version"].dump(),
-                                 checker::kReportVersion));
-  return j;
+// Reads the rows of a JSON report written by --json, or throws InputError
+// naming the file, where in it and what was wrong.
+std::map<checker::RowKey, checker::Row> read_baseline(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("--baseline " + path + ": cannot read the file");
+  return checker::read_report(in, "--baseline " + path, checker::ReportParts::rows).report.rows;
 }
 
 // Writes one counterexample as DIR/<claim>.trace.jsonl (the end line only if
@@ -153,22 +152,14 @@ void run_verify(const VerifyOptions& o) {
   }
   if (o.tightness) options.tightness = properties::tightness_measures();
   if (!o.counterexamples_dir.empty()) make_directory(o.counterexamples_dir);
-  std::optional<nlohmann::json> baseline;
-  if (!o.baseline.empty()) baseline = read_report(o.baseline);
+  std::optional<std::map<checker::RowKey, checker::Row>> baseline;
+  if (!o.baseline.empty()) baseline = read_baseline(o.baseline);
 
-  checker::InstanceFeed feed = instance_feed(specs);
-  if (isatty(STDERR_FILENO)) {
-    auto last = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
-    options.progress = [last](std::uint64_t instances, std::uint64_t states) {
-      auto now = std::chrono::steady_clock::now();
-      if (now - *last < std::chrono::milliseconds(200)) return;
-      *last = now;
-      std::cerr << fmt::format("\rverify: {} instances, {} states", instances, states) << std::flush;
-    };
-  }
-
-  checker::SweepReport report = checker::sweep(feed, props, options);
-  if (isatty(STDERR_FILENO)) std::cerr << "\r\033[K" << std::flush;
+  // Signals, checkpoints, progress and MPI ranks (sweep_runner.hpp); only one
+  // process goes on to write the report.
+  std::optional<checker::SweepReport> ran = run_long_sweep(specs, props, labels, options, o.long_run);
+  if (!ran) throw CommandResult{0};
+  const checker::SweepReport& report = *ran;
 
   checker::print_claims_table(std::cout, report, labels);
   if (o.tightness) {
@@ -181,9 +172,10 @@ void run_verify(const VerifyOptions& o) {
     write_file_atomically(o.json_out, [&](std::ostream& out) { out << j.dump(2) << '\n'; });
   if (!o.junit_out.empty())
     write_file_atomically(o.junit_out, [&](std::ostream& out) { checker::write_junit(out, report, labels); });
+  if (!o.long_run.write_baseline.empty()) write_baseline(o.long_run.write_baseline, report, j);
   bool baseline_differs = false;
   if (baseline) {
-    std::vector<std::string> differences = checker::compare_rows(*baseline, j);
+    std::vector<std::string> differences = checker::compare_rows(*baseline, report.rows);
     baseline_differs = !differences.empty();
     std::cout << fmt::format("baseline {}: {}\n", o.baseline,
                              differences.empty() ? "every row agrees"
@@ -200,7 +192,7 @@ void run_verify(const VerifyOptions& o) {
   // With a baseline, its findings are known: only a difference fails the run.
   if (baseline ? baseline_differs : any_fails) throw CommandResult{1};
   if (!report.complete) {
-    std::cout << "incomplete: " << report.stopped_by << " was hit; the verdicts above cover what was searched\n";
+    std::cout << "incomplete: stopped by " << report.stopped_by << "; the verdicts above cover what was searched\n";
     throw CommandResult{3};
   }
   throw CommandResult{0};
@@ -235,6 +227,7 @@ void register_verify(CLI::App& app) {
   cmd->add_option("--junit", o->junit_out, "Write a JUnit XML report (one test case per claim) to this file");
   cmd->add_option("--baseline", o->baseline,
                   "Compare the rows with an earlier --json report (known findings): they do not fail the\nrun; any difference (a new failure, a finding that no longer reproduces) exits with 1");
+  add_long_run_options(*cmd, o->long_run);
   cmd->add_flag("--tightness", o->tightness,
                "Also print the tightness table: per (family, size, k, variant), the largest t_c/OPT_k,\n"
                "t_c/lower bound, t_c/Theorem 2's bound and (k = 2) t_c/(e+r) over every execution of\n"

@@ -1,0 +1,80 @@
+// What a long run of the CLI needs besides its work: stopping cleanly on
+// SIGINT and SIGTERM, and a progress line on stderr (never on stdout, which
+// carries the results).
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+namespace mrdfs::cli {
+
+// Catches SIGINT and SIGTERM while it lives. The first one sets flag() (the
+// run stops its searches and writes its partial report, marked incomplete,
+// exit 3) and says so on stderr; the handler is then reset, so a second one
+// ends the process at once, as it would have without us.
+class StopSignals {
+ public:
+  StopSignals();
+  ~StopSignals();
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+  const std::atomic<bool>& flag() const;
+  bool raised() const { return flag().load(); }
+};
+
+// Returns this process's resident memory (RSS) in bytes, or 0 where the
+// system does not say (/proc/self/statm).
+std::uint64_t resident_memory();
+
+// A progress report on stderr, printed by its own thread: items done and in
+// all, work per second, memory, estimated time left. On a terminal one line
+// is rewritten in place every half second and erased at the end; otherwise a
+// plain line is printed every `plain_interval` and once at the end.
+class ProgressLine {
+ public:
+  // `command` prefixes the line ("verify"); `items` and `work` name what is
+  // counted ("instances", "states"). `initial_items` were done before this
+  // run (a resumed checkpoint) and do not count towards the rate.
+  ProgressLine(std::string command, std::string items, std::string work, std::optional<std::uint64_t> total,
+               std::uint64_t initial_items, bool terminal,
+               std::chrono::duration<double> plain_interval = std::chrono::seconds(10));
+  ~ProgressLine();
+  ProgressLine(const ProgressLine&) = delete;
+  ProgressLine& operator=(const ProgressLine&) = delete;
+
+  // Records the items done in all and the work done in this run. Thread-safe.
+  void update(std::uint64_t items, std::uint64_t work);
+  // Records the resident memory of other processes of the run (MPI ranks).
+  void set_other_memory(std::uint64_t bytes) { other_memory_ = bytes; }
+  // Stops the thread; prints the last plain line, or erases the terminal's.
+  void finish();
+
+  // Returns the line for the given state (for the tests of its format).
+  static std::string format(const std::string& command, const std::string& items_name, const std::string& work_name,
+                            std::uint64_t items, std::optional<std::uint64_t> total, double items_per_second,
+                            double work_per_second, std::uint64_t memory, double elapsed);
+
+ private:
+  void print();
+  void run();
+
+  std::string command_, items_name_, work_name_;
+  std::optional<std::uint64_t> total_;
+  std::uint64_t initial_items_;
+  bool terminal_;
+  std::chrono::duration<double> plain_interval_;
+  std::chrono::steady_clock::time_point start_;
+  std::atomic<std::uint64_t> items_{0}, work_{0}, other_memory_{0};
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool done_ = false;
+  std::thread thread_;
+};
+
+}  // namespace mrdfs::cli

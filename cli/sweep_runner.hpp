@@ -1,0 +1,64 @@
+// Long runs of `mrdfs verify`: the sweep with everything a run of hours needs
+// (issue 13, item 5) and its distribution over MPI ranks (item 4), kept out of
+// verify_command.cpp, which calls run_long_sweep in place of checker::sweep.
+//
+// - SIGINT and SIGTERM stop the run cleanly: the searches in progress stop,
+//   the partial report is written and marked incomplete ("interrupted"), and
+//   verify exits with 3 (StopSignals, long_run.hpp).
+// - --checkpoint FILE writes the finished instances as the run goes (at most
+//   every --checkpoint-interval seconds, and at the end); --resume FILE
+//   continues from one, and the final report is the one an uninterrupted run
+//   writes (checkpoint.hpp).
+// - Progress goes to stderr when it is a terminal, or with --progress.
+// - --write-baseline FILE writes the report as a baseline for --baseline.
+// - Under mpirun, rank 0 runs the sweep and hands instances to the other
+//   ranks, which only search (distributed.hpp); built with MRDFS_MPI only.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "mrdfs/checker/report.hpp"
+#include "mrdfs/checker/sweep.hpp"
+
+namespace mrdfs::cli {
+
+struct LongRunOptions {
+  std::string checkpoint;
+  std::string resume;
+  double checkpoint_interval = 30;
+  bool progress = false;
+  std::string write_baseline;
+};
+
+// Adds --checkpoint, --resume, --checkpoint-interval, --progress and
+// --write-baseline to verify.
+void add_long_run_options(CLI::App& command, LongRunOptions& options);
+
+// Runs the sweep of the specs as checker::sweep does, with the long-run
+// options above. Returns the report on the process that writes it (the only
+// one, or rank 0 under mpirun) and nullopt on the other ranks, which have
+// nothing to write. Throws InputError for a bad --resume or an unwritable
+// --checkpoint, before any instance is searched (under mpirun rank 0 then
+// ends every rank with exit code 2).
+std::optional<checker::SweepReport> run_long_sweep(const std::vector<std::string>& specs,
+                                                   std::span<const checker::Property* const> properties,
+                                                   const std::vector<checker::ClaimLabel>& labels,
+                                                   checker::SweepOptions options, const LongRunOptions& long_run);
+
+// Writes the JSON report as a baseline for --baseline: without "seconds",
+// "jobs" and "ranks", so that the file changes only when the results do.
+// Writes nothing, and says so on stderr, if the run is incomplete.
+void write_baseline(const std::string& path, const checker::SweepReport& report, nlohmann::json report_json);
+
+// Returns how many instances of the specs fall into shard i/N, or nullopt if
+// the generators cannot say.
+std::optional<std::uint64_t> shard_instance_count(const std::vector<std::string>& specs, std::size_t shard_index,
+                                                  std::size_t shard_count);
+
+}  // namespace mrdfs::cli

@@ -1,0 +1,241 @@
+"""End-to-end tests of long runs of `mrdfs verify` (issue 13, item 5) and `mrdfs merge`.
+
+A sweep stopped by SIGINT or SIGTERM writes its partial report, marked
+incomplete, and exits with 3; one killed by SIGKILL leaves its last checkpoint.
+Either way `--resume` continues it, and the final report equals the report of
+an uninterrupted run apart from timings ("seconds") and threads ("jobs"). The
+runs are killed mid-way: once the checkpoint shows a few instances done and
+well before the end. Progress goes to stderr only; --write-baseline writes a
+baseline that --baseline accepts; merge turns shard reports into the whole
+sweep's report.
+"""
+import json
+import os
+import signal
+import subprocess
+import tempfile
+import time
+import unittest
+
+MRDFS = os.environ.get("MRDFS", "mrdfs")
+
+# About a second on one core; its first instances are tiny, its last ones
+# (9 edges, k = 3) take most of the time, so there is time to kill it mid-way.
+SWEEP = ["verify", "trees:e=1..9", "--robots", "1..3", "--claims", "lemma1,theorem1,lemma4,lemma3-statement"]
+SWEEP_INSTANCES = 1204
+
+
+def run(*args):
+    return subprocess.run([MRDFS, *args], capture_output=True, text=True, timeout=300)
+
+
+def report_text(path):
+    """The report's lines without those that may differ between equal runs."""
+    with open(path) as f:
+        return [line for line in f
+                if not line.lstrip().startswith(('"seconds":', '"jobs":', '"ranks":'))]
+
+
+def instances_done(checkpoint):
+    try:
+        with open(checkpoint) as f:
+            return json.load(f)["instances"]
+    except (OSError, ValueError):
+        return 0  # not written yet
+
+
+class Survive(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = tempfile.TemporaryDirectory()
+        cls.reference = os.path.join(cls.dir.name, "reference.json")
+        r = run(*SWEEP, "--jobs", "2", "--json", cls.reference)
+        assert r.returncode == 1, r.stdout + r.stderr  # lemma3-statement fails
+        cls.reference_text = report_text(cls.reference)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.dir.cleanup()
+
+    def start_and_kill(self, d, sig, after=100, extra=()):
+        """Starts the sweep with a checkpoint and kills it with `sig` once `after` instances are done."""
+        checkpoint = os.path.join(d, "checkpoint.json")
+        report = os.path.join(d, "partial.json")
+        process = subprocess.Popen([MRDFS, *SWEEP, "--jobs", "1", "--json", report, "--checkpoint", checkpoint,
+                                    "--checkpoint-interval", "0", *extra],
+                                   stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        deadline = time.monotonic() + 120
+        while instances_done(checkpoint) < after and process.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.005)
+        self.assertIsNone(process.poll(), "the sweep ended before it could be killed mid-way")
+        process.send_signal(sig)
+        stdout, stderr = process.communicate(timeout=120)
+        done = instances_done(checkpoint)
+        self.assertGreaterEqual(done, after)
+        self.assertLess(done, SWEEP_INSTANCES, "killed too late to test a resume")
+        return process.returncode, stdout, stderr, checkpoint, report
+
+    def resume_and_compare(self, d, checkpoint, jobs="2"):
+        final = os.path.join(d, "final.json")
+        r = run(*SWEEP, "--jobs", jobs, "--json", final, "--resume", checkpoint)
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)  # the complete verdicts: lemma3-statement fails
+        self.assertIn("resuming", r.stderr)
+        self.assertEqual(report_text(final), self.reference_text)
+        # The checkpoint, kept up by the resumed run, now holds every instance.
+        self.assertEqual(instances_done(checkpoint), SWEEP_INSTANCES)
+
+    def test_sigint_writes_the_partial_report_and_resume_gives_the_full_one(self):
+        with tempfile.TemporaryDirectory() as d:
+            code, stdout, stderr, checkpoint, report = self.start_and_kill(d, signal.SIGINT)
+            # lemma3-statement fails on the first trees: a counterexample outranks incomplete.
+            self.assertEqual(code, 1, stdout + stderr)
+            self.assertIn("SIGINT: stopping", stderr)
+            self.assertIn("INCOMPLETE (stopped by interrupted)", stdout)
+            self.assertIn("--resume " + checkpoint, stderr)
+            with open(report) as f:
+                partial = json.load(f)
+            self.assertFalse(partial["complete"])
+            self.assertEqual(partial["stopped_by"], "interrupted")
+            self.assertLess(partial["instances"], SWEEP_INSTANCES)
+            self.resume_and_compare(d, checkpoint)
+
+    def test_sigterm_exits_3_when_nothing_failed(self):
+        with tempfile.TemporaryDirectory() as d:
+            report = os.path.join(d, "partial.json")
+            process = subprocess.Popen([MRDFS, "verify", "trees:e=1..9", "--robots", "1..3", "--claims",
+                                        "lemma1,theorem1", "--jobs", "1", "--json", report],
+                                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+            time.sleep(0.3)
+            self.assertIsNone(process.poll(), "the sweep ended before it could be interrupted")
+            process.send_signal(signal.SIGTERM)
+            stdout, stderr = process.communicate(timeout=120)
+            self.assertEqual(process.returncode, 3, stdout + stderr)
+            self.assertIn("SIGTERM: stopping", stderr)
+            with open(report) as f:
+                partial = json.load(f)
+            self.assertEqual(partial["stopped_by"], "interrupted")
+            self.assertTrue(all(c["verdict"] in ("holds", "unknown") for c in partial["claims"]), partial["claims"])
+
+    def test_sigkill_leaves_a_checkpoint_that_resumes_to_the_full_report(self):
+        with tempfile.TemporaryDirectory() as d:
+            code, _, _, checkpoint, report = self.start_and_kill(d, signal.SIGKILL, after=300)
+            self.assertEqual(code, -signal.SIGKILL)
+            self.assertFalse(os.path.exists(report))  # killed: no report, and no half-written one
+            self.resume_and_compare(d, checkpoint, jobs="1")
+
+    def test_a_checkpoint_of_another_sweep_is_refused(self):
+        with tempfile.TemporaryDirectory() as d:
+            _, _, _, checkpoint, _ = self.start_and_kill(d, signal.SIGKILL, after=10)
+            r = run("verify", "trees:e=1..9", "--robots", "1..2", "--claims", "lemma1,theorem1,lemma4,lemma3-statement",
+                    "--resume", checkpoint)
+            self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+            self.assertIn("--resume " + checkpoint + ": the checkpoint is of another sweep (--robots: 1,2,3 in the "
+                          "checkpoint, 1,2 in this run)", r.stderr)
+            with open(checkpoint) as f:
+                broken = json.load(f)
+            broken["rows"][0]["instances"] = "many"
+            with open(checkpoint, "w") as f:
+                json.dump(broken, f)
+            r = run(*SWEEP, "--resume", checkpoint)
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("at /rows/0/instances: expected a non-negative integer", r.stderr)
+            r = run(*SWEEP, "--resume", os.path.join(d, "missing.json"))
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("missing.json: cannot read the file", r.stderr)
+            r = run(*SWEEP, "--resume", self.reference)
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("at /checkpoint: missing (this is a report, not a checkpoint", r.stderr)
+            r = run(*SWEEP, "--checkpoint", os.path.join(d, "no", "such", "dir", "c.json"))
+            self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+            self.assertEqual(r.stdout, "")  # refused before any search
+
+    def test_progress_goes_to_stderr_only(self):
+        r = run("verify", "trees:e=1..6", "--robots", "1..2", "--progress")
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        lines = [line for line in r.stderr.splitlines() if line.startswith("verify: ")]
+        self.assertTrue(lines, r.stderr)
+        last = lines[-1]
+        self.assertRegex(last, r"^verify: \d+:\d\d 84/84 instances \(100\.0%\), [\d.]+ (k |M )?states/s, "
+                               r"RSS \d+ MiB$")
+        self.assertNotIn("states/s", r.stdout)
+        self.assertNotIn("\r", r.stderr)  # not a terminal: plain lines
+        quiet = run("verify", "trees:e=1..6", "--robots", "1..2")
+        self.assertNotIn("states/s", quiet.stderr)
+
+    def test_write_baseline_is_a_baseline(self):
+        with tempfile.TemporaryDirectory() as d:
+            baseline = os.path.join(d, "baseline.json")
+            r = run("verify", "trees:e=1..6", "graphs:n=2..4", "--write-baseline", baseline)
+            self.assertEqual(r.returncode, 1, r.stdout + r.stderr)  # the known findings
+            with open(baseline) as f:
+                written = json.load(f)
+            for key in ("seconds", "jobs", "ranks"):
+                self.assertNotIn(key, written)
+            self.assertTrue(written["complete"])
+            again = run("verify", "trees:e=1..6", "graphs:n=2..4", "--jobs", "1", "--baseline", baseline)
+            self.assertEqual(again.returncode, 0, again.stdout + again.stderr)
+            self.assertIn("every row agrees", again.stdout)
+            # The same sweep with one more robot count differs from it.
+            more = run("verify", "trees:e=1..6", "graphs:n=2..4", "--robots", "1..4", "--baseline", baseline)
+            self.assertEqual(more.returncode, 1)
+            self.assertIn("not in the baseline", more.stdout)
+            # An incomplete run writes no baseline.
+            partial = os.path.join(d, "partial.json")
+            r = run("verify", "trees:e=1..6", "--max-states", "5", "--write-baseline", partial)
+            self.assertFalse(os.path.exists(partial))
+            self.assertIn("not written, the run is incomplete", r.stderr)
+
+
+class Merge(unittest.TestCase):
+    ARGS = ["trees:e=1..7", "graphs:n=2..4", "--robots", "1..3", "--tightness"]
+
+    def test_shards_merge_into_the_whole_sweep(self):
+        with tempfile.TemporaryDirectory() as d:
+            whole = os.path.join(d, "whole.json")
+            self.assertEqual(run("verify", *self.ARGS, "--json", whole).returncode, 1)
+            shards = []
+            for i in range(3):
+                shards.append(os.path.join(d, f"shard{i}.json"))
+                r = run("verify", *self.ARGS, "--shard", f"{i}/3", "--json", shards[-1])
+                self.assertIn(r.returncode, (0, 1), r.stdout + r.stderr)
+            merged = os.path.join(d, "merged.json")
+            r = run("merge", shards[2], shards[0], shards[1], "--json", merged)
+            self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+            self.assertIn("lemma3-statement", r.stdout)
+            self.assertEqual(report_text(merged), report_text(whole))
+
+            r = run("merge", shards[0], shards[1])
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("shard 2/3 missing", r.stderr)
+            r = run("merge", shards[0], shards[1], shards[1], shards[2])
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("shard 1/3 again", r.stderr)
+            other = os.path.join(d, "other.json")
+            run("verify", "trees:e=1..7", "--robots", "1..2", "--shard", "1/3", "--json", other)
+            r = run("merge", shards[0], other, shards[2])
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("not a shard of the sweep of", r.stderr)
+            self.assertIn("--robots: 1,2,3 in", r.stderr)
+
+
+class SampleSignals(unittest.TestCase):
+    def test_sigint_stops_sampling_with_a_partial_report(self):
+        with tempfile.TemporaryDirectory() as d:
+            report = os.path.join(d, "sample.json")
+            process = subprocess.Popen([MRDFS, "sample", "random-tree:e=200,seed=1..100000", "--robots", "1..8",
+                                        "--runs", "5", "--seed", "1", "--claims", "lemma1,theorem1", "--jobs", "1",
+                                        "--json", report],
+                                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+            time.sleep(0.5)
+            self.assertIsNone(process.poll())
+            process.send_signal(signal.SIGINT)
+            stdout, stderr = process.communicate(timeout=120)
+            self.assertEqual(process.returncode, 3, stdout + stderr)
+            with open(report) as f:
+                partial = json.load(f)
+            self.assertEqual(partial["stopped_by"], "interrupted")
+            self.assertGreater(partial["searches"], 0)
+
+
+if __name__ == "__main__":
+    unittest.main()
