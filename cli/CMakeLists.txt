@@ -23,3 +23,8 @@ add_executable(mrdfs
 target_compile_definitions(mrdfs PRIVATE MRDFS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(mrdfs PRIVATE mrdfs::properties mrdfs::proofs mrdfs::checker mrdfs::generators mrdfs::model
                       CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+# With MPI (MRDFS_MPI), `mpirun -np N mrdfs verify` distributes a sweep's instances (docs/distributed.md).
+if(MRDFS_MPI)
+  target_link_libraries(mrdfs PRIVATE mrdfs::checker_mpi)
+  target_compile_definitions(mrdfs PRIVATE MRDFS_HAVE_MPI=1)
+endif()

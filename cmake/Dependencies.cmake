@@ -17,3 +17,11 @@ if(BUILD_TESTING OR NOT DEFINED BUILD_TESTING)
   find_package(rapidcheck CONFIG REQUIRED)
 endif()
 find_package(benchmark CONFIG)
+
+# MPI (Debian's OpenMPI: libopenmpi-dev, openmpi-bin) is optional: with it,
+# `mpirun -np N mrdfs verify` distributes a sweep over N processes.
+find_package(MPI COMPONENTS CXX)
+option(MRDFS_MPI "Distribute sweeps over MPI ranks (docs/distributed.md)" ${MPI_CXX_FOUND})
+if(MRDFS_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "MRDFS_MPI is ON, but CMake's FindMPI found no MPI for C++ (scripts/install-deps installs OpenMPI)")
+endif()

@@ -14,3 +14,15 @@ add_test(NAME cli.sample
          COMMAND ${Python3_EXECUTABLE} -m unittest -v sample_test
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli.sample PROPERTIES LABELS unit ENVIRONMENT "MRDFS=$<TARGET_FILE:mrdfs>")
+add_test(NAME cli.survive
+         COMMAND ${Python3_EXECUTABLE} -m unittest -v survive_test
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli.survive PROPERTIES LABELS unit ENVIRONMENT "MRDFS=$<TARGET_FILE:mrdfs>")
+# mpirun -np 2 and -np 3 against one process: the same report (docs/distributed.md).
+if(MRDFS_MPI AND MPIEXEC_EXECUTABLE)
+  add_test(NAME cli.mpi
+           COMMAND ${Python3_EXECUTABLE} -m unittest -v mpi_test
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(cli.mpi PROPERTIES LABELS unit
+                       ENVIRONMENT "MRDFS=$<TARGET_FILE:mrdfs>;MPIEXEC=${MPIEXEC_EXECUTABLE}")
+endif()

@@ -1,0 +1,76 @@
+// A sweep distributed over MPI ranks (`mpirun -np N mrdfs verify ...`;
+// docs/distributed.md). Built only with MPI (CMake option MRDFS_MPI), as the
+// library mrdfs::checker_mpi, so that the checker itself needs no MPI; this
+// header includes no MPI header.
+//
+// Rank 0 runs the sweep as a single process does (its own worker threads
+// search too) and, beside it, a coordinator (SweepOptions::coordinate) that
+// hands instances of the feed to the other ranks one at a time, as they ask,
+// and merges the report each sends back for each instance (read with the
+// report reader, merged with merge_reports). Work is dynamic: a rank that
+// finishes early asks for more, and none is assigned ahead except a small
+// prefetch of twice its threads. Every other rank searches what it is handed
+// with --jobs threads and sends back one report per instance. The merge is
+// order-free (sweep.hpp), so rank 0's report is the single process's, apart
+// from timings and the number of ranks.
+//
+// Stopping: a signal or the deadline on any rank stops the sweep on rank 0
+// (a report cut short by either stops it, sweep.hpp), which tells every rank
+// to stop its searches; their cut-short reports still come back, so the
+// partial report covers every instance handed out.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "mrdfs/checker/property.hpp"
+#include "mrdfs/checker/report.hpp"
+#include "mrdfs/checker/sweep.hpp"
+
+namespace mrdfs::checker::mpi {
+
+// Returns true iff an MPI launcher (mpirun, mpiexec, srun) started this
+// process, judged from the environment it sets; a process started otherwise
+// never initialises MPI (which would cost a singleton start-up).
+bool launched();
+
+// MPI, initialised for the lifetime of the object (MPI_THREAD_FUNNELED: only
+// the thread that created it calls MPI). At most one at a time.
+class Session {
+ public:
+  Session();
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  // Ends every rank with `code` (MPI_Abort): for an error on one rank that
+  // the others would otherwise wait for forever.
+  [[noreturn]] void abort(int code) const;
+
+ private:
+  int rank_ = 0, size_ = 1;
+};
+
+// Returns the coordinator for rank 0's sweep (SweepOptions::coordinate).
+// `labels` and `specs` are those of the report (the other ranks send theirs
+// with the same); `memory` is called with the sum of the other ranks' latest
+// resident memory, in bytes, whenever one reports it (may be empty). The
+// coordinator rethrows an error another rank reports.
+std::function<void(SweepDispatch&)> coordinator(const Session& session, std::vector<ClaimLabel> labels,
+                                                std::vector<std::string> specs,
+                                                std::function<void(std::uint64_t)> memory);
+
+// Serves rank 0 on any other rank: searches each instance it is handed with
+// options.jobs threads (search_instance) and sends back its report, until
+// rank 0 has no more. `memory` returns this process's resident memory in
+// bytes, sent along with each report (may be empty). Requires the options,
+// properties, labels and specs to be rank 0's (every rank parses the same
+// command line).
+void serve(const Session& session, std::span<const Property* const> properties, const std::vector<ClaimLabel>& labels,
+           const std::vector<std::string>& specs, const SweepOptions& options, std::function<std::uint64_t()> memory);
+
+}  // namespace mrdfs::checker::mpi

@@ -1,0 +1,314 @@
+// The MPI layer of a distributed sweep (see distributed.hpp).
+//
+// Messages are CBOR-encoded JSON (nlohmann::json::to_cbor), one per MPI
+// message, tagged by kind:
+//   worker -> 0: request {count}  (ask for that many instances; once, at start)
+//                result {position, memory, report}  (one instance's report,
+//                        as report_json writes it; asks for one more instance)
+//                error {message, input}
+//   0 -> worker: work {position, family, size, name, graph}
+//                no-work {}  (nothing more will come)
+//                stop {}     (stop the searches in progress)
+// Every send is non-blocking (MPI_Isend, its buffer kept until it
+// completes), so that two ranks sending large messages to each other at once
+// cannot block each other; both sides poll with MPI_Iprobe and sleep briefly
+// when idle, since OpenMPI's blocking receive spins and would take a core
+// from the searches on a machine shared by ranks.
+#include "mrdfs/checker/distributed.hpp"
+
+#include <mpi.h>
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdlib>
+#include <deque>
+#include <exception>
+#include <list>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "mrdfs/checker/report_reader.hpp"
+#include "mrdfs/model/errors.hpp"
+
+namespace mrdfs::checker::mpi {
+
+using nlohmann::json;
+
+namespace {
+
+enum Tag : int { kRequest = 1, kWork, kNoWork, kResult, kError, kStop };
+
+constexpr auto kIdle = std::chrono::microseconds(200);
+
+// Sends without blocking; keeps each message's bytes until MPI is done with them.
+class Outbox {
+ public:
+  ~Outbox() { wait_all(); }
+
+  void send(const json& message, int to, int tag) {
+    Pending& p = pending_.emplace_back();
+    p.bytes = json::to_cbor(message);
+    MRDFS_INVARIANT(p.bytes.size() <= static_cast<std::size_t>(std::numeric_limits<int>::max()),
+                    "an MPI message above 2 GiB");
+    MPI_Isend(p.bytes.data(), static_cast<int>(p.bytes.size()), MPI_BYTE, to, tag, MPI_COMM_WORLD, &p.request);
+    progress();
+  }
+  // Drops the messages MPI has sent.
+  void progress() {
+    for (auto it = pending_.begin(); it != pending_.end();) {
+      int done = 0;
+      MPI_Test(&it->request, &done, MPI_STATUS_IGNORE);
+      it = done ? pending_.erase(it) : std::next(it);
+    }
+  }
+  void wait_all() {
+    for (Pending& p : pending_) MPI_Wait(&p.request, MPI_STATUS_IGNORE);
+    pending_.clear();
+  }
+
+ private:
+  struct Pending {
+    std::vector<std::uint8_t> bytes;
+    MPI_Request request{};
+  };
+  std::list<Pending> pending_;  // a list: the buffers must not move
+};
+
+// Returns the next message for this rank if one has arrived.
+std::optional<json> poll(MPI_Status& status) {
+  int flag = 0;
+  MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
+  if (!flag) return std::nullopt;
+  int count = 0;
+  MPI_Get_count(&status, MPI_BYTE, &count);
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(count));
+  MPI_Recv(bytes.data(), count, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  return json::from_cbor(bytes);
+}
+
+json work_json(const SweepInstance& instance, std::uint64_t position) {
+  return {{"position", position},
+          {"family", instance.family},
+          {"size", instance.size},
+          {"name", instance.name},
+          {"graph", graph_json(instance.graph)}};
+}
+
+// Reads an instance rank 0 sent (our own message: a broken one is a bug, and
+// Graph::from_edges would say what is wrong with its graph).
+SweepInstance read_work(const json& m) {
+  SweepInstance out;
+  out.family = m.at("family").get<std::string>();
+  out.size = m.at("size").get<std::size_t>();
+  out.name = m.at("name").get<std::string>();
+  const json& g = m.at("graph");
+  std::vector<Edge> edges;
+  for (const json& e : g.at("edges")) edges.push_back({e.at(0).get<Vertex>(), e.at(1).get<Vertex>()});
+  out.graph = Graph::from_edges(g.at("vertices").get<std::size_t>(), std::move(edges), g.at("root").get<Vertex>(),
+                                "the instance rank 0 sent");
+  return out;
+}
+
+}  // namespace
+
+bool launched() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
+    if (std::getenv(name) != nullptr) return true;
+  return false;
+}
+
+Session::Session() {
+  int provided = 0;
+  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  if (provided < MPI_THREAD_FUNNELED) {
+    std::fprintf(stderr, "mrdfs: error: this MPI does not let worker threads run beside MPI (MPI_THREAD_FUNNELED)\n");
+    MPI_Abort(MPI_COMM_WORLD, 2);
+  }
+}
+
+Session::~Session() { MPI_Finalize(); }
+
+void Session::abort(int code) const {
+  MPI_Abort(MPI_COMM_WORLD, code);
+  std::abort();  // MPI_Abort does not return
+}
+
+std::function<void(SweepDispatch&)> coordinator(const Session& session, std::vector<ClaimLabel> labels,
+                                                std::vector<std::string> specs,
+                                                std::function<void(std::uint64_t)> memory) {
+  const int size = session.size();
+  return [size, labels = std::move(labels), specs = std::move(specs), memory = std::move(memory)](SweepDispatch& d) {
+    struct Worker {
+      std::uint64_t outstanding = 0;  // instances sent, reports not yet back
+      bool told_done = false;
+      std::uint64_t memory = 0;
+    };
+    std::vector<Worker> workers(static_cast<std::size_t>(size));
+    Outbox outbox;
+    bool stop_sent = false;
+    // Hands `to` one more instance, or tells it there are none.
+    auto hand = [&](int to) {
+      Worker& w = workers[static_cast<std::size_t>(to)];
+      if (w.told_done) return;
+      SweepInstance instance;
+      std::uint64_t position = 0;
+      if (d.take(instance, position)) {
+        outbox.send(work_json(instance, position), to, kWork);
+        ++w.outstanding;
+      } else {
+        outbox.send(json::object(), to, kNoWork);
+        w.told_done = true;
+      }
+    };
+    auto finished = [&] {
+      for (int r = 1; r < size; ++r) {
+        const Worker& w = workers[static_cast<std::size_t>(r)];
+        if (!w.told_done || w.outstanding > 0) return false;
+      }
+      return true;
+    };
+    while (!finished()) {
+      if (!stop_sent && d.stopping()) {
+        for (int r = 1; r < size; ++r) outbox.send(json::object(), r, kStop);
+        stop_sent = true;
+      }
+      MPI_Status status;
+      std::optional<json> m = poll(status);
+      if (!m) {
+        outbox.progress();
+        std::this_thread::sleep_for(kIdle);
+        continue;
+      }
+      const int from = status.MPI_SOURCE;
+      Worker& w = workers[static_cast<std::size_t>(from)];
+      switch (status.MPI_TAG) {
+        case kRequest:
+          for (std::uint64_t i = 0, n = m->at("count").get<std::uint64_t>(); i < n; ++i) hand(from);
+          break;
+        case kResult: {
+          --w.outstanding;
+          w.memory = m->at("memory").get<std::uint64_t>();
+          if (memory) {
+            std::uint64_t sum = 0;
+            for (const Worker& other : workers) sum += other.memory;
+            memory(sum);
+          }
+          ReadReport part = read_report(m->at("report"), fmt::format("the report rank {} sent", from));
+          d.finish(m->at("position").get<std::uint64_t>(), std::move(part.report));
+          hand(from);
+          break;
+        }
+        case kError: {
+          const std::string message = fmt::format("rank {}: {}", from, m->at("message").get<std::string>());
+          if (m->at("input").get<bool>()) throw InputError(message);
+          throw std::runtime_error(message);
+        }
+        default: MRDFS_UNREACHABLE("a message of unknown kind reached rank 0");
+      }
+    }
+    outbox.wait_all();
+  };
+}
+
+void serve(const Session& session, std::span<const Property* const> properties, const std::vector<ClaimLabel>& labels,
+           const std::vector<std::string>& specs, const SweepOptions& options, std::function<std::uint64_t()> memory) {
+  MRDFS_INVARIANT(session.rank() != 0, "rank 0 coordinates; it does not serve");
+  std::atomic<bool> stop{false};
+  SweepOptions local = options;
+  local.stop = &stop;
+  local.coordinate = {};
+  local.checkpoint = {};
+  local.progress = {};
+  local.resume = nullptr;
+
+  // The instances handed to this rank, and what its threads made of them.
+  std::mutex mutex;
+  std::condition_variable work_ready;
+  std::deque<std::pair<std::uint64_t, SweepInstance>> inbox;
+  std::deque<std::pair<int, json>> results;  // tag, message
+  bool closed = false;
+
+  const std::size_t jobs = std::max<std::size_t>(1, options.jobs);
+  std::vector<std::thread> threads;
+  for (std::size_t j = 0; j < jobs; ++j)
+    threads.emplace_back([&] {
+      while (true) {
+        std::pair<std::uint64_t, SweepInstance> item;
+        {
+          std::unique_lock<std::mutex> lock(mutex);
+          work_ready.wait(lock, [&] { return closed || !inbox.empty(); });
+          if (inbox.empty()) return;
+          item = std::move(inbox.front());
+          inbox.pop_front();
+        }
+        std::pair<int, json> result;
+        try {
+          const SweepReport part = search_instance(item.second, item.first, properties, local);
+          result = {kResult, {{"position", item.first}, {"report", report_json(part, labels, specs)}}};
+        } catch (const InputError& e) {
+          result = {kError, {{"message", e.what()}, {"input", true}}};
+        } catch (const std::exception& e) {
+          result = {kError, {{"message", e.what()}, {"input", false}}};
+        }
+        std::lock_guard<std::mutex> lock(mutex);
+        results.push_back(std::move(result));
+      }
+    });
+
+  Outbox outbox;
+  outbox.send({{"count", 2 * jobs}}, 0, kRequest);
+  std::uint64_t in_flight = 0;
+  bool no_more = false;
+  while (!(no_more && in_flight == 0)) {
+    bool busy = false;
+    if (options.stop && options.stop->load()) stop = true;
+    MPI_Status status;
+    if (std::optional<json> m = poll(status)) {
+      busy = true;
+      switch (status.MPI_TAG) {
+        case kWork: {
+          SweepInstance instance = read_work(*m);
+          {
+            std::lock_guard<std::mutex> lock(mutex);
+            inbox.emplace_back(m->at("position").get<std::uint64_t>(), std::move(instance));
+          }
+          work_ready.notify_one();
+          ++in_flight;
+          break;
+        }
+        case kNoWork: no_more = true; break;
+        case kStop: stop = true; break;
+        default: MRDFS_UNREACHABLE("a message of unknown kind reached a worker rank");
+      }
+    }
+    std::deque<std::pair<int, json>> ready;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      ready.swap(results);
+    }
+    for (auto& [tag, message] : ready) {
+      if (tag == kResult) message["memory"] = memory ? memory() : 0;
+      outbox.send(message, 0, tag);
+      --in_flight;
+      busy = true;
+    }
+    if (!busy) {
+      outbox.progress();
+      std::this_thread::sleep_for(kIdle);
+    }
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    closed = true;
+  }
+  work_ready.notify_all();
+  for (std::thread& t : threads) t.join();
+  outbox.wait_all();
+}
+
+}  // namespace mrdfs::checker::mpi

@@ -1,0 +1,116 @@
+"""End-to-end tests of `mpirun -np N mrdfs verify` (issue 13, item 4; docs/distributed.md).
+
+Rank 0 hands the sweep's instances to the other ranks and merges their
+reports; its JSON report must equal a single process's byte for byte, apart
+from "seconds", "jobs" and "ranks", and its claims table line for line, apart
+from the summary line. The ranks run with --oversubscribe (this machine may
+have fewer cores than ranks) and, as root, with OpenMPI's permission to.
+"""
+import json
+import os
+import signal
+import subprocess
+import tempfile
+import time
+import unittest
+
+MRDFS = os.environ.get("MRDFS", "mrdfs")
+MPIEXEC = os.environ.get("MPIEXEC", "mpirun")
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+
+# Every rooted tree up to 8 edges and graph up to 5 vertices, k = 1..3, every
+# claim (two fail, so smallest counterexamples are merged), the tightness table.
+SWEEP = ["verify", "--jobs", "1", "--tightness"]
+
+
+def run(*args):
+    return subprocess.run([MRDFS, *args], capture_output=True, text=True, timeout=300)
+
+
+def mpirun(ranks, *args):
+    return subprocess.run([MPIEXEC, "--oversubscribe", "--bind-to", "none", "-np", str(ranks), MRDFS, *args],
+                          capture_output=True, text=True, timeout=300, env=ENV)
+
+
+def report_text(path):
+    with open(path) as f:
+        return [line for line in f
+                if not line.lstrip().startswith(('"seconds":', '"jobs":', '"ranks":'))]
+
+
+def table(stdout):
+    """The claims table and what follows, without the summary line (it names times and ranks)."""
+    return [line for line in stdout.splitlines() if " instances, " not in line]
+
+
+class Mpi(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = tempfile.TemporaryDirectory()
+        cls.single = os.path.join(cls.dir.name, "single.json")
+        r = run(*SWEEP, "--json", cls.single)
+        assert r.returncode == 1, r.stdout + r.stderr
+        cls.single_stdout = r.stdout
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.dir.cleanup()
+
+    def test_two_and_three_ranks_write_the_single_process_report(self):
+        for ranks in (2, 3):
+            with self.subTest(ranks=ranks):
+                out = os.path.join(self.dir.name, f"ranks{ranks}.json")
+                r = mpirun(ranks, *SWEEP, "--json", out)
+                self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+                self.assertEqual(report_text(out), report_text(self.single))
+                with open(out) as f:
+                    self.assertEqual(json.load(f)["ranks"], ranks)
+                self.assertEqual(table(r.stdout), table(self.single_stdout))
+                self.assertIn(f"ranks: {ranks}", r.stdout)
+
+    def test_more_threads_per_rank_change_nothing(self):
+        out = os.path.join(self.dir.name, "threads.json")
+        r = mpirun(2, "verify", "--jobs", "2", "--tightness", "--json", out)
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertEqual(report_text(out), report_text(self.single))
+
+    def test_a_checkpoint_killed_in_one_process_resumes_on_three_ranks(self):
+        args = ["verify", "trees:e=1..9", "--robots", "1..3", "--claims", "lemma1,theorem1,lemma4"]
+        with tempfile.TemporaryDirectory() as d:
+            reference = os.path.join(d, "reference.json")
+            self.assertEqual(run(*args, "--json", reference).returncode, 0)
+            checkpoint = os.path.join(d, "checkpoint.json")
+            process = subprocess.Popen([MRDFS, *args, "--jobs", "1", "--checkpoint", checkpoint,
+                                        "--checkpoint-interval", "0"],
+                                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            deadline = time.monotonic() + 120
+            done = 0
+            while done < 300 and process.poll() is None and time.monotonic() < deadline:
+                try:
+                    with open(checkpoint) as f:
+                        done = json.load(f)["instances"]
+                except (OSError, ValueError):
+                    pass
+                time.sleep(0.005)
+            self.assertIsNone(process.poll(), "the sweep ended before it could be killed")
+            process.send_signal(signal.SIGKILL)
+            process.wait()
+            final = os.path.join(d, "final.json")
+            r = mpirun(3, *args, "--jobs", "1", "--resume", checkpoint, "--json", final)
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            self.assertEqual(report_text(final), report_text(reference))
+
+    def test_an_error_on_rank_0_ends_every_rank(self):
+        with tempfile.TemporaryDirectory() as d:
+            missing = os.path.join(d, "missing.json")
+            r = mpirun(3, "verify", "trees:e=1..5", "--resume", missing)
+            self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+            self.assertIn("missing.json: cannot read the file", r.stderr)
+            # Bad input that every rank sees is refused by all before MPI starts.
+            r = mpirun(2, "verify", "trees:e=x")
+            self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+            self.assertIn("trees:e=x", r.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
