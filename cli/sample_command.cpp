@@ -127,7 +127,8 @@ void run_sample(const SampleCommandOptions& o) {
 
   std::cout << fmt::format("sample: seed {} (give --seed {} to draw the same runs), {} random run{} per "
                            "instance, robot count and variant\n",
-                           options.seed, options.seed, options.runs, options.runs == 1 ? "" : "s");
+                           options.seed, options.seed, options.runs, options.runs == 1 ? "" : "s")
+            << std::flush;  // the seed reproduces the runs even if this one is killed
   checker::SampleResult result = checker::sample(feed, props, options);
   if (progress) progress->finish();
   const checker::SweepReport& report = result.report;

@@ -134,8 +134,11 @@ std::optional<checker::SweepReport> run_long_sweep(const std::vector<std::string
   StopSignals signals;
   options.stop = &signals.flag();
 #ifdef MRDFS_HAVE_MPI
-  std::optional<Session> session;
-  if (checker::mpi::launched()) session.emplace();
+  // MPI is finalised when the program ends, after rank 0 has written its
+  // report: under mpirun a signal is followed by SIGKILL a second later, and
+  // MPI_Finalize waits for every rank.
+  static std::optional<Session> session;
+  if (checker::mpi::launched() && !session) session.emplace();
   if (session && session->size() > 1) {
     options.ranks = static_cast<std::size_t>(session->size());
     try {

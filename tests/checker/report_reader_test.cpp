@@ -64,6 +64,12 @@ std::string refusal(const json& j, ReportParts parts = ReportParts::all) {
   return "";
 }
 
+// Expects reading `j` to be refused with a message containing `text`.
+void expect(const json& j, const std::string& text) {
+  const std::string message = refusal(j);
+  EXPECT_NE(message.find(text), std::string::npos) << message;
+}
+
 // Returns the index in /claims of the first claim with a counterexample.
 std::size_t failing_claim(const json& j) {
   for (std::size_t c = 0; c < j["claims"].size(); ++c)
@@ -135,10 +141,6 @@ TEST(ReportReader, BadJsonAndMissingKeysAreNamed) {
 
 TEST(ReportReader, ValuesOfTheWrongTypeOrRangeAreNamed) {
   const Swept& s = swept();
-  auto expect = [](const json& j, const std::string& text) {
-    const std::string message = refusal(j);
-    EXPECT_NE(message.find(text), std::string::npos) << message;
-  };
   json j = s.j;
   j["rows"][0]["instances"] = "3";
   expect(j, "at /rows/0/instances: expected a non-negative integer, got string \"3\"");
@@ -175,10 +177,6 @@ TEST(ReportReader, ValuesOfTheWrongTypeOrRangeAreNamed) {
 
 TEST(ReportReader, SumsThatDisagreeAreRefused) {
   const Swept& s = swept();
-  auto expect = [](const json& j, const std::string& text) {
-    const std::string message = refusal(j);
-    EXPECT_NE(message.find(text), std::string::npos) << message;
-  };
   json j = s.j;
   j["claims"][0]["holds"] = j["claims"][0]["holds"].get<std::uint64_t>() + 1;
   expect(j, "at /claims/0: holds + fails + unknown =");
@@ -207,10 +205,6 @@ TEST(ReportReader, CounterexamplesMustReplayOnTheirGraph) {
   const Swept& s = swept();
   const std::size_t c = failing_claim(s.j);
   const std::string path = "/claims/" + std::to_string(c) + "/smallest_counterexample";
-  auto expect = [](const json& j, const std::string& text) {
-    const std::string message = refusal(j);
-    EXPECT_NE(message.find(text), std::string::npos) << message;
-  };
   json j = s.j;
   json& found = j["claims"][c]["smallest_counterexample"];
   found["joint_moves"][0][0] = 200;

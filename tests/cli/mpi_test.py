@@ -16,7 +16,11 @@ import unittest
 
 MRDFS = os.environ.get("MRDFS", "mrdfs")
 MPIEXEC = os.environ.get("MPIEXEC", "mpirun")
-ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+# Under the asan preset: OpenMPI leaks in MPI_Init and MPI_Finalize, from
+# plug-ins it has unloaded before LeakSanitizer runs, so no suppression can
+# name them; the other checks of AddressSanitizer stay on.
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+           ASAN_OPTIONS=":".join(filter(None, [os.environ.get("ASAN_OPTIONS"), "detect_leaks=0"])))
 
 # Every rooted tree up to 8 edges and graph up to 5 vertices, k = 1..3, every
 # claim (two fail, so smallest counterexamples are merged), the tightness table.
@@ -36,6 +40,31 @@ def report_text(path):
     with open(path) as f:
         return [line for line in f
                 if not line.lstrip().startswith(('"seconds":', '"jobs":', '"ranks":'))]
+
+
+def instances_done(checkpoint):
+    try:
+        with open(checkpoint) as f:
+            return json.load(f)["instances"]
+    except (OSError, ValueError):
+        return 0  # not written yet
+
+
+def rank_0(mpirun_pid):
+    """The pid of rank 0 among mpirun's children (OpenMPI starts local ranks itself)."""
+    for pid in os.listdir("/proc"):
+        if not pid.isdigit():
+            continue
+        try:
+            with open(f"/proc/{pid}/stat") as f:
+                parent = int(f.read().rsplit(")", 1)[1].split()[1])
+            with open(f"/proc/{pid}/environ", "rb") as f:
+                environ = f.read().split(b"\0")
+        except OSError:
+            continue
+        if parent == mpirun_pid and b"OMPI_COMM_WORLD_RANK=0" in environ:
+            return int(pid)
+    raise AssertionError("rank 0 not found")
 
 
 def table(stdout):
@@ -84,19 +113,43 @@ class Mpi(unittest.TestCase):
                                         "--checkpoint-interval", "0"],
                                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
             deadline = time.monotonic() + 120
-            done = 0
-            while done < 300 and process.poll() is None and time.monotonic() < deadline:
-                try:
-                    with open(checkpoint) as f:
-                        done = json.load(f)["instances"]
-                except (OSError, ValueError):
-                    pass
+            while instances_done(checkpoint) < 300 and process.poll() is None and time.monotonic() < deadline:
                 time.sleep(0.005)
             self.assertIsNone(process.poll(), "the sweep ended before it could be killed")
             process.send_signal(signal.SIGKILL)
             process.wait()
             final = os.path.join(d, "final.json")
             r = mpirun(3, *args, "--jobs", "1", "--resume", checkpoint, "--json", final)
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            self.assertEqual(report_text(final), report_text(reference))
+
+    def test_a_signal_to_rank_0_stops_every_rank_and_the_partial_report_resumes(self):
+        # As SLURM's scancel --signal would, the signal goes to the rank itself;
+        # mpirun would pass it on only after odls_base_sigkill_timeout (docs/distributed.md).
+        args = ["verify", "trees:e=1..10", "--robots", "1..3", "--claims", "lemma1,theorem1,lemma4", "--jobs", "1"]
+        with tempfile.TemporaryDirectory() as d:
+            reference = os.path.join(d, "reference.json")
+            self.assertEqual(run(*args, "--json", reference).returncode, 0)
+            checkpoint = os.path.join(d, "checkpoint.json")
+            partial = os.path.join(d, "partial.json")
+            process = subprocess.Popen([MPIEXEC, "--oversubscribe", "--bind-to", "none", "-np", "3", MRDFS, *args,
+                                        "--json", partial, "--checkpoint", checkpoint, "--checkpoint-interval", "0"],
+                                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
+            deadline = time.monotonic() + 120
+            while instances_done(checkpoint) < 300 and process.poll() is None and time.monotonic() < deadline:
+                time.sleep(0.005)
+            self.assertIsNone(process.poll(), "the sweep ended before it could be interrupted")
+            os.kill(rank_0(process.pid), signal.SIGTERM)
+            stdout, stderr = process.communicate(timeout=120)
+            self.assertEqual(process.returncode, 3, stdout + stderr)
+            self.assertIn("INCOMPLETE (stopped by interrupted)", stdout)
+            self.assertEqual(stderr.count("SIGTERM: stopping"), 1, stderr)  # the others were told by rank 0
+            with open(partial) as f:
+                report = json.load(f)
+            self.assertEqual(report["stopped_by"], "interrupted")
+            self.assertLess(report["instances"], 3046)
+            final = os.path.join(d, "final.json")
+            r = run(*args, "--resume", checkpoint, "--json", final)
             self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
             self.assertEqual(report_text(final), report_text(reference))
 

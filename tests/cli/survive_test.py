@@ -102,10 +102,15 @@ class Survive(unittest.TestCase):
     def test_sigterm_exits_3_when_nothing_failed(self):
         with tempfile.TemporaryDirectory() as d:
             report = os.path.join(d, "partial.json")
+            checkpoint = os.path.join(d, "checkpoint.json")
             process = subprocess.Popen([MRDFS, "verify", "trees:e=1..9", "--robots", "1..3", "--claims",
-                                        "lemma1,theorem1", "--jobs", "1", "--json", report],
+                                        "lemma1,theorem1", "--jobs", "1", "--json", report,
+                                        "--checkpoint", checkpoint, "--checkpoint-interval", "0"],
                                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-            time.sleep(0.3)
+            # The first checkpoint is written once the handlers are in place.
+            deadline = time.monotonic() + 120
+            while instances_done(checkpoint) < 50 and process.poll() is None and time.monotonic() < deadline:
+                time.sleep(0.005)
             self.assertIsNone(process.poll(), "the sweep ended before it could be interrupted")
             process.send_signal(signal.SIGTERM)
             stdout, stderr = process.communicate(timeout=120)
@@ -226,7 +231,9 @@ class SampleSignals(unittest.TestCase):
                                         "--runs", "5", "--seed", "1", "--claims", "lemma1,theorem1", "--jobs", "1",
                                         "--json", report],
                                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-            time.sleep(0.5)
+            # The seed line comes once the handlers are in place, just before the first run.
+            self.assertIn("sample: seed 1", process.stdout.readline())
+            time.sleep(0.2)
             self.assertIsNone(process.poll())
             process.send_signal(signal.SIGINT)
             stdout, stderr = process.communicate(timeout=120)
