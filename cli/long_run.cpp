@@ -149,6 +149,7 @@ void ProgressLine::print() {
 
 void ProgressLine::run() {
   const auto interval = terminal_ ? std::chrono::duration<double>(0.5) : plain_interval_;
+  if (terminal_) print();  // at once: the terminal shows the run has started
   std::unique_lock<std::mutex> lock(mutex_);
   while (!wake_.wait_for(lock, interval, [this] { return done_; })) {
     lock.unlock();

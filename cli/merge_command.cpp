@@ -83,8 +83,8 @@ void run_merge(const MergeOptions& o) {
   for (const checker::ClaimTotals& t : merged.claims)
     if (t.smallest) throw CommandResult{1};
   if (!merged.complete) {
-    std::cout << "incomplete: " << merged.stopped_by << " was hit in some shard; the verdicts above cover what was "
-                                                        "searched\n";
+    std::cout << "incomplete: stopped by " << merged.stopped_by
+              << " in some shard; the verdicts above cover what was searched\n";
     throw CommandResult{3};
   }
   throw CommandResult{0};

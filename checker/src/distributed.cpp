@@ -41,7 +41,21 @@ namespace {
 
 enum Tag : int { kRequest = 1, kWork, kNoWork, kResult, kError, kStop };
 
-constexpr auto kIdle = std::chrono::microseconds(200);
+// Waits between polls while nothing arrives: from 50 us, doubling up to 2 ms,
+// and back to 50 us as soon as something does. Each rank keeps instances in
+// hand (distributed.hpp), so the latency costs no search time, and an idle
+// rank costs little CPU (docs/distributed.md).
+class Idle {
+ public:
+  void wait() {
+    std::this_thread::sleep_for(pause_);
+    pause_ = std::min(pause_ * 2, std::chrono::microseconds(2000));
+  }
+  void reset() { pause_ = std::chrono::microseconds(50); }
+
+ private:
+  std::chrono::microseconds pause_{50};
+};
 
 // Sends without blocking; keeps each message's bytes until MPI is done with them.
 class Outbox {
@@ -150,6 +164,7 @@ std::function<void(SweepDispatch&)> coordinator(const Session& session, std::vec
     };
     std::vector<Worker> workers(static_cast<std::size_t>(size));
     Outbox outbox;
+    Idle idle;
     bool stop_sent = false;
     // Hands `to` one more instance, or tells it there are none.
     auto hand = [&](int to) {
@@ -181,9 +196,10 @@ std::function<void(SweepDispatch&)> coordinator(const Session& session, std::vec
       std::optional<json> m = poll(status);
       if (!m) {
         outbox.progress();
-        std::this_thread::sleep_for(kIdle);
+        idle.wait();
         continue;
       }
+      idle.reset();
       const int from = status.MPI_SOURCE;
       Worker& w = workers[static_cast<std::size_t>(from)];
       switch (status.MPI_TAG) {
@@ -261,6 +277,7 @@ void serve(const Session& session, std::span<const Property* const> properties, 
     });
 
   Outbox outbox;
+  Idle idle;
   outbox.send({{"count", 2 * jobs}}, 0, kRequest);
   std::uint64_t in_flight = 0;
   bool no_more = false;
@@ -297,9 +314,11 @@ void serve(const Session& session, std::span<const Property* const> properties, 
       --in_flight;
       busy = true;
     }
-    if (!busy) {
+    if (busy) {
+      idle.reset();
+    } else {
       outbox.progress();
-      std::this_thread::sleep_for(kIdle);
+      idle.wait();
     }
   }
   {

@@ -11,6 +11,7 @@ sweep's report.
 """
 import json
 import os
+import pty
 import signal
 import subprocess
 import tempfile
@@ -166,6 +167,28 @@ class Survive(unittest.TestCase):
         self.assertNotIn("\r", r.stderr)  # not a terminal: plain lines
         quiet = run("verify", "trees:e=1..6", "--robots", "1..2")
         self.assertNotIn("states/s", quiet.stderr)
+
+    def test_progress_on_a_terminal_is_one_line_rewritten_in_place(self):
+        main, terminal = pty.openpty()
+        process = subprocess.Popen([MRDFS, "verify", "trees:e=1..9", "--robots", "1..3", "--claims", "lemma1",
+                                    "--jobs", "1"], stdout=subprocess.PIPE, stderr=terminal)
+        os.close(terminal)
+        seen = b""
+        while True:
+            try:
+                chunk = os.read(main, 4096)
+            except OSError:  # the other end closed
+                break
+            if not chunk:
+                break
+            seen += chunk
+        stdout, _ = process.communicate(timeout=120)
+        os.close(main)
+        self.assertEqual(process.returncode, 0)
+        self.assertRegex(seen, rb"\rverify: \d+:\d\d \d+/1204 instances \([\d.]+%\), [^\n]*RSS \d+ MiB[^\n]*\x1b\[K")
+        self.assertNotIn(b"\n", seen.replace(b"\r\n", b""))  # no line of its own
+        self.assertTrue(seen.endswith(b"\r\x1b[K"), seen[-80:])  # erased at the end
+        self.assertNotIn(b"states/s", stdout)
 
     def test_write_baseline_is_a_baseline(self):
         with tempfile.TemporaryDirectory() as d:
