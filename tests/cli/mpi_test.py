@@ -11,10 +11,10 @@ import os
 import signal
 import subprocess
 import tempfile
-import time
 import unittest
 
-MRDFS = os.environ.get("MRDFS", "mrdfs")
+from long_runs import MRDFS, report_text, run, wait_for_instances
+
 MPIEXEC = os.environ.get("MPIEXEC", "mpirun")
 # Under the asan preset: OpenMPI leaks in MPI_Init and MPI_Finalize, from
 # plug-ins it has unloaded before LeakSanitizer runs, so no suppression can
@@ -27,27 +27,9 @@ ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIR
 SWEEP = ["verify", "--jobs", "1", "--tightness"]
 
 
-def run(*args):
-    return subprocess.run([MRDFS, *args], capture_output=True, text=True, timeout=300)
-
-
 def mpirun(ranks, *args):
     return subprocess.run([MPIEXEC, "--oversubscribe", "--bind-to", "none", "-np", str(ranks), MRDFS, *args],
                           capture_output=True, text=True, timeout=300, env=ENV)
-
-
-def report_text(path):
-    with open(path) as f:
-        return [line for line in f
-                if not line.lstrip().startswith(('"seconds":', '"jobs":', '"ranks":'))]
-
-
-def instances_done(checkpoint):
-    try:
-        with open(checkpoint) as f:
-            return json.load(f)["instances"]
-    except (OSError, ValueError):
-        return 0  # not written yet
 
 
 def rank_0(mpirun_pid):
@@ -112,10 +94,8 @@ class Mpi(unittest.TestCase):
             process = subprocess.Popen([MRDFS, *args, "--jobs", "1", "--checkpoint", checkpoint,
                                         "--checkpoint-interval", "0"],
                                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-            deadline = time.monotonic() + 120
-            while instances_done(checkpoint) < 300 and process.poll() is None and time.monotonic() < deadline:
-                time.sleep(0.005)
-            self.assertIsNone(process.poll(), "the sweep ended before it could be killed")
+            self.assertTrue(wait_for_instances(process, checkpoint, 300),
+                            "the sweep ended before it could be killed")
             process.send_signal(signal.SIGKILL)
             process.wait()
             final = os.path.join(d, "final.json")
@@ -135,10 +115,8 @@ class Mpi(unittest.TestCase):
             process = subprocess.Popen([MPIEXEC, "--oversubscribe", "--bind-to", "none", "-np", "3", MRDFS, *args,
                                         "--json", partial, "--checkpoint", checkpoint, "--checkpoint-interval", "0"],
                                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
-            deadline = time.monotonic() + 120
-            while instances_done(checkpoint) < 300 and process.poll() is None and time.monotonic() < deadline:
-                time.sleep(0.005)
-            self.assertIsNone(process.poll(), "the sweep ended before it could be interrupted")
+            self.assertTrue(wait_for_instances(process, checkpoint, 300),
+                            "the sweep ended before it could be interrupted")
             os.kill(rank_0(process.pid), signal.SIGTERM)
             stdout, stderr = process.communicate(timeout=120)
             self.assertEqual(process.returncode, 3, stdout + stderr)

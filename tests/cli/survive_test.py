@@ -18,31 +18,12 @@ import tempfile
 import time
 import unittest
 
-MRDFS = os.environ.get("MRDFS", "mrdfs")
+from long_runs import MRDFS, instances_done, report_text, run, wait_for_instances
 
 # About a second on one core; its first instances are tiny, its last ones
 # (9 edges, k = 3) take most of the time, so there is time to kill it mid-way.
 SWEEP = ["verify", "trees:e=1..9", "--robots", "1..3", "--claims", "lemma1,theorem1,lemma4,lemma3-statement"]
 SWEEP_INSTANCES = 1204
-
-
-def run(*args):
-    return subprocess.run([MRDFS, *args], capture_output=True, text=True, timeout=300)
-
-
-def report_text(path):
-    """The report's lines without those that may differ between equal runs."""
-    with open(path) as f:
-        return [line for line in f
-                if not line.lstrip().startswith(('"seconds":', '"jobs":', '"ranks":'))]
-
-
-def instances_done(checkpoint):
-    try:
-        with open(checkpoint) as f:
-            return json.load(f)["instances"]
-    except (OSError, ValueError):
-        return 0  # not written yet
 
 
 class Survive(unittest.TestCase):
@@ -65,10 +46,8 @@ class Survive(unittest.TestCase):
         process = subprocess.Popen([MRDFS, *SWEEP, "--jobs", "1", "--json", report, "--checkpoint", checkpoint,
                                     "--checkpoint-interval", "0", *extra],
                                    stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        deadline = time.monotonic() + 120
-        while instances_done(checkpoint) < after and process.poll() is None and time.monotonic() < deadline:
-            time.sleep(0.005)
-        self.assertIsNone(process.poll(), "the sweep ended before it could be killed mid-way")
+        self.assertTrue(wait_for_instances(process, checkpoint, after),
+                        "the sweep ended before it could be killed mid-way")
         process.send_signal(sig)
         stdout, stderr = process.communicate(timeout=120)
         done = instances_done(checkpoint)
@@ -109,10 +88,8 @@ class Survive(unittest.TestCase):
                                         "--checkpoint", checkpoint, "--checkpoint-interval", "0"],
                                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
             # The first checkpoint is written once the handlers are in place.
-            deadline = time.monotonic() + 120
-            while instances_done(checkpoint) < 50 and process.poll() is None and time.monotonic() < deadline:
-                time.sleep(0.005)
-            self.assertIsNone(process.poll(), "the sweep ended before it could be interrupted")
+            self.assertTrue(wait_for_instances(process, checkpoint, 50),
+                            "the sweep ended before it could be interrupted")
             process.send_signal(signal.SIGTERM)
             stdout, stderr = process.communicate(timeout=120)
             self.assertEqual(process.returncode, 3, stdout + stderr)
