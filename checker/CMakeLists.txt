@@ -16,6 +16,8 @@ add_library(mrdfs_checker
   src/pool.cpp
   src/sweep.cpp
   src/report.cpp
+  src/report_reader.cpp
+  src/checkpoint.cpp
 )
 add_library(mrdfs::checker ALIAS mrdfs_checker)
 target_include_directories(mrdfs_checker PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -24,3 +26,11 @@ target_link_libraries(mrdfs_checker PUBLIC mrdfs::model nlohmann_json::nlohmann_
 # sweep.cpp and sample.cpp run worker threads.
 target_link_libraries(mrdfs_checker PRIVATE Threads::Threads)
 mrdfs_install_library(mrdfs_checker checker)
+
+# The MPI layer of a distributed sweep (distributed.hpp): a library of its own,
+# so that mrdfs::checker builds and links without MPI.
+if(MRDFS_MPI)
+  add_library(mrdfs_checker_mpi src/distributed.cpp)
+  add_library(mrdfs::checker_mpi ALIAS mrdfs_checker_mpi)
+  target_link_libraries(mrdfs_checker_mpi PUBLIC mrdfs::checker PRIVATE MPI::MPI_CXX fmt::fmt Threads::Threads)
+endif()

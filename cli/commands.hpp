@@ -24,5 +24,6 @@ void register_claims(CLI::App& app);
 void register_findings(CLI::App& app);
 void register_reproduce(CLI::App& app);
 void register_report(CLI::App& app);
+void register_merge(CLI::App& app);
 
 }  // namespace mrdfs::cli

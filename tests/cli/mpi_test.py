@@ -1,0 +1,147 @@
+"""End-to-end tests of `mpirun -np N mrdfs verify` (issue 13, item 4; docs/distributed.md).
+
+Rank 0 hands the sweep's instances to the other ranks and merges their
+reports; its JSON report must equal a single process's byte for byte, apart
+from "seconds", "jobs" and "ranks", and its claims table line for line, apart
+from the summary line. The ranks run with --oversubscribe (this machine may
+have fewer cores than ranks) and, as root, with OpenMPI's permission to.
+"""
+import json
+import os
+import signal
+import subprocess
+import tempfile
+import unittest
+
+from long_runs import MRDFS, report_text, run, wait_for_instances
+
+MPIEXEC = os.environ.get("MPIEXEC", "mpirun")
+# Under the asan preset: OpenMPI leaks in MPI_Init and MPI_Finalize, from
+# plug-ins it has unloaded before LeakSanitizer runs, so no suppression can
+# name them; the other checks of AddressSanitizer stay on.
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+           ASAN_OPTIONS=":".join(filter(None, [os.environ.get("ASAN_OPTIONS"), "detect_leaks=0"])))
+
+# Every rooted tree up to 8 edges and graph up to 5 vertices, k = 1..3, every
+# claim (two fail, so smallest counterexamples are merged), the tightness table.
+SWEEP = ["verify", "--jobs", "1", "--tightness"]
+
+
+def mpirun(ranks, *args):
+    return subprocess.run([MPIEXEC, "--oversubscribe", "--bind-to", "none", "-np", str(ranks), MRDFS, *args],
+                          capture_output=True, text=True, timeout=300, env=ENV)
+
+
+def rank_0(mpirun_pid):
+    """The pid of rank 0 among mpirun's children (OpenMPI starts local ranks itself)."""
+    for pid in os.listdir("/proc"):
+        if not pid.isdigit():
+            continue
+        try:
+            with open(f"/proc/{pid}/stat") as f:
+                parent = int(f.read().rsplit(")", 1)[1].split()[1])
+            with open(f"/proc/{pid}/environ", "rb") as f:
+                environ = f.read().split(b"\0")
+        except OSError:
+            continue
+        if parent == mpirun_pid and b"OMPI_COMM_WORLD_RANK=0" in environ:
+            return int(pid)
+    raise AssertionError("rank 0 not found")
+
+
+def table(stdout):
+    """The claims table and what follows, without the summary line (it names times and ranks)."""
+    return [line for line in stdout.splitlines() if " instances, " not in line]
+
+
+class Mpi(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = tempfile.TemporaryDirectory()
+        cls.single = os.path.join(cls.dir.name, "single.json")
+        r = run(*SWEEP, "--json", cls.single)
+        assert r.returncode == 1, r.stdout + r.stderr
+        cls.single_stdout = r.stdout
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.dir.cleanup()
+
+    def test_two_and_three_ranks_write_the_single_process_report(self):
+        for ranks in (2, 3):
+            with self.subTest(ranks=ranks):
+                out = os.path.join(self.dir.name, f"ranks{ranks}.json")
+                r = mpirun(ranks, *SWEEP, "--json", out)
+                self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+                self.assertEqual(report_text(out), report_text(self.single))
+                with open(out) as f:
+                    self.assertEqual(json.load(f)["ranks"], ranks)
+                self.assertEqual(table(r.stdout), table(self.single_stdout))
+                self.assertIn(f"ranks: {ranks}", r.stdout)
+
+    def test_more_threads_per_rank_change_nothing(self):
+        out = os.path.join(self.dir.name, "threads.json")
+        r = mpirun(2, "verify", "--jobs", "2", "--tightness", "--json", out)
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertEqual(report_text(out), report_text(self.single))
+
+    def test_a_checkpoint_killed_in_one_process_resumes_on_three_ranks(self):
+        args = ["verify", "trees:e=1..9", "--robots", "1..3", "--claims", "lemma1,theorem1,lemma4"]
+        with tempfile.TemporaryDirectory() as d:
+            reference = os.path.join(d, "reference.json")
+            self.assertEqual(run(*args, "--json", reference).returncode, 0)
+            checkpoint = os.path.join(d, "checkpoint.json")
+            process = subprocess.Popen([MRDFS, *args, "--jobs", "1", "--checkpoint", checkpoint,
+                                        "--checkpoint-interval", "0"],
+                                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            self.assertTrue(wait_for_instances(process, checkpoint, 300),
+                            "the sweep ended before it could be killed")
+            process.send_signal(signal.SIGKILL)
+            process.wait()
+            final = os.path.join(d, "final.json")
+            r = mpirun(3, *args, "--jobs", "1", "--resume", checkpoint, "--json", final)
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            self.assertEqual(report_text(final), report_text(reference))
+
+    def test_a_signal_to_rank_0_stops_every_rank_and_the_partial_report_resumes(self):
+        # As SLURM's scancel --signal would, the signal goes to the rank itself;
+        # mpirun would pass it on only after odls_base_sigkill_timeout (docs/distributed.md).
+        args = ["verify", "trees:e=1..10", "--robots", "1..3", "--claims", "lemma1,theorem1,lemma4", "--jobs", "1"]
+        with tempfile.TemporaryDirectory() as d:
+            reference = os.path.join(d, "reference.json")
+            self.assertEqual(run(*args, "--json", reference).returncode, 0)
+            checkpoint = os.path.join(d, "checkpoint.json")
+            partial = os.path.join(d, "partial.json")
+            process = subprocess.Popen([MPIEXEC, "--oversubscribe", "--bind-to", "none", "-np", "3", MRDFS, *args,
+                                        "--json", partial, "--checkpoint", checkpoint, "--checkpoint-interval", "0"],
+                                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
+            self.assertTrue(wait_for_instances(process, checkpoint, 300),
+                            "the sweep ended before it could be interrupted")
+            os.kill(rank_0(process.pid), signal.SIGTERM)
+            stdout, stderr = process.communicate(timeout=120)
+            self.assertEqual(process.returncode, 3, stdout + stderr)
+            self.assertIn("INCOMPLETE (stopped by interrupted)", stdout)
+            self.assertEqual(stderr.count("SIGTERM: stopping"), 1, stderr)  # the others were told by rank 0
+            with open(partial) as f:
+                report = json.load(f)
+            self.assertEqual(report["stopped_by"], "interrupted")
+            self.assertLess(report["instances"], 3046)
+            final = os.path.join(d, "final.json")
+            r = run(*args, "--resume", checkpoint, "--json", final)
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            self.assertEqual(report_text(final), report_text(reference))
+
+    def test_an_error_on_rank_0_ends_every_rank(self):
+        with tempfile.TemporaryDirectory() as d:
+            missing = os.path.join(d, "missing.json")
+            r = mpirun(3, "verify", "trees:e=1..5", "--resume", missing)
+            self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+            self.assertIn("missing.json: cannot read the file", r.stderr)
+            # Bad input that every rank sees is refused by all before MPI starts.
+            r = mpirun(2, "verify", "trees:e=x")
+            self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+            self.assertIn("trees:e=x", r.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
