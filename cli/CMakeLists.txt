@@ -16,6 +16,9 @@ add_executable(mrdfs
   subprocess_implementation.cpp
   reproduce_command.cpp
   report_command.cpp
+  merge_command.cpp
+  sweep_runner.cpp
+  long_run.cpp
 )
 target_compile_definitions(mrdfs PRIVATE MRDFS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(mrdfs PRIVATE mrdfs::properties mrdfs::proofs mrdfs::checker mrdfs::generators mrdfs::model
@@ -23,3 +26,8 @@ target_link_libraries(mrdfs PRIVATE mrdfs::properties mrdfs::proofs mrdfs::check
 # The commands' logic: the Section V experiments, the findings page, the HTML report.
 target_link_libraries(mrdfs PRIVATE mrdfs::experiments mrdfs::findings mrdfs::html)
 install(TARGETS mrdfs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+# With MPI (MRDFS_MPI), `mpirun -np N mrdfs verify` distributes a sweep's instances (docs/distributed.md).
+if(MRDFS_MPI)
+  target_link_libraries(mrdfs PRIVATE mrdfs::checker_mpi)
+  target_compile_definitions(mrdfs PRIVATE MRDFS_HAVE_MPI=1)
+endif()

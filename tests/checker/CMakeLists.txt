@@ -19,3 +19,6 @@ mrdfs_test(checker_async_tests LABEL exhaustive
 mrdfs_test(checker_reductions_tests LABEL exhaustive
   SOURCES reductions_test.cpp
   LIBS mrdfs::checker mrdfs::properties mrdfs::generators mrdfs::model)
+mrdfs_test(checker_report_reader_tests LABEL unit
+  SOURCES report_reader_test.cpp
+  LIBS mrdfs::checker mrdfs::properties mrdfs::model)
