@@ -57,7 +57,10 @@ InstanceFeed feed_of(const std::vector<SweepInstance>& all) {
 }
 
 // The row fields a reduction must not change (states excepted), and the
-// executions when `counts`.
+// executions when `counts`. A smallest counterexample keeps its instance,
+// robots and time; which of the equally short executions it shows may
+// differ (a reduction reads back a path through other representatives, e.g.
+// a mirror image).
 nlohmann::json comparable(const SweepReport& r, const AllClaims& s, bool counts) {
   nlohmann::json j = report_json(r, s.labels, {"test"});
   nlohmann::json out = nlohmann::json::array();
@@ -70,6 +73,9 @@ nlohmann::json comparable(const SweepReport& r, const AllClaims& s, bool counts)
   nlohmann::json claims = nlohmann::json::array();
   for (nlohmann::json c : j["claims"]) {
     if (!counts) c.erase("executions");
+    if (c["smallest_counterexample"].is_object())
+      for (const char* field : {"joint_moves", "explanation", "events", "erasures", "loop_start"})
+        c["smallest_counterexample"].erase(field);
     claims.push_back(c);
   }
   return {{"rows", out}, {"claims", claims}};

@@ -29,11 +29,11 @@ struct Swept {
     for (std::size_t e = 1; e <= 3; ++e) {
       std::size_t index = 0;
       for (Graph& g : test::rooted_trees(e))
-        all.push_back({"trees", e, "trees:e=" + std::to_string(e) + ",index=" + std::to_string(index++), g});
+        all.push_back({"trees", e, "trees:e=" + std::to_string(e) + ",index=" + std::to_string(index++), g, {}});
     }
     std::size_t index = 0;
     for (Graph& g : test::all_connected_graphs(4))
-      all.push_back({"graphs", 4, "graphs:n=4,index=" + std::to_string(index++), g});
+      all.push_back({"graphs", 4, "graphs:n=4,index=" + std::to_string(index++), g, {}});
     auto next = std::make_shared<std::size_t>(0);
     InstanceFeed feed = [all, next](SweepInstance& out) {
       if (*next == all.size()) return false;
@@ -151,8 +151,14 @@ TEST(ReportReader, ValuesOfTheWrongTypeOrRangeAreNamed) {
   j["executions"] = "012";
   expect(j, "at /executions: expected a decimal number as a string without leading zeros");
   j = s.j;
+  // Counts are of any size (async counts pass 2^128): 2^128 reads, and then
+  // disagrees with the rows; 5000 digits are past any count.
   j["executions"] = "340282366920938463463374607431768211456";  // 2^128
-  expect(j, "at /executions: \"340282366920938463463374607431768211456\" exceeds 128 bits");
+  expect(j, "at /executions: 340282366920938463463374607431768211456, but the rows add up to");
+  j["executions"] = std::string(5000, '9');
+  expect(j, "at /executions: a number of 5000 digits is past any count");
+  j["executions"] = "countless";
+  expect(j, "or \"infinite\" or \"not counted\", got \"countless\"");
   j = s.j;
   j["rows"][0]["robots"] = 300;
   expect(j, "at /rows/0/robots: expected at most 254, got 300");
