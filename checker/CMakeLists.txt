@@ -1,6 +1,8 @@
-# State-space search over the model, traces and replay. Knows no claim by name.
+# State-space search over the model, traces, replay and certification. Knows no claim by name.
 add_library(mrdfs_checker
-  src/certify.cpp
+  src/referee.cpp
+  src/trace_evaluator.cpp
+  src/protocol.cpp
   src/execution.cpp
   src/sample.cpp
   src/draw.cpp

@@ -1,9 +1,13 @@
-// `mrdfs certify TRACE...`: checks traces written by another implementation
-// against the reference model, move by move, and writes a certificate.
+// `mrdfs certify TRACE...` and `mrdfs certify --exec CMD SPEC...`: checks
+// another implementation against the reference model, from the traces it
+// wrote or live, decision by decision, and writes a certificate.
 #include <fmt/format.h>
 
+#include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -25,15 +29,22 @@ struct CertifyOptions {
   std::vector<std::string> traces;  // trace files, or instance SPECs with --exec
   std::string implementation = "unnamed implementation";
   std::string json_out, junit_out;
+  bool live = false;  // --exec was given (even as "")
   std::string exec;
   std::string robots = "1..3";
   std::string variant = "canonical";
   int algorithm = 1;
   std::uint64_t max_runs = 1000;
   double timeout = 10;
+  std::string timeout_text = "10";
   std::string orders = "all";
   std::uint64_t seed = 1;
 };
+
+// Returns "1 step", "2 steps", ...
+std::string counted(std::uint64_t n, std::string_view noun) {
+  return fmt::format("{} {}{}", n, noun, n == 1 ? "" : "s");
+}
 
 std::string xml_escape(const std::string& s) {
   std::string out;
@@ -64,14 +75,50 @@ std::string junit_case(const std::string& name, const std::string& failure) {
                      failure.empty() ? "" : fmt::format("<failure message=\"{}\"/>", xml_escape(failure)));
 }
 
+nlohmann::json departure_json(const Departure& d) {
+  return {{"time", d.time},       {"robot", d.robot}, {"vertex", d.vertex},  {"device", d.device},
+          {"allowed", d.allowed}, {"rule", d.rule},   {"message", d.message}};
+}
+
+void print_departure(const Departure& d) {
+  if (!d.device.empty()) std::cout << "  " << d.device << "\n";
+  if (!d.allowed.empty()) std::cout << "  the model allowed: " << d.allowed << "\n";
+  std::cout << "  rule: " << d.rule << "\n";
+}
+
+// --timeout: seconds, a positive finite number (CLI11 reads "nan" and "inf" as numbers too).
+double parse_timeout(const std::string& text) {
+  double value = 0;
+  try {
+    std::size_t used = 0;
+    value = std::stod(text, &used);
+    if (used != text.size()) value = 0;
+  } catch (const std::exception&) {
+    value = 0;
+  }
+  if (!std::isfinite(value) || !(value > 0))
+    throw InputError("--timeout " + text + ": expected a positive number of seconds (such as 10 or 0.5)");
+  return value;
+}
+
+// The claims over all checks of a live certification, by claim.
+struct ClaimTotal {
+  std::uint64_t runs = 0, fails = 0;
+  std::string first_failure;
+};
+
 // Live certification: drive the implementation over every instance and k.
 int run_live(const CertifyOptions& o) {
+  if (o.exec.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw InputError("--exec: the command is empty (expected the command that runs the implementation)");
   auto [k_min, k_max] = parse_robot_range(o.robots);
   if (o.orders != "all" && o.orders != "sample")
     throw InputError("--orders " + o.orders + ": expected all or sample");
+  if (o.max_runs == 0) throw InputError("--max-runs 0: expected at least 1 run per instance and k");
   const OrderSearch search = o.orders == "all" ? OrderSearch::all : OrderSearch::sample;
   Rules rules = parse_rules(o.variant, o.algorithm);
   generators::InstanceSource source = generators::InstanceSource::parse(o.traces);
+  const std::vector<const checker::Property*> claims = properties::properties_of(properties::parse_claims("all"));
   std::unique_ptr<SubprocessImplementation> started;
   std::optional<LiveResult> bad;
   try {
@@ -83,8 +130,8 @@ int run_live(const CertifyOptions& o) {
   const std::string name = o.implementation != "unnamed implementation" ? o.implementation
                            : started                                    ? started->name()
                                                                         : o.exec;
-  std::uint64_t runs = 0, steps = 0, decisions = 0, instances = 0, checked = 0;
-  bool exhaustive = true;
+  std::uint64_t runs = 0, steps = 0, decisions = 0, instances = 0, checked = 0, capped = 0, conforming = 0;
+  std::map<std::string, ClaimTotal> totals;
   std::string cases;
   generators::Instance instance;
   while (!bad && source.next(instance)) {
@@ -92,16 +139,44 @@ int run_live(const CertifyOptions& o) {
     if (rules.algorithm == Algorithm::tree && !instance.graph.is_tree()) continue;
     for (std::size_t k = k_min; k <= k_max && !bad; ++k) {
       Model model(instance.graph, k, rules);
-      LiveResult r = certify_live(model, instance.name, *started, o.max_runs, runs + 1, search, o.seed);
+      LiveResult r = certify_live(model, instance.name, *started, o.max_runs, runs + 1, search, o.seed, claims);
       ++checked;
       runs += r.runs;
       steps += r.steps;
       decisions += r.decisions;
-      exhaustive = exhaustive && r.exhaustive && search == OrderSearch::all;
-      std::string failure = r.departure ? r.departure->message : r.failure;
+      if (r.capped) ++capped;
+      std::string failure =
+          r.departure ? fmt::format("run {} on {} (k = {}): {}", r.run, r.instance, r.robots, r.departure->message)
+                      : r.failure;
       cases += junit_case(fmt::format("{} k={}", instance.name, k), failure);
-      if (!r.conforms) bad = std::move(r);
+      for (const ClaimTally& c : r.claims) {
+        ClaimTotal& total = totals[c.id];
+        total.runs += c.runs;
+        if (c.fails > 0 && total.fails == 0)
+          total.first_failure = fmt::format("{} (k = {}) {}", instance.name, k, c.first_failure);
+        total.fails += c.fails;
+      }
+      if (r.conforms)
+        ++conforming;
+      else
+        bad = std::move(r);
     }
+  }
+  if (!bad && started) {
+    // A last answer nobody asked for, written after the last request.
+    try {
+      started->check_unasked(true);
+    } catch (const ImplementationFailure& failure) {
+      bad = LiveResult{};
+      bad->failure = failure.what();
+    }
+  }
+  nlohmann::json claims_json = nlohmann::json::object();
+  for (const auto& [id, total] : totals) {
+    nlohmann::json c = {{"runs", total.runs}, {"fails", total.fails}};
+    c["verdict"] = total.runs == 0 ? "not applicable" : total.fails ? "fails" : "holds";
+    if (total.fails) c["first_failure"] = total.first_failure;
+    claims_json[id] = c;
   }
   nlohmann::json certificate = {{"format", "mrdfs-certificate"},
                                 {"version", 1},
@@ -115,117 +190,177 @@ int run_live(const CertifyOptions& o) {
                                 {"algorithm", static_cast<int>(rules.algorithm)},
                                 {"instance_count", instances},
                                 {"checks", checked},
+                                {"checks_conforming", conforming},
+                                {"checks_capped", capped},
                                 {"runs", runs},
                                 {"steps_checked", steps},
                                 {"decisions_checked", decisions},
                                 {"orders", o.orders},
-                                {"all_announcement_orders", exhaustive},
+                                {"max_runs", o.max_runs},
+                                {"all_announcement_orders",
+                                 !bad && search == OrderSearch::all && capped == 0 && checked > 0},
+                                {"claims", claims_json},
                                 {"verdict", !bad ? "conforms" : bad->departure ? "departs" : "fails"}};
   if (bad) {
     if (bad->departure) {
       const Departure& d = *bad->departure;
-      certificate["departure"] = {{"instance", bad->instance}, {"robots", bad->robots}, {"time", d.time},
-                                  {"robot", d.robot},         {"vertex", d.vertex},    {"device", d.device},
-                                  {"allowed", d.allowed},     {"rule", d.rule},        {"message", d.message}};
-      std::cout << "DEPARTS from the model: " << d.message << "\n  " << d.device << "\n  the model allowed: "
-                << d.allowed << "\n";
+      nlohmann::json j = departure_json(d);
+      j["instance"] = bad->instance;
+      j["robots"] = bad->robots;
+      j["run"] = bad->run;
+      certificate["departure"] = j;
+      std::cout << fmt::format("DEPARTS from the model: run {} on {} (k = {}): {}\n", bad->run, bad->instance,
+                               bad->robots, d.message);
+      print_departure(d);
     } else {
       certificate["failure"] = bad->failure;
       std::cout << "FAILED: " << bad->failure << "\n";
     }
   }
+  for (const auto& [id, total] : totals)
+    if (total.fails)
+      std::cout << fmt::format("  claim {} fails on {} of {} conforming runs (a finding about the paper, not a "
+                               "departure); first on {}\n",
+                               id, total.fails, total.runs, total.first_failure);
   if (!o.json_out.empty())
     write_file_atomically(o.json_out, [&](std::ostream& out) { out << certificate.dump(2) << '\n'; });
   if (!o.junit_out.empty()) write_junit(o.junit_out, name, checked, bad ? 1 : 0, cases);
-  std::cout << fmt::format("certify: {}: {} on {} instance x k checks ({} runs, {} steps, {} decisions){}\n", name,
-                           !bad ? "conforms" : bad->departure ? "DEPARTS" : "FAILS", checked, runs, steps, decisions,
-                           exhaustive ? ", every announcement order tried"
-                                      : search == OrderSearch::all ? ", runs capped by --max-runs"
-                                                                   : ", announcement orders sampled");
+  // The summary says exactly what happened.
+  const std::string done = fmt::format("{}, {}, {}", counted(runs, "run"), counted(steps, "step"),
+                                       counted(decisions, "decision"));
+  std::string summary;
+  if (!started) {
+    summary = "FAILS before the first run (no instance was checked)";
+  } else if (bad) {
+    summary = fmt::format("{} in run {} on {} (k = {}), after {} ({})", bad->departure ? "DEPARTS" : "FAILS",
+                          bad->run, bad->instance, bad->robots, counted(conforming, "conforming instance x k check"),
+                          done);
+    if (!bad->departure && bad->run == 0) summary = fmt::format("FAILS after the last run ({})", done);
+  } else {
+    std::string how;
+    if (checked == 0)
+      how = "no instance x k check: no instance in scope";
+    else if (search == OrderSearch::sample)
+      how = fmt::format("announcement orders sampled ({} per instance and k)", counted(o.max_runs, "run"));
+    else if (capped == 0)
+      how = "every announcement order tried";
+    else if (capped == checked)
+      how = fmt::format("not every announcement order tried: every check stopped at --max-runs {} with orders left",
+                        o.max_runs);
+    else
+      how = fmt::format("every announcement order tried on {} of {}; the other {} stopped at --max-runs {} with "
+                        "orders left",
+                        checked - capped, counted(checked, "check"), capped, o.max_runs);
+    summary = fmt::format("conforms on {} ({}); {}", counted(checked, "instance x k check"), done, how);
+  }
+  std::cout << fmt::format("certify: {}: {}\n", name, summary);
   return bad ? 1 : 0;
 }
 
-int run_certify(const CertifyOptions& o) {
-  if (!o.exec.empty()) return run_live(o);
-  nlohmann::json runs = nlohmann::json::array();
-  std::size_t conforming = 0, departing = 0, incomplete = 0, steps = 0;
-  std::string junit_cases;
-  // Read every trace first: an unreadable or malformed one is bad input (exit 2)
-  // and nothing is written.
-  std::vector<Trace> traces;
-  for (const std::string& path : o.traces) {
+// One trace's verdict in a batch.
+struct TraceVerdict {
+  std::string verdict;  // conforms, departs, incomplete, unreadable
+  std::string failure;  // for JUnit
+  nlohmann::json json;
+  std::size_t steps = 0;
+};
+
+TraceVerdict certify_one(const std::string& path, std::span<const checker::Property* const> claims) {
+  TraceVerdict v;
+  try {
+    std::error_code error;
+    if (std::filesystem::is_directory(path, error))
+      throw InputError(path + ": is a directory, not a trace file");
     std::ifstream in(path);
     if (!in) throw InputError(path + ": cannot read this file");
-    traces.push_back(read_trace(in, path));
-  }
-  for (std::size_t t = 0; t < traces.size(); ++t) {
-    const std::string& path = o.traces[t];
-    const Trace& trace = traces[t];
+    Trace trace = read_trace(in, path);
     Model model(trace.header.graph, trace.header.robots, trace.header.rules);
-    TraceCertificate c = certify_trace(model, trace);
-    steps += c.steps_checked;
-    std::string verdict = !c.conforms ? "departs" : c.complete ? "conforms" : "incomplete";
-    nlohmann::json run = {{"trace", path},
-                          {"robots", model.robots()},
-                          {"edges", model.graph().edge_count()},
-                          {"variant", model.rules().variant_name()},
-                          {"algorithm", static_cast<int>(model.rules().algorithm)},
-                          {"steps_checked", c.steps_checked},
-                          {"verdict", verdict}};
-    std::string failure;
+    TraceCertificate c = certify_trace(model, trace, claims);
+    v.steps = c.steps_checked;
+    v.verdict = !c.conforms ? "departs" : c.complete ? "conforms" : "incomplete";
+    v.json = {{"trace", path},
+              {"robots", model.robots()},
+              {"edges", model.graph().edge_count()},
+              {"variant", model.rules().variant_name()},
+              {"algorithm", static_cast<int>(model.rules().algorithm)},
+              {"steps_checked", c.steps_checked},
+              {"verdict", v.verdict}};
     if (c.departure) {
       const Departure& d = *c.departure;
-      run["departure"] = {{"time", d.time}, {"robot", d.robot},   {"vertex", d.vertex},
-                          {"device", d.device}, {"allowed", d.allowed}, {"rule", d.rule},
-                          {"message", d.message}};
-      std::cout << fmt::format("{}: DEPARTS from the model at {}\n", path, d.message);
-      if (!d.device.empty()) std::cout << "  " << d.device << "\n";
-      if (!d.allowed.empty()) std::cout << "  the model allowed: " << d.allowed << "\n";
-      failure = d.message;
-      ++departing;
-    } else if (!c.complete) {
-      std::cout << fmt::format("{}: incomplete: {} steps conform, but the trace ends before every "
-                               "robot has terminated\n",
-                               path, c.steps_checked);
-      failure = "incomplete trace";
-      ++incomplete;
+      v.json["departure"] = departure_json(d);
+      v.json["departure"]["line"] = c.departure_line;
+      std::cout << fmt::format("{}:{}: DEPARTS from the model at t = {}: {}\n", path, c.departure_line, d.time,
+                               d.message);
+      print_departure(d);
+      v.failure = d.message;
+      return v;
+    }
+    if (!c.complete) {
+      std::cout << fmt::format("{}: incomplete: {} conform, but the trace ends before every robot has "
+                               "terminated\n",
+                               path, counted(c.steps_checked, "step"));
+      v.failure = "incomplete trace";
     } else {
-      std::cout << fmt::format("{}: conforms ({} steps, k = {}, {})\n", path, c.steps_checked,
+      std::cout << fmt::format("{}: conforms ({}, k = {}, {})\n", path, counted(c.steps_checked, "step"),
                                model.robots(), model.rules().variant_name());
-      ++conforming;
     }
-    if (c.conforms) {
-      // The paper's claims on this execution: findings about the paper, not
-      // about the implementation, so they do not change the verdict.
-      auto chosen = properties::parse_claims("all");
-      auto results = check_claims_on_execution(model, trace, c, properties::properties_of(chosen));
-      nlohmann::json claims = nlohmann::json::object();
-      for (const ClaimOnExecution& r : results) {
-        claims[r.id] = std::string(checker::verdict_name(r.verdict));
-        if (r.verdict == checker::Verdict::fails)
-          std::cout << fmt::format("  claim {} fails on this execution: {}\n", r.id, r.explanation);
-      }
-      run["claims"] = claims;
+    // The paper's claims on this execution: findings about the paper, not
+    // about the implementation, so they do not change the verdict.
+    nlohmann::json results = nlohmann::json::object();
+    for (const checker::ExecutionVerdict& r : c.claims) {
+      results[r.id] = std::string(checker::verdict_name(r.verdict));
+      if (r.verdict == checker::Verdict::fails)
+        std::cout << fmt::format("  claim {} fails on this execution: {}\n", r.id, r.explanation);
     }
-    junit_cases += junit_case(path, failure);
-    runs.push_back(std::move(run));
+    v.json["claims"] = results;
+  } catch (const InputError& e) {
+    // Bad input in one file: that file gets its verdict, the others theirs.
+    std::cerr << "mrdfs: error: " << e.what() << "\n";
+    std::cout << fmt::format("{}: unreadable: {}\n", path, e.what());
+    v.verdict = "unreadable";
+    v.failure = e.what();
+    v.json = {{"trace", path}, {"verdict", v.verdict}, {"error", e.what()}};
   }
-  std::string verdict = departing ? "departs" : incomplete ? "incomplete" : "conforms";
+  return v;
+}
+
+int run_certify(const CertifyOptions& o) {
+  if (o.live) return run_live(o);
+  const std::vector<const checker::Property*> claims = properties::properties_of(properties::parse_claims("all"));
+  nlohmann::json runs = nlohmann::json::array();
+  std::map<std::string, std::size_t> count;
+  std::size_t steps = 0;
+  std::string junit_cases;
+  for (const std::string& path : o.traces) {
+    TraceVerdict v = certify_one(path, claims);
+    ++count[v.verdict];
+    steps += v.steps;
+    junit_cases += junit_case(path, v.failure);
+    runs.push_back(std::move(v.json));
+  }
+  // Precedence (docs/certify.md): a departure, then an unreadable trace, then an incomplete one.
+  const char* verdict = count["departs"]      ? "departs"
+                        : count["unreadable"] ? "unreadable"
+                        : count["incomplete"] ? "incomplete"
+                                              : "conforms";
   nlohmann::json certificate = {{"format", "mrdfs-certificate"},
                                 {"version", 1},
                                 {"suite", std::string("mrdfs-verify ") + MRDFS_VERSION},
                                 {"implementation", o.implementation},
                                 {"mode", "trace"},
-                                {"runs", traces.size()},
+                                {"runs", o.traces.size()},
                                 {"steps_checked", steps},
                                 {"verdict", verdict},
                                 {"traces", runs}};
   if (!o.json_out.empty())
     write_file_atomically(o.json_out, [&](std::ostream& out) { out << certificate.dump(2) << '\n'; });
-  if (!o.junit_out.empty()) write_junit(o.junit_out, o.implementation, traces.size(), departing + incomplete, junit_cases);
-  std::cout << fmt::format("certify: {} of {} traces conform, {} depart, {} incomplete; {} steps checked\n",
-                           conforming, traces.size(), departing, incomplete, steps);
-  return departing ? 1 : incomplete ? 3 : 0;
+  if (!o.junit_out.empty())
+    write_junit(o.junit_out, o.implementation, o.traces.size(), o.traces.size() - count["conforms"], junit_cases);
+  std::cout << fmt::format("certify: {}: {} conform{}, {} depart{}, {} incomplete, {} unreadable; {} checked\n",
+                           counted(o.traces.size(), "trace"), count["conforms"], count["conforms"] == 1 ? "s" : "",
+                           count["departs"], count["departs"] == 1 ? "s" : "", count["incomplete"],
+                           count["unreadable"], counted(steps, "step"));
+  return count["departs"] ? 1 : count["unreadable"] ? 2 : count["incomplete"] ? 3 : 0;
 }
 
 }  // namespace
@@ -241,19 +376,23 @@ void register_certify(CLI::App& app) {
       "step t and moves) is replayed step by step: every joint move must be one the model allows\n"
       "from the current world (and recorded announcements, if any, must follow the rules). At the\n"
       "first departure the step, robot, vertex, device contents, what the model allowed and the\n"
-      "rule broken are printed. Exit status: 0 every trace conforms and ends with every robot\n"
-      "terminated, 1 a trace departs from the model, 2 a trace cannot be read, 3 a trace conforms\n"
-      "but ends early (incomplete).\n"
+      "rule broken are printed; so is a wrong end line. Every trace gets its verdict. Exit status\n"
+      "(the first that applies): 1 a trace departs from the model, 2 a trace cannot be read, 3 a\n"
+      "trace conforms but ends early (incomplete), 0 every trace conforms and ends with every\n"
+      "robot terminated.\n"
       "\n"
       "mrdfs certify --exec CMD SPEC... [--robots A..B]: the implementation runs as a subprocess\n"
       "speaking JSON Lines on stdin/stdout (docs/certify-protocol.md). The suite plays the world and\n"
       "asks for each robot's decision given only what a robot observes; it tries every announcement\n"
       "order the world can choose (up to --max-runs runs per instance and k). Time-outs, malformed\n"
-      "answers and crashes are reported. Exit status: 0 conforms, 1 departs or fails, 2 bad input.");
+      "answers, lines nobody asked for and crashes are reported; the implementation's whole process\n"
+      "group is killed at the end. Every claim of the paper in scope is evaluated on each run that\n"
+      "conforms. Exit status: 0 conforms, 1 departs or fails, 2 bad usage or input.");
   cmd->add_option("inputs", o->traces, "Trace files, or instance SPECs with --exec")
       ->required()
       ->type_name("TRACE...|SPEC...");
-  cmd->add_option("--exec", o->exec, "Certify live: the command that runs the implementation")->type_name("CMD");
+  CLI::Option* exec =
+      cmd->add_option("--exec", o->exec, "Certify live: the command that runs the implementation")->type_name("CMD");
   cmd->add_option("--robots,-k", o->robots, "With --exec: numbers of robots, K or A..B")->capture_default_str();
   cmd->add_option("--variant", o->variant, "With --exec: the rules to certify against")->capture_default_str();
   cmd->add_option("--algorithm", o->algorithm, "With --exec: 1 (graphs) or 2 (trees only)")->capture_default_str();
@@ -264,12 +403,17 @@ void register_certify(CLI::App& app) {
                   "sample = increasing robot id first, then seeded random orders")
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "With --exec --orders sample: the seed")->capture_default_str();
-  cmd->add_option("--timeout", o->timeout, "With --exec: seconds to wait for each answer")->capture_default_str();
+  cmd->add_option("--timeout", o->timeout_text, "With --exec: seconds to wait for each answer (a positive number)")
+      ->capture_default_str();
   cmd->add_option("--implementation", o->implementation, "Name of the implementation, for the certificate")
       ->type_name("NAME");
   cmd->add_option("--json", o->json_out, "Write the certificate as JSON")->type_name("OUT");
   cmd->add_option("--junit", o->junit_out, "Write the result as JUnit XML")->type_name("OUT");
-  cmd->callback([o] { throw CommandResult{run_certify(*o)}; });
+  cmd->callback([o, exec] {
+    o->live = exec->count() > 0;
+    o->timeout = parse_timeout(o->timeout_text);
+    throw CommandResult{run_certify(*o)};
+  });
 }
 
 }  // namespace mrdfs::cli

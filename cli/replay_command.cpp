@@ -2,6 +2,7 @@
 // and prints the same table and summary as `mrdfs simulate`.
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -24,29 +25,34 @@ struct ReplayOptions {
 };
 
 int run_replay(const ReplayOptions& o) {
+  std::error_code error;
+  if (std::filesystem::is_directory(o.trace, error)) throw InputError(o.trace + ": is a directory, not a trace file");
   std::ifstream in(o.trace);
   if (!in) throw InputError(o.trace + ": cannot read this file");
   Trace trace = read_trace(in, o.trace);
   Model model(trace.header.graph, trace.header.robots, trace.header.rules);
-  Replay replay = replay_trace(model, trace, o.trace);
   if (!o.dot_dir.empty()) make_directory(o.dot_dir);
 
+  // A first pass verifies the whole trace, so that a trace that does not
+  // replay prints no table and leaves no drawing; the second prints and draws
+  // each step as it is replayed. Neither keeps a world but the current one.
+  replay_trace(model, trace, o.trace);
   const bool table = !o.json && !o.no_table;
   if (table) print_step_table_header(std::cout, model);
   EdgeUsage usage(model);
   std::uint64_t moves = 0, steps = 0;
-  for (std::size_t s = 0; s < replay.records.size(); ++s) {
-    const StepRecord& record = replay.records[s];
+  std::uint32_t last_time = 0;
+  Replay replay = replay_trace(model, trace, o.trace, [&](const StepRecord& record, const std::uint8_t* world) {
     moves += usage.add(record);
-    if (s > 0) ++steps;
-    if (table) print_step_table_row(std::cout, model, record, replay.worlds[s].data());
+    ++steps;
+    last_time = record.time;
+    if (table) print_step_table_row(std::cout, model, record, world);
     if (!o.dot_dir.empty())
       write_file_atomically(fmt::format("{}/step-{:05}.dot", o.dot_dir, record.time), [&](std::ostream& out) {
-        write_world_dot(out, model, replay.worlds[s].data(), fmt::format("t = {}", record.time));
+        write_world_dot(out, model, world, fmt::format("t = {}", record.time));
       });
-  }
-  World last = replay.worlds.empty() ? model.genesis() : replay.worlds.back();
-  RunSummary summary = summarize(model, last.data(), usage, moves, steps);
+  });
+  RunSummary summary = summarize(model, replay.last.data(), usage, moves, steps > 0 ? steps - 1 : 0);
   if (o.json)
     std::cout << summary_json(model, summary, trace.header.policy) << '\n';
   else {
@@ -56,7 +62,7 @@ int run_replay(const ReplayOptions& o) {
   if (!replay.complete) {
     std::cerr << fmt::format("mrdfs replay: incomplete: {} ends at t = {} before every robot has "
                              "terminated\n",
-                             o.trace, replay.records.empty() ? 0 : replay.records.back().time);
+                             o.trace, last_time);
     return 3;
   }
   return 0;
@@ -69,8 +75,10 @@ void register_replay(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "replay",
       "Replay a JSON Lines trace (docs/trace-format.md) through the reference model, verifying\n"
-      "every step: with recorded announcements, each must follow the rules; without, each joint\n"
-      "move must be one the model allows. Prints the same table and summary as simulate.\n"
+      "every line with the same evaluator as certify: with recorded announcements, each must follow\n"
+      "the rules and give the recorded moves; without, each joint move must be one the model allows;\n"
+      "an end line must give the execution's exploration and finishing times. Prints the same table\n"
+      "and summary as simulate.\n"
       "Exit status: 0 the trace replays to termination, 2 it does not replay (the step and the\n"
       "rule are named), 3 it ends before every robot has terminated.");
   cmd->add_option("trace", o->trace, "The trace file")->required()->type_name("TRACE");

@@ -1,7 +1,13 @@
 // The subprocess side of live certification (see subprocess_implementation.hpp
 // and docs/certify-protocol.md). Every read waits at most the time-out; a
 // child that exits, closes its output, or answers something malformed is
-// reported, never waited for forever.
+// reported, never waited for forever. The messages themselves are built and
+// parsed in checker/src/protocol.cpp; this file only moves lines.
+//
+// The command runs under /bin/sh in a process group of its own, and this
+// process is a child subreaper (Linux), so that whatever the implementation
+// starts can be killed with the group and reaped here: an implementation that
+// ignores "bye" or hangs leaves no process behind.
 #include "subprocess_implementation.hpp"
 
 #include <fcntl.h>
@@ -9,53 +15,79 @@
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#ifdef __linux__
+#include <sys/prctl.h>
+#endif
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <climits>
 #include <cstring>
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
+
+#include "mrdfs/checker/protocol.hpp"
 
 namespace mrdfs::cli {
 
-using nlohmann::json;
+namespace {
+
+// The longest wait the clock arithmetic is asked for (about 31 years).
+constexpr double kLongestWait = 1e9;
+
+// How a child ended, from waitid's report.
+std::string exit_status(const siginfo_t& info) {
+  return info.si_code == CLD_EXITED ? fmt::format(" (it exited with status {})", info.si_status)
+                                    : fmt::format(" (it was killed by signal {})", info.si_status);
+}
+
+}  // namespace
 
 SubprocessImplementation::SubprocessImplementation(std::string command, double timeout_seconds)
-    : command_(std::move(command)), name_(command_), timeout_(timeout_seconds) {
+    : command_(std::move(command)), name_(command_), timeout_(std::min(timeout_seconds, kLongestWait)) {
   ::signal(SIGPIPE, SIG_IGN);  // a child that died makes write() fail with EPIPE instead
+#ifdef __linux__
+  ::prctl(PR_SET_CHILD_SUBREAPER, 1);  // orphans of the implementation become ours to reap
+#endif
   int in[2], out[2];
-  if (::pipe(in) != 0 || ::pipe(out) != 0) throw ImplementationFailure("cannot create pipes");
-  pid_ = ::fork();
-  if (pid_ < 0) throw ImplementationFailure("cannot start a process");
-  if (pid_ == 0) {
-    ::dup2(in[0], 0);
-    ::dup2(out[1], 1);
+  if (::pipe2(in, O_CLOEXEC) != 0) throw ImplementationFailure("cannot create pipes");
+  if (::pipe2(out, O_CLOEXEC) != 0) {
     ::close(in[0]);
     ::close(in[1]);
-    ::close(out[0]);
-    ::close(out[1]);
+    throw ImplementationFailure("cannot create pipes");
+  }
+  pid_ = ::fork();
+  if (pid_ < 0) {
+    for (int fd : {in[0], in[1], out[0], out[1]}) ::close(fd);
+    throw ImplementationFailure("cannot start a process");
+  }
+  if (pid_ == 0) {
+    ::setpgid(0, 0);
+    ::dup2(in[0], 0);  // dup2 clears close-on-exec on 0 and 1
+    ::dup2(out[1], 1);
     ::execl("/bin/sh", "sh", "-c", command_.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
+  ::setpgid(pid_, pid_);  // also here, so that no kill can come before the child's own setpgid
   ::close(in[0]);
   ::close(out[1]);
   to_child_ = in[1];
   from_child_ = out[0];
-  send(json{{"type", "hello"}, {"protocol", 1}}.dump());
-  json hello;
+  last_request_ = "hello";
+  send(protocol::hello_request());
+  std::string line = receive("its hello");
   try {
-    hello = json::parse(receive("its hello"));
-  } catch (const json::parse_error&) {
-    fail("its hello is not valid JSON");
+    std::string name = protocol::parse_hello(line);
+    if (!name.empty()) name_ = std::move(name);
+  } catch (const ImplementationFailure& e) {
+    fail(e.what());
   }
-  if (!hello.is_object() || hello.value("type", "") != "hello") fail("the first answer must be {\"type\": \"hello\", ...}");
-  name_ = hello.value("name", command_);
 }
 
 SubprocessImplementation::~SubprocessImplementation() {
   if (pid_ > 0) {
     try {
-      send(json{{"type", "bye"}}.dump());
+      send(protocol::bye_request());
     } catch (...) {
     }
     stop();
@@ -66,29 +98,32 @@ void SubprocessImplementation::stop() {
   if (to_child_ >= 0) ::close(to_child_);
   if (from_child_ >= 0) ::close(from_child_);
   to_child_ = from_child_ = -1;
-  if (pid_ <= 0) return;
-  // Give it a moment to exit after "bye" or EOF, then kill it.
+  if (pid_ <= 1) return;
+  // Give the shell a moment to exit after "bye" or EOF. It is not reaped yet,
+  // so its pid still names the process group.
   for (int i = 0; i < 50; ++i) {
-    if (::waitpid(pid_, nullptr, WNOHANG) == pid_) {
-      pid_ = -1;
-      return;
-    }
+    siginfo_t info{};
+    if (::waitid(P_PID, static_cast<id_t>(pid_), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == pid_)
+      break;
     ::usleep(10000);
   }
+  // Whatever is left of the group (an implementation that ignored "bye", or
+  // what it started) is killed, then everything of it that is ours is reaped.
+  ::kill(-pid_, SIGKILL);
   ::kill(pid_, SIGKILL);
-  ::waitpid(pid_, nullptr, 0);
+  while (::waitpid(pid_, nullptr, 0) < 0 && errno == EINTR) {
+  }
+  while (::waitpid(-pid_, nullptr, 0) > 0 || errno == EINTR) {
+  }
   pid_ = -1;
 }
 
 void SubprocessImplementation::fail(const std::string& what) {
   std::string status;
-  if (pid_ > 0) {
-    int code = 0;
-    if (::waitpid(pid_, &code, WNOHANG) == pid_) {
-      status = WIFEXITED(code) ? fmt::format(" (it exited with status {})", WEXITSTATUS(code))
-                               : fmt::format(" (it was killed by signal {})", WTERMSIG(code));
-      pid_ = -1;
-    }
+  if (pid_ > 1) {
+    siginfo_t info{};
+    if (::waitid(P_PID, static_cast<id_t>(pid_), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == pid_)
+      status = exit_status(info);
   }
   stop();
   throw ImplementationFailure(fmt::format("implementation \"{}\": {}{}", command_, what, status));
@@ -107,9 +142,19 @@ void SubprocessImplementation::send(const std::string& line) {
   }
 }
 
+bool SubprocessImplementation::readable(int milliseconds) {
+  if (!buffer_.empty()) return true;
+  pollfd fd{from_child_, POLLIN, 0};
+  int ready;
+  do ready = ::poll(&fd, 1, milliseconds);
+  while (ready < 0 && errno == EINTR);
+  return ready > 0;
+}
+
 std::string SubprocessImplementation::receive(const std::string& waiting_for) {
   using clock = std::chrono::steady_clock;
-  const auto deadline = clock::now() + std::chrono::duration<double>(timeout_);
+  const auto deadline =
+      clock::now() + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(timeout_));
   while (true) {
     std::size_t newline = buffer_.find('\n');
     if (newline != std::string::npos) {
@@ -120,7 +165,7 @@ std::string SubprocessImplementation::receive(const std::string& waiting_for) {
     auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - clock::now()).count();
     if (left <= 0) fail(fmt::format("no answer within {} s while waiting for {}", timeout_, waiting_for));
     pollfd fd{from_child_, POLLIN, 0};
-    int ready = ::poll(&fd, 1, static_cast<int>(left));
+    int ready = ::poll(&fd, 1, static_cast<int>(std::min<decltype(left)>(left, INT_MAX)));
     if (ready < 0 && errno == EINTR) continue;
     if (ready == 0) continue;
     char chunk[4096];
@@ -131,59 +176,54 @@ std::string SubprocessImplementation::receive(const std::string& waiting_for) {
   }
 }
 
-void SubprocessImplementation::start_run(std::uint64_t run, std::size_t robots, const std::string& instance) {
-  send(json{{"type", "run"}, {"run", run}, {"robots", robots}, {"instance", instance}}.dump());
-  std::string line = receive(fmt::format("its answer to run {}", run));
-  json j;
-  try {
-    j = json::parse(line);
-  } catch (const json::parse_error&) {
-    fail(fmt::format("its answer to run {} is not valid JSON: {}", run, line));
+void SubprocessImplementation::check_unasked(bool wait) {
+  if (from_child_ < 0) return;
+  const int grace = wait ? static_cast<int>(std::min(timeout_, 0.25) * 1000) : 0;
+  if (!readable(grace)) return;
+  // Something is there: read it (a moment more for the rest of its line) to quote it.
+  for (int i = 0; i < 10 && buffer_.find('\n') == std::string::npos; ++i) {
+    pollfd fd{from_child_, POLLIN, 0};
+    if (::poll(&fd, 1, 10) <= 0) continue;
+    char chunk[4096];
+    ssize_t n = ::read(from_child_, chunk, sizeof chunk);
+    if (n <= 0) break;
+    buffer_.append(chunk, static_cast<std::size_t>(n));
   }
-  if (!j.is_object() || j.value("type", "") != "ready") fail(fmt::format("it must answer run {} with {{\"type\": \"ready\"}}", run));
+  if (buffer_.empty()) return;  // the output was closed: the next request reports it
+  std::string line = buffer_.substr(0, buffer_.find('\n'));
+  fail(fmt::format("protocol error: it wrote a line nobody asked for (after {}): {}", last_request_,
+                   protocol::quoted(line)));
+}
+
+void SubprocessImplementation::start_run(std::uint64_t run, std::size_t robots, const std::string& instance) {
+  check_unasked(false);
+  last_request_ = fmt::format("its answer to run {}", run);
+  send(protocol::run_request(run, robots, instance));
+  std::string line = receive(last_request_);
+  try {
+    protocol::parse_ready(line, run);
+  } catch (const ImplementationFailure& e) {
+    fail(e.what());
+  }
 }
 
 Port SubprocessImplementation::decide(const Observation& o) {
-  json ports = json::array();
-  for (const auto& p : o.ports) ports.push_back({{"finished", p.finished}, {"departures", p.departures}});
-  json visitors = json::array();
-  for (const auto& v : o.visitors)
-    visitors.push_back({{"robot", v.robot},
-                        {"entrance", v.entrance == kNoEntrance ? json(nullptr) : json(v.entrance)},
-                        {"last_left", v.last_left == kNoPort ? json(nullptr) : json(v.last_left)}});
-  json announced = json::array();
-  for (const auto& [r, p] : o.announced)
-    announced.push_back({{"robot", r}, {"port", p == kNoPort ? json(nullptr) : json(p)}});
-  json request = {{"type", "decide"},
-                  {"run", o.run},
-                  {"t", o.time},
-                  {"robot", o.robot},
-                  {"vertex", o.vertex},
-                  {"root", o.root},
-                  {"degree", o.ports.size()},
-                  {"arrival_port", o.arrival_port == kNoPort ? json(nullptr) : json(o.arrival_port)},
-                  {"ports", ports},
-                  {"visitors", visitors},
-                  {"here", o.here},
-                  {"announced", announced}};
-  send(request.dump());
+  check_unasked(false);
   const std::string waiting = fmt::format("robot {}'s decision at t = {} in run {}", o.robot, o.time, o.run);
+  last_request_ = "its answer to " + waiting;
+  send(protocol::decide_request(o));
   std::string line = receive(waiting);
-  json j;
   try {
-    j = json::parse(line);
-  } catch (const json::parse_error&) {
-    fail(fmt::format("{}: the answer is not valid JSON: {}", waiting, line));
+    return protocol::parse_decision(line, o);
+  } catch (const ImplementationFailure& e) {
+    fail(e.what());
   }
-  if (!j.is_object() || !j.contains("port"))
-    fail(fmt::format("{}: expected {{\"port\": P}} or {{\"port\": null}}, got {}", waiting, line));
-  const json& p = j["port"];
-  if (p.is_null()) return kNoPort;
-  if (!p.is_number_integer() || p.get<std::int64_t>() < 0 || p.get<std::int64_t>() >= 254)
-    fail(fmt::format("{}: \"port\" must be a port number or null, got {}", waiting, p.dump()));
-  return static_cast<Port>(p.get<std::int64_t>());
 }
 
-void SubprocessImplementation::end_run(std::uint64_t run) { send(json{{"type", "end"}, {"run", run}}.dump()); }
+void SubprocessImplementation::end_run(std::uint64_t run) {
+  check_unasked(false);
+  last_request_ = fmt::format("the end of run {}", run);
+  send(protocol::end_request(run));
+}
 
 }  // namespace mrdfs::cli

@@ -12,27 +12,33 @@ namespace mrdfs::cli {
 
 class SubprocessImplementation final : public Implementation {
  public:
-  // Starts `/bin/sh -c command` and exchanges hello messages; throws
-  // ImplementationFailure if it does not answer within `timeout_seconds`.
+  // Starts `/bin/sh -c command` in a process group of its own and exchanges
+  // hello messages; throws ImplementationFailure if it does not answer within
+  // `timeout_seconds` (a positive number; above 10^9 s, 10^9 s).
   SubprocessImplementation(std::string command, double timeout_seconds);
+  // Says bye, and kills and reaps whatever of the process group is left.
   ~SubprocessImplementation() override;
 
   std::string name() const override { return name_; }
   void start_run(std::uint64_t run, std::size_t robots, const std::string& instance) override;
   Port decide(const Observation& observation) override;
   void end_run(std::uint64_t run) override;
+  void check_unasked(bool wait) override;
 
  private:
   void send(const std::string& line);
   std::string receive(const std::string& waiting_for);
+  // Returns true iff a byte is ready to read within `milliseconds`.
+  bool readable(int milliseconds);
   [[noreturn]] void fail(const std::string& what);
   void stop();
 
   std::string command_, name_;
   double timeout_;
-  pid_t pid_ = -1;
+  pid_t pid_ = -1;  // the shell, leader of the process group pid_
   int to_child_ = -1, from_child_ = -1;
   std::string buffer_;
+  std::string last_request_;  // for messages about lines nobody asked for
 };
 
 }  // namespace mrdfs::cli

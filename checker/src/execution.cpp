@@ -12,7 +12,7 @@ ExecutionMonitor::ExecutionMonitor(const Model& model, std::span<const Property*
     : model_(model) {
   for (const Property* property : properties) {
     ExecutionVerdict verdict{std::string(property->id()), Verdict::holds, 0, {}};
-    Running running{property, {}, 0, 0};
+    Running running{property, {}, {}, 0, 0};
     if (!property->applies(model)) {
       verdict.verdict = Verdict::not_applicable;
     } else {
@@ -20,6 +20,7 @@ ExecutionMonitor::ExecutionMonitor(const Model& model, std::span<const Property*
       running.per_robot = property->robot_monitor_bytes(model);
       running.bytes.assign(running.shared + running.per_robot * model.robots(), 0);
       property->start(model, genesis, running.monitor());
+      if (property->observes_steps()) running.shadow = running.bytes;
     }
     verdicts_.push_back(std::move(verdict));
     running_.push_back(std::move(running));
@@ -36,13 +37,17 @@ void ExecutionMonitor::step(const std::uint8_t* before, std::span<const Port> jo
   for (std::size_t p = 0; p < running_.size(); ++p) {
     Running& r = running_[p];
     if (verdicts_[p].verdict != Verdict::holds || !r.property->observes_steps()) continue;
-    scratch_ = r.bytes;
-    if (r.property->step(model_, before, joint_move, after, r.monitor())) continue;
+    // The shadow is the monitor before the step, for explain_step. It is kept
+    // by stepping it too (a property's step depends only on its arguments),
+    // which costs O(k) where copying the monitor would cost O(e k) per step.
+    if (r.property->step(model_, before, joint_move, after, r.monitor())) {
+      r.property->step(model_, before, joint_move, after, r.shadow_monitor());
+      continue;
+    }
     verdicts_[p].verdict = Verdict::fails;
     verdicts_[p].time = model_.layout().time(after);
-    verdicts_[p].explanation = r.property->explain_step(
-        model_, before, joint_move, after,
-        ConstMonitor(Monitor{scratch_.data(), scratch_.data() + r.shared, r.per_robot}));
+    verdicts_[p].explanation =
+        r.property->explain_step(model_, before, joint_move, after, ConstMonitor(r.shadow_monitor()));
   }
 }
 

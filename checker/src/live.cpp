@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "mrdfs/checker/execution.hpp"
 #include "mrdfs/model/policy.hpp"
 #include "mrdfs/model/step.hpp"
 
@@ -55,59 +56,44 @@ void nth_permutation(std::vector<RobotId>& items, std::uint64_t index) {
   }
 }
 
-std::string port_words(Port p) { return p == kNoPort ? "terminate" : "port " + std::to_string(p); }
-
 }  // namespace
 
 LiveResult certify_live(const Model& model, const std::string& instance, Implementation& impl,
                         std::uint64_t max_runs, std::uint64_t first_run, OrderSearch search,
-                        std::uint64_t seed) {
+                        std::uint64_t seed, std::span<const checker::Property* const> properties) {
   std::mt19937_64 rng(seed);
-  const WorldLayout& L = model.layout();
   const std::size_t k = model.robots();
-  const bool interleaved = model.rules().interleaved;
   const std::uint64_t max_steps = 8 * model.graph().edge_count() + 16;
   LiveResult result;
   result.instance = instance;
   result.robots = k;
+  for (const checker::Property* property : properties) result.claims.push_back({std::string(property->id()), 0, 0, {}});
   // The announcement orders chosen so far: (index, number of orders) per choice point.
   std::vector<std::pair<std::uint64_t, std::uint64_t>> trail;
   while (true) {
     const std::uint64_t run = first_run + result.runs;
     ++result.runs;
+    result.run = run;
     std::size_t position = 0;
     try {
       impl.start_run(run, k, instance);
-      World w = model.genesis();
-      std::vector<Port> arrival(k);
-      std::vector<Arrival> kind(k);
-      std::uint64_t steps = 0;
-      while (!model.is_final(w.data())) {
-        if (steps++ > max_steps) {
-          result.failure = fmt::format("run {}: the robots have not all terminated after {} steps", run,
-                                       max_steps);
+      Referee referee(model);
+      checker::ExecutionMonitor monitor(model, properties, referee.world());
+      const bool observes_steps = monitor.observes_steps();
+      while (!referee.final()) {
+        if (referee.steps() > max_steps) {
+          result.failure = fmt::format("run {} on {} (k = {}): the robots have not all terminated after {} steps",
+                                       run, instance, k, max_steps);
           return result;
         }
-        move_robots(model, w.data(), arrival.data());
-        for (std::size_t i = 0; i < k; ++i)
-          kind[i] = interleaved ? Arrival::none : arrive(model, w.data(), static_cast<RobotId>(i), arrival[i]);
-        // Vertices in increasing order; at each, the robots that act there.
-        std::vector<RobotId> active;
-        for (std::size_t i = 0; i < k; ++i)
-          if (L.status(w.data(), i) == RobotStatus::active) active.push_back(static_cast<RobotId>(i));
-        std::stable_sort(active.begin(), active.end(), [&](RobotId a, RobotId b) {
-          return L.vertex(w.data(), a) < L.vertex(w.data(), b);
-        });
-        for (std::size_t j = 0; j < active.size();) {
-          Vertex v = L.vertex(w.data(), active[j]);
-          std::size_t end = j;
-          while (end < active.size() && L.vertex(w.data(), active[end]) == v) ++end;
-          std::vector<RobotId> here(active.begin() + static_cast<std::ptrdiff_t>(j),
-                                    active.begin() + static_cast<std::ptrdiff_t>(end));
-          j = end;
-          std::vector<RobotId> bouncers, order;
-          for (RobotId r : here) (kind[r] == Arrival::bounce ? bouncers : order).push_back(r);
-          // The world's choice: the announcement order.
+        referee.begin_step();
+        for (const Referee::Group& g : referee.groups()) {
+          std::vector<RobotId> here = g.bouncers;
+          here.insert(here.end(), g.announcers.begin(), g.announcers.end());
+          std::sort(here.begin(), here.end());
+          std::vector<std::pair<RobotId, Port>> announced;
+          // Robots that bounced are asked first; the others in the order the world chooses.
+          std::vector<RobotId> order = g.announcers;
           std::uint64_t orders = factorial(order.size());
           if (orders > 1) {
             if (search == OrderSearch::sample) {
@@ -117,63 +103,37 @@ LiveResult certify_live(const Model& model, const std::string& instance, Impleme
               nth_permutation(order, trail[position++].first);
             }
           }
-          std::vector<std::pair<RobotId, Port>> announced;
-          auto refuse = [&](RobotId r, Port answer, std::string allowed, std::string why) {
-            Departure d;
-            d.time = L.time(w.data());
-            d.robot = r;
-            d.vertex = v;
-            d.device = describe_device(model, w.data(), v);
-            d.allowed = std::move(allowed);
-            d.rule = why;
-            d.message = fmt::format("run {} on {} (k = {}): t = {}: robot {} at vertex {} answered {}: {}", run,
-                                    instance, k, d.time, r, v, port_words(answer), why);
-            result.departure = std::move(d);
-          };
-          auto ask = [&](RobotId r) -> Port {
+          std::vector<RobotId> sequence = g.bouncers;
+          sequence.insert(sequence.end(), order.begin(), order.end());
+          for (RobotId r : sequence) {
+            referee.turn(r);
             ++result.decisions;
-            return impl.decide(observe(model, w.data(), run, r, arrival[r], here, announced));
-          };
-          for (RobotId r : bouncers) {
-            Port answer = ask(r);
-            if (answer != arrival[r]) {
-              refuse(r, answer, port_words(arrival[r]),
-                     fmt::format("it came back through port {}, not the edge it last left by: a bounce goes "
-                                 "straight back (Algorithm 1 lines 2-3)",
-                                 arrival[r]));
+            const Port answer = impl.decide(
+                observe(model, referee.world(), run, r, referee.arrival_port(r), here, announced));
+            if (std::optional<Departure> departure = referee.take(r, answer)) {
+              // A late answer nobody asked for explains a wrong one: that is a protocol error.
+              impl.check_unasked(true);
+              result.departure = std::move(departure);
               return result;
             }
-          }
-          for (RobotId r : order) {
-            if (interleaved) kind[r] = arrive(model, w.data(), r, arrival[r]);
-            Port answer = ask(r);
-            if (kind[r] == Arrival::bounce) {
-              if (answer != arrival[r]) {
-                refuse(r, answer, port_words(arrival[r]), "a bounce goes straight back (Algorithm 1 lines 2-3)");
-                return result;
-              }
-              continue;
-            }
-            if (answer != kNoPort && answer >= model.graph().degree(v)) {
-              refuse(r, answer, "a port below " + std::to_string(model.graph().degree(v)),
-                     "the vertex has no such port");
-              return result;
-            }
-            if (auto refusal = check_announcement(model, w.data(), r, answer)) {
-              Port allowed[256];
-              std::size_t n = allowed_ports(model, w.data(), r, allowed);
-              std::string list;
-              for (std::size_t a = 0; a < n; ++a) list += (a ? ", " : "") + port_words(allowed[a]);
-              refuse(r, answer, list, *refusal);
-              return result;
-            }
-            announce(model, w.data(), r, answer);
-            announced.push_back({r, answer});
+            if (referee.arrival(r) != Arrival::bounce) announced.push_back({r, answer});
           }
         }
+        referee.end_step();
         ++result.steps;
+        if (observes_steps) monitor.step(referee.previous(), referee.joint_move(), referee.world());
       }
       impl.end_run(run);
+      impl.check_unasked(false);
+      std::vector<checker::ExecutionVerdict> verdicts = monitor.finish(referee.world(), true, referee.steps());
+      for (std::size_t p = 0; p < verdicts.size(); ++p) {
+        ClaimTally& tally = result.claims[p];
+        if (verdicts[p].verdict != checker::Verdict::holds && verdicts[p].verdict != checker::Verdict::fails)
+          continue;
+        ++tally.runs;
+        if (verdicts[p].verdict == checker::Verdict::fails && tally.fails++ == 0)
+          tally.first_failure = fmt::format("run {}: {}", run, verdicts[p].explanation);
+      }
     } catch (const ImplementationFailure& failure) {
       result.failure = fmt::format("run {} on {} (k = {}): {}", run, instance, k, failure.what());
       return result;
@@ -188,7 +148,10 @@ LiveResult certify_live(const Model& model, const std::string& instance, Impleme
       result.exhaustive = true;
       break;
     }
-    if (result.runs >= max_runs) break;
+    if (result.runs >= max_runs) {
+      result.capped = true;
+      break;
+    }
     ++trail.back().first;
   }
   result.conforms = true;

@@ -1,16 +1,15 @@
-// Reading, writing and replaying JSON Lines traces (see trace.hpp and
-// docs/trace-format.md).
+// Reading and writing JSON Lines traces (see trace.hpp and
+// docs/trace-format.md). Replay is in trace_evaluator.cpp.
 #include "mrdfs/checker/trace.hpp"
 
 #include <fmt/format.h>
 
-#include <algorithm>
+#include <cstdint>
 #include <istream>
 #include <nlohmann/json.hpp>
 #include <ostream>
 
 #include "mrdfs/model/errors.hpp"
-#include "mrdfs/model/successors.hpp"
 
 namespace mrdfs {
 
@@ -63,7 +62,9 @@ void write_trace_end(std::ostream& out, std::uint32_t exploration_time,
 
 namespace {
 
-// Reading with messages that name the file and line.
+// Reading with messages that name the file and line. Every field is checked
+// for its type and range before it is used: a value that does not fit (a
+// robot id past k, a vertex past 2^32) is an error, never truncated.
 struct Reader {
   const std::string& source;
   std::size_t line = 0;
@@ -71,21 +72,37 @@ struct Reader {
   [[noreturn]] void fail(const std::string& what) const {
     throw InputError(fmt::format("{}:{}: {}", source, line, what));
   }
+  // A short rendering of a JSON value for messages (never the whole of a long line).
+  static std::string shown(const json& j) {
+    std::string text = j.is_structured() ? std::string(j.is_array() ? "a list" : "an object") : j.dump();
+    return text.size() > 40 ? text.substr(0, 37) + "..." : text;
+  }
   const json& field(const json& j, const char* key, const char* expected) const {
+    if (!j.is_object()) fail(fmt::format("expected an object with \"{}\" ({}), got {}", key, expected, shown(j)));
     auto it = j.find(key);
     if (it == j.end()) fail(fmt::format("missing \"{}\" (expected {})", key, expected));
     return *it;
   }
-  std::uint64_t natural(const json& j, const char* what) const {
+  const json& list(const json& j, const char* what) const {
+    if (!j.is_array()) fail(fmt::format("{} must be a list, got {}", what, shown(j)));
+    return j;
+  }
+  std::string text(const json& j, const char* key, const char* fallback) const {
+    auto it = j.find(key);
+    if (it == j.end()) return fallback;
+    if (!it->is_string()) fail(fmt::format("\"{}\" must be a string, got {}", key, shown(*it)));
+    return it->get<std::string>();
+  }
+  std::uint64_t natural(const json& j, const char* what, std::uint64_t most = UINT64_MAX) const {
     if (!j.is_number_unsigned() && !(j.is_number_integer() && j.get<std::int64_t>() >= 0))
-      fail(fmt::format("{} must be a non-negative integer, got {}", what, j.dump()));
-    return j.get<std::uint64_t>();
+      fail(fmt::format("{} must be a non-negative integer, got {}", what, shown(j)));
+    const std::uint64_t value = j.get<std::uint64_t>();
+    if (value > most) fail(fmt::format("{} must be at most {}, got {}", what, most, value));
+    return value;
   }
   Port port(const json& j, const char* what) const {
     if (j.is_null()) return kNoPort;
-    std::uint64_t p = natural(j, what);
-    if (p >= kMaxDegree) fail(fmt::format("{} {} is not a port (at most {})", what, p, kMaxDegree - 1));
-    return static_cast<Port>(p);
+    return static_cast<Port>(natural(j, what, kMaxDegree - 1));
   }
 };
 
@@ -95,7 +112,7 @@ Trace read_trace(std::istream& in, const std::string& source) {
   Reader r{source};
   Trace trace;
   std::string text;
-  bool have_header = false, ended = false;
+  bool have_header = false;
   while (std::getline(in, text)) {
     ++r.line;
     if (text.find_first_not_of(" \t\r") == std::string::npos) continue;
@@ -106,65 +123,83 @@ Trace read_trace(std::istream& in, const std::string& source) {
       r.fail(fmt::format("not valid JSON ({})", e.what()));
     }
     if (!j.is_object()) r.fail("expected a JSON object on each line");
-    if (ended) r.fail("a line follows the \"end\" line");
+    if (trace.end) r.fail("a line follows the \"end\" line");
     if (!have_header) {
-      if (j.value("format", "") != "mrdfs-trace")
+      if (r.text(j, "format", "") != "mrdfs-trace")
         r.fail("the first line must be the header, with \"format\": \"mrdfs-trace\"");
       std::uint64_t version = r.natural(r.field(j, "version", "a version number"), "\"version\"");
       if (version != kTraceVersion)
         r.fail(fmt::format("trace version {} is not supported (this mrdfs reads version {})", version,
                            kTraceVersion));
       const json& g = r.field(j, "graph", "{\"vertices\": N, \"edges\": [[u, v], ...], \"root\": R}");
-      std::uint64_t n = r.natural(r.field(g, "vertices", "the number of vertices"), "\"vertices\"");
+      const std::uint64_t n = r.natural(r.field(g, "vertices", "the number of vertices"), "\"vertices\"");
       std::vector<Edge> edges;
-      const json& list = r.field(g, "edges", "a list of [u, v] pairs");
-      if (!list.is_array()) r.fail("\"edges\" must be a list of [u, v] pairs");
+      const json& list = r.list(r.field(g, "edges", "a list of [u, v] pairs"), "\"edges\"");
+      // A connected graph on n vertices has at least n - 1 edges; saying so
+      // now spares building a graph of a billion vertices to find it out.
+      if (n > list.size() + 1)
+        r.fail(fmt::format("the graph is disconnected: {} vertices need at least {} edges, \"edges\" lists {}", n,
+                           n - 1, list.size()));
       for (const json& e : list) {
-        if (!e.is_array() || e.size() != 2) r.fail(fmt::format("edge {} is not a [u, v] pair", e.dump()));
-        edges.push_back({static_cast<Vertex>(r.natural(e[0], "an edge endpoint")),
-                         static_cast<Vertex>(r.natural(e[1], "an edge endpoint"))});
+        if (!e.is_array() || e.size() != 2) r.fail(fmt::format("edge {} is not a [u, v] pair", Reader::shown(e)));
+        const std::uint64_t u = r.natural(e[0], "an edge endpoint"), v = r.natural(e[1], "an edge endpoint");
+        if (u >= n || v >= n)
+          r.fail(fmt::format("edge [{}, {}]: endpoint is not a vertex (expected 0..{})", u, v, n - 1));
+        edges.push_back({static_cast<Vertex>(u), static_cast<Vertex>(v)});
       }
-      std::uint64_t root = g.contains("root") ? r.natural(g["root"], "\"root\"") : 0;
-      try {
-        trace.header.graph = Graph::from_edges(n, edges, static_cast<Vertex>(root),
-                                               fmt::format("{}:{}", source, r.line));
-      } catch (const InputError& e) {
-        throw InputError(e.what());
-      }
+      const std::uint64_t root = g.contains("root") ? r.natural(g["root"], "\"root\"") : 0;
+      if (n > 0 && root >= n) r.fail(fmt::format("root {} is not a vertex (expected 0..{})", root, n - 1));
+      trace.header.graph = Graph::from_edges(n, edges, static_cast<Vertex>(root), fmt::format("{}:{}", source, r.line));
       trace.header.robots = r.natural(r.field(j, "robots", "the number of robots k"), "\"robots\"");
       if (trace.header.robots < 1 || trace.header.robots > kMaxRobots)
         r.fail(fmt::format("\"robots\" must be between 1 and {}", kMaxRobots));
       if (j.contains("rules")) {
         const json& rules = j["rules"];
+        if (!rules.is_object()) r.fail("\"rules\" must be an object {\"algorithm\": 1 or 2, \"variant\": NAME}");
         std::uint64_t algorithm = rules.contains("algorithm") ? r.natural(rules["algorithm"], "\"algorithm\"") : 1;
         if (algorithm != 1 && algorithm != 2) r.fail("\"algorithm\" must be 1 or 2");
-        std::string variant = rules.value("variant", "canonical");
+        std::string variant = r.text(rules, "variant", "canonical");
         auto parsed = parse_variant(variant, static_cast<Algorithm>(algorithm));
         if (!parsed) r.fail(fmt::format("unknown rule variant \"{}\"", variant));
         trace.header.rules = *parsed;
+        if (parsed->algorithm == Algorithm::tree && !trace.header.graph.is_tree())
+          r.fail("\"algorithm\": 2 is for trees only, and this graph is not a tree");
       }
-      trace.header.policy = j.value("policy", "");
+      trace.header.policy = r.text(j, "policy", "");
       have_header = true;
       continue;
     }
+    const std::size_t k = trace.header.robots;
     if (j.contains("end")) {
-      ended = true;
+      const json& e = j["end"];
+      TraceEnd end;
+      end.line = r.line;
+      end.exploration_time = static_cast<std::uint32_t>(
+          r.natural(r.field(e, "exploration_time", "the exploration time t_c"), "\"exploration_time\"", UINT32_MAX));
+      const json& finish = r.list(r.field(e, "finish_times", "one finishing time per robot"), "\"finish_times\"");
+      if (finish.size() != k)
+        r.fail(fmt::format("\"finish_times\" must list exactly {} entries, one per robot", k));
+      for (const json& f : finish)
+        end.finish_times.push_back(static_cast<std::uint32_t>(r.natural(f, "a finishing time", UINT32_MAX)));
+      trace.end = std::move(end);
       continue;
     }
     TraceStep step;
-    step.time = static_cast<std::uint32_t>(r.natural(r.field(j, "t", "the time step"), "\"t\""));
+    step.line = r.line;
+    step.time = static_cast<std::uint32_t>(r.natural(r.field(j, "t", "the time step"), "\"t\"", UINT32_MAX));
     const json& moves = r.field(j, "moves", "a list with one port (or null) per robot");
-    if (!moves.is_array() || moves.size() != trace.header.robots)
-      r.fail(fmt::format("\"moves\" must list exactly {} entries, one per robot", trace.header.robots));
+    if (!moves.is_array() || moves.size() != k)
+      r.fail(fmt::format("\"moves\" must list exactly {} entries, one per robot", k));
     for (const json& m : moves) step.moves.push_back(r.port(m, "a move"));
     if (j.contains("choices")) {
       StepChoices choices;
-      for (const json& c : j["choices"]) {
+      for (const json& c : r.list(j["choices"], "\"choices\"")) {
         VertexChoices vc;
-        vc.vertex = static_cast<Vertex>(r.natural(r.field(c, "vertex", "a vertex"), "\"vertex\""));
-        for (const json& o : r.field(c, "order", "the announcement order"))
-          vc.order.push_back(static_cast<RobotId>(r.natural(o, "a robot in \"order\"")));
-        for (const json& p : r.field(c, "ports", "the ports taken, in announcement order"))
+        vc.vertex = static_cast<Vertex>(
+            r.natural(r.field(c, "vertex", "a vertex"), "\"vertex\"", trace.header.graph.vertex_count() - 1));
+        for (const json& o : r.list(r.field(c, "order", "the announcement order"), "\"order\""))
+          vc.order.push_back(static_cast<RobotId>(r.natural(o, "a robot in \"order\"", k - 1)));
+        for (const json& p : r.list(r.field(c, "ports", "the ports taken, in announcement order"), "\"ports\""))
           vc.ports.push_back(r.port(p, "a port in \"ports\""));
         if (vc.order.size() != vc.ports.size())
           r.fail(fmt::format("at vertex {}: \"order\" and \"ports\" differ in length", vc.vertex));
@@ -178,76 +213,9 @@ Trace read_trace(std::istream& in, const std::string& source) {
     if (trace.steps.empty() && step.time != 0) r.fail("the first step must be t = 0");
     trace.steps.push_back(std::move(step));
   }
+  if (in.bad()) throw InputError(source + ": cannot be read to the end");
   if (!have_header) throw InputError(source + ": empty trace (expected a header line)");
   return trace;
-}
-
-namespace {
-
-std::string moves_text(std::span<const Port> moves) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < moves.size(); ++i) {
-    if (i) s += ", ";
-    s += moves[i] == kNoPort ? std::string("null") : std::to_string(moves[i]);
-  }
-  return s + "]";
-}
-
-}  // namespace
-
-Replay replay_trace(const Model& model, const Trace& trace, const std::string& source) {
-  const WorldLayout& L = model.layout();
-  const std::size_t k = model.robots();
-  Replay replay;
-  World world = model.genesis();
-  SuccessorEnumerator enumerator(model);
-  for (const TraceStep& step : trace.steps) {
-    const std::string where = fmt::format("{}: step t = {}", source, step.time);
-    if (model.is_final(world.data()))
-      throw InputError(where + ": every robot has already terminated, but the trace goes on");
-    StepRecord record;
-    record.from.resize(k);
-    record.moved.resize(k);
-    record.arrival_port.resize(k);
-    for (std::size_t i = 0; i < k; ++i) {
-      record.from[i] = L.vertex(world.data(), i);
-      record.moved[i] = L.phase(world.data()) == Phase::running &&
-                                L.status(world.data(), i) == RobotStatus::active
-                            ? L.next_port(world.data(), i)
-                            : kNoPort;
-      record.arrival_port[i] =
-          record.moved[i] == kNoPort ? kNoPort : model.graph().target(record.from[i], record.moved[i]).back;
-    }
-    World next = world;
-    if (step.choices) {
-      if (auto violation = perform_step(model, next.data(), *step.choices, &record.arrival))
-        throw InputError(where + ": " + violation->message);
-      record.choices = *step.choices;
-    } else {
-      if (!enumerator.find(world.data(), step.moves, next.data()))
-        throw InputError(where + ": the joint move " + moves_text(step.moves) +
-                         " is not one the model allows here");
-      // Arrival classification does not depend on the announcement order.
-      World scratch = world;
-      std::vector<Port> arrival(k);
-      record.arrival.resize(k);
-      move_and_arrive(model, scratch.data(), arrival.data(), record.arrival.data());
-    }
-    record.time = L.time(next.data());
-    if (record.time != step.time)
-      throw InputError(fmt::format("{}: the model is at t = {} here", where, record.time));
-    std::vector<Port> made(k);
-    for (std::size_t i = 0; i < k; ++i)
-      made[i] = L.status(next.data(), i) == RobotStatus::active ? L.next_port(next.data(), i) : kNoPort;
-    if (made != step.moves)
-      throw InputError(where + ": the announcements give the joint move " + moves_text(made) +
-                       ", but the trace records " + moves_text(step.moves));
-    world = std::move(next);
-    replay.worlds.push_back(world);
-    replay.records.push_back(std::move(record));
-  }
-  replay.complete = model.is_final(world.data());
-  return replay;
 }
 
 }  // namespace mrdfs

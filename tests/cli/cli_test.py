@@ -6,7 +6,9 @@ bad input, and that no half-written file is left behind.
 """
 import json
 import os
+import shlex
 import subprocess
+import sys
 import tempfile
 import unittest
 
@@ -121,7 +123,8 @@ class BadInput(unittest.TestCase):
             lines[1] = json.dumps(step0) + "\n"
             with open(trace, "w") as f:
                 f.writelines(lines)
-            self.assertBad(run("replay", trace), "step t = 0", "least-used rule, Algorithm 1 line 13")
+            self.assertBad(run("replay", trace), "t.jsonl:2: robot 1 at vertex 0 at t = 0 took port 0",
+                           "least-used rule, Algorithm 1 line 13")
 
     def test_unreadable_trace(self):
         self.assertBad(run("replay", "/nonexistent/trace.jsonl"), "/nonexistent/trace.jsonl")
@@ -192,9 +195,8 @@ class Certify(unittest.TestCase):
             junit = os.path.join(d, "cert.xml")
             r = run("certify", bad, "--junit", junit)
             self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
-            self.assertIn("t = 0: robot 1 at vertex 0 took port 0 (the robots here took it from 0 to 2 "
-                          "departures) while port 1 was eligible and ends at 0: least-used rule, "
-                          "Algorithm 1 line 13", r.stdout)
+            self.assertIn("robot 1 at vertex 0 at t = 0 took port 0 with 1 departure while port 1 (0 departures), "
+                          "port 2 (0 departures) were eligible: least-used rule, Algorithm 1 line 13", r.stdout)
             self.assertIn("device at vertex 0", r.stdout)
             with open(junit) as f:
                 self.assertIn("<failure", f.read())
@@ -209,8 +211,9 @@ class Certify(unittest.TestCase):
             write_minimal_trace(trace, bad, terminate_at_leaf)
             r = run("certify", bad)
             self.assertEqual(r.returncode, 1, r.stdout)
-            self.assertIn("found no eligible edge but took terminate", r.stdout)
-            self.assertIn("original entrance edge (Algorithm 1 line 15)", r.stdout)
+            self.assertIn("robot 0 at vertex 2 at t = 2 terminated away from the root; it must return by its "
+                          "original entrance edge (Algorithm 1 line 15)", r.stdout)
+            self.assertNotIn("took terminate", r.stdout)
 
     def test_incomplete_trace(self):
         with tempfile.TemporaryDirectory() as d:
@@ -245,6 +248,7 @@ class Certify(unittest.TestCase):
 
 
 EXAMPLES = os.path.join(SOURCE, "examples", "python")
+PYTHON = shlex.quote(sys.executable)  # not a pyenv shim on PATH, which can take seconds to start
 
 
 class CertifyLive(unittest.TestCase):
@@ -253,7 +257,7 @@ class CertifyLive(unittest.TestCase):
         # 5 vertices, k up to 3 (announcement orders sampled: 4 runs each).
         with tempfile.TemporaryDirectory() as d:
             cert = os.path.join(d, "cert.json")
-            r = run("certify", "--exec", "python3 " + os.path.join(EXAMPLES, "mrdfs_robots.py"),
+            r = run("certify", "--exec", PYTHON + " " + os.path.join(EXAMPLES, "mrdfs_robots.py"),
                     "trees:e=1..8", "graphs:n=1..5", "--robots", "1..3", "--orders", "sample",
                     "--max-runs", "4", "--json", cert)
             self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
@@ -265,14 +269,14 @@ class CertifyLive(unittest.TestCase):
             self.assertEqual(c["runs"], 4 * c["checks"])
 
     def test_every_order_on_small_trees(self):
-        r = run("certify", "--exec", "python3 " + os.path.join(EXAMPLES, "mrdfs_robots.py"),
+        r = run("certify", "--exec", PYTHON + " " + os.path.join(EXAMPLES, "mrdfs_robots.py"),
                 "trees:e=1..4", "--robots", "2", "--max-runs", "100000")
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
         self.assertIn("every announcement order tried", r.stdout)
         self.assertIn("conforms on 16 instance x k checks (948 runs", r.stdout)
 
     def test_faulty_example_is_rejected_with_the_rule_named(self):
-        r = run("certify", "--exec", "python3 " + os.path.join(EXAMPLES, "mrdfs_robots_faulty.py"),
+        r = run("certify", "--exec", PYTHON + " " + os.path.join(EXAMPLES, "mrdfs_robots_faulty.py"),
                 "trees:e=1..4", "--robots", "1..2")
         self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
         self.assertIn("robot 1 at vertex 0 at t = 0 took port 1 with 1 departure while port 0 "
@@ -282,7 +286,7 @@ class CertifyLive(unittest.TestCase):
         cases = [
             ("sleep 30", "no answer within 1 s"),
             ("echo 1", "the first answer must be"),
-            ("python3 -c 'print(\"{\\\"type\\\": \\\"hello\\\"}\", flush=True)'", "closed its output"),
+            (PYTHON + " -c 'print(\"{\\\"type\\\": \\\"hello\\\"}\", flush=True)'", "closed its output"),
         ]
         for command, message in cases:
             r = run("certify", "--exec", command, "trees:e=1", "--robots", "1", "--timeout", "1")

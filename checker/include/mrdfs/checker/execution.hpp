@@ -55,16 +55,17 @@ class ExecutionMonitor {
  private:
   struct Running {
     const Property* property;
-    std::vector<std::uint8_t> bytes;  // shared part, then one part per robot
+    std::vector<std::uint8_t> bytes;   // shared part, then one part per robot
+    std::vector<std::uint8_t> shadow;  // the same before the last step (properties that observe steps)
     std::size_t shared = 0;
     std::size_t per_robot = 0;
     Monitor monitor() { return Monitor{bytes.data(), bytes.data() + shared, per_robot}; }
+    Monitor shadow_monitor() { return Monitor{shadow.data(), shadow.data() + shared, per_robot}; }
   };
 
   const Model& model_;
   std::vector<ExecutionVerdict> verdicts_;
   std::vector<Running> running_;        // parallel to verdicts_
-  std::vector<std::uint8_t> scratch_;   // the monitor before a step, for explain_step
 };
 
 // Evaluates each property on the execution that starts at `genesis` and takes

@@ -9,12 +9,14 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "mrdfs/checker/certify.hpp"
+#include "mrdfs/checker/property.hpp"
+#include "mrdfs/checker/referee.hpp"
 
 namespace mrdfs {
 
@@ -42,7 +44,8 @@ struct Observation {
 };
 
 // An implementation failed in a way that is not a wrong move: it crashed,
-// timed out, or answered something that is not an answer.
+// timed out, or broke the protocol (an answer that is not one, or a line
+// nobody asked for).
 class ImplementationFailure : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -61,6 +64,19 @@ class Implementation {
   virtual Port decide(const Observation& observation) = 0;
   // Ends the run.
   virtual void end_run(std::uint64_t run) = 0;
+  // Throws ImplementationFailure if the implementation has written an answer
+  // nobody asked for; with `wait`, after giving it a moment to write one. The
+  // certification asks this at the end of every run, and (waiting) before it
+  // reports a departure, which a late extra answer would explain.
+  virtual void check_unasked(bool /*wait*/) {}
+};
+
+// One claim of the paper over the conforming runs of one instance and k.
+struct ClaimTally {
+  std::string id;
+  std::uint64_t runs = 0;    // conforming runs on which it was decided (held or failed)
+  std::uint64_t fails = 0;   // of those, the runs on which it failed
+  std::string first_failure; // "run R: why", for the first failing run
 };
 
 struct LiveResult {
@@ -68,9 +84,12 @@ struct LiveResult {
   std::size_t robots = 0;
   bool conforms = false;      // every decision of every run was allowed, and every run terminated
   bool exhaustive = false;    // every announcement order was tried (not cut by max_runs)
+  bool capped = false;        // runs stopped at max_runs with announcement orders left (OrderSearch::all)
   std::uint64_t runs = 0, steps = 0, decisions = 0;
+  std::uint64_t run = 0;               // the run that departed or failed
   std::optional<Departure> departure;  // the first wrong move
-  std::string failure;                 // a crash, time-out, malformed answer, or no termination
+  std::string failure;                 // a crash, time-out, protocol error, or no termination
+  std::vector<ClaimTally> claims;      // each property given, over the conforming runs
 };
 
 // How the world picks announcement orders across runs.
@@ -80,12 +99,16 @@ enum class OrderSearch : std::uint8_t {
 };
 
 // Certifies `implementation` on one instance: runs it under announcement
-// orders chosen by `search` (at most max_runs runs), checking every decision.
-// `first_run` numbers the runs. Throws nothing for a misbehaving
+// orders chosen by `search` (at most max_runs runs), refereeing every
+// decision (referee.hpp: the same checks, culprit and device as a trace), and
+// evaluates `properties` on every run that conforms (checker::ExecutionMonitor,
+// as for a trace), storing no world of the run but the current one and the
+// one before. `first_run` numbers the runs. Throws nothing for a misbehaving
 // implementation: that is the result.
 LiveResult certify_live(const Model& model, const std::string& instance, Implementation& implementation,
                         std::uint64_t max_runs, std::uint64_t first_run = 1,
-                        OrderSearch search = OrderSearch::all, std::uint64_t seed = 1);
+                        OrderSearch search = OrderSearch::all, std::uint64_t seed = 1,
+                        std::span<const checker::Property* const> properties = {});
 
 // The reference robots: MR-DFS written from the robot's point of view (own
 // memory of entrance and last-left edges; the device for finished marks,

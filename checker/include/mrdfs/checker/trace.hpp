@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mrdfs/model/policy.hpp"
+#include "mrdfs/model/simulate.hpp"
 #include "mrdfs/model/step.hpp"
 #include "mrdfs/model/world.hpp"
 
@@ -33,11 +34,20 @@ struct TraceStep {
   std::uint32_t time = 0;
   std::vector<Port> moves;
   std::optional<StepChoices> choices;
+  std::size_t line = 0;  // where it was read (0: not read from a file)
+};
+
+// The closing line: what the trace says the execution ended with.
+struct TraceEnd {
+  std::uint32_t exploration_time = 0;
+  std::vector<std::uint32_t> finish_times;  // by robot
+  std::size_t line = 0;
 };
 
 struct Trace {
   TraceHeader header;
   std::vector<TraceStep> steps;
+  std::optional<TraceEnd> end;
 };
 
 // Writes the header line.
@@ -49,20 +59,25 @@ void write_trace_end(std::ostream& out, std::uint32_t exploration_time,
                      const std::vector<std::uint32_t>& finish_times);
 
 // Reads a whole trace; throws InputError naming `source`, the line and what
-// was expected for anything malformed.
+// was expected for anything malformed. Reads only what the format says: a
+// line that is well formed but contradicts the model (a move the rules do
+// not allow, choices that give other moves, a wrong end line) is left to
+// replay and certification, which report it.
 Trace read_trace(std::istream& in, const std::string& source);
 
 // The result of replaying a trace through the model.
 struct Replay {
-  std::vector<World> worlds;           // worlds[T] = the world after the choices at time T
-  std::vector<StepRecord> records;     // what happened in each step, for tables
-  bool complete = false;               // every robot terminated at the end
+  bool complete = false;   // every robot terminated at the end
+  std::uint64_t steps = 0; // step lines replayed
+  World last;              // the world after the last step
 };
 
-// Replays a trace through the model, verifying every step: with choices, each
-// announcement must be allowed (perform_step); without, the joint move must be
-// one the enumerator lists. Throws InputError naming the step and the rule on
-// the first step that does not replay.
-Replay replay_trace(const Model& model, const Trace& trace, const std::string& source);
+// Replays a trace through the model with the same evaluator as certification
+// (trace_evaluator.hpp), calling `observe` after each step with its record
+// and the world after it; stores no world but the current one. Throws
+// InputError naming the source, the line, the step, the robot and the rule
+// at the first line that does not replay.
+Replay replay_trace(const Model& model, const Trace& trace, const std::string& source,
+                    const StepObserver& observe = {});
 
 }  // namespace mrdfs

@@ -1,0 +1,137 @@
+// The referee of one execution: the one place where robots' decisions are
+// checked against the model, for every route that certifies an
+// implementation (a trace with or without its recorded announcements,
+// `mrdfs replay`, and live certification).
+//
+// A step is refereed robot by robot, in one order, and that order is what
+// names the culprit of a departure (docs/certify.md, "Who is blamed"):
+// vertex by vertex in increasing order; at each vertex first the robots that
+// bounced in (increasing id; they must go straight back, Algorithm 1 lines
+// 2-3), then the robots that announce, in the recorded announcement order or,
+// where none is recorded, in the order the world chooses. The first robot
+// whose decision the model does not allow is blamed, and the device printed
+// is the one it saw: every arrival of the step applied (under `interleaved`
+// only those processed before it, and its own), and every announcement made
+// before it.
+//
+// The referee works in place on one world, so a step costs what the model's
+// rules cost (O(k + the degrees of the vertices where robots act)), never a
+// copy of the world: certification is linear in the length of the execution.
+// It keeps the world before the current step too, brought up to date by
+// performing the previous step's announcements again, for the claims
+// monitored per step and for trying a step again in another order.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "mrdfs/model/policy.hpp"
+#include "mrdfs/model/step.hpp"
+#include "mrdfs/model/world.hpp"
+
+namespace mrdfs {
+
+// The first decision at which an implementation departs from the model.
+struct Departure {
+  std::uint32_t time = 0;   // the time of the decision (the step's announcements happen at this time)
+  RobotId robot = 0;        // the culprit
+  Vertex vertex = 0;        // where it decided
+  std::string device;       // the device at `vertex` as the culprit saw it, in words (empty if none applies)
+  std::string allowed;      // what the model allowed the culprit there, in words
+  std::string rule;         // the rule broken, with the paper's line
+  std::string message;      // one sentence a user can act on, naming time, robot and vertex
+};
+
+// Returns the device at v in world w, in words (finished marks, departures,
+// each robot's original entrance and last-left edge).
+std::string describe_device(const Model& model, const std::uint8_t* world, Vertex v);
+
+// Returns "port P" or "terminate".
+std::string port_words(Port p);
+
+class Referee {
+ public:
+  // The robots that act at one vertex in the current step.
+  struct Group {
+    Vertex vertex = 0;
+    std::vector<RobotId> bouncers;    // bounced in and must go straight back (never under interleaved)
+    std::vector<RobotId> announcers;  // must announce, in increasing id (interleaved: every robot that moved here)
+  };
+
+  // Starts at the model's genesis world. Requires model to outlive the referee.
+  explicit Referee(const Model& model);
+
+  const Model& model() const { return model_; }
+  // Returns the current world: between steps, the world after the last step;
+  // during a step, the world as the next robot to decide sees it.
+  const std::uint8_t* world() const { return world_.data(); }
+  // Returns the world before the current step (between steps: before the last one).
+  const std::uint8_t* previous() const { return previous_.data(); }
+  // Returns true iff every robot has terminated (checked between steps).
+  bool final() const { return model_.is_final(world_.data()); }
+  // Returns the number of steps finished.
+  std::uint64_t steps() const { return steps_; }
+
+  // Starts the next step: every active robot moves (SEMANTICS.md step 1)
+  // and, except under interleaved, every arrival is applied (step 2).
+  // Requires !final() and no step in progress.
+  void begin_step();
+  // Returns the groups of the step in progress, by increasing vertex.
+  const std::vector<Group>& groups() const { return groups_; }
+  // Returns the port robot r arrived through in this step (kNoPort at time 0).
+  Port arrival_port(RobotId r) const { return record_.arrival_port[r]; }
+  // Returns how robot r's arrival was classified (Arrival::none before its turn under interleaved).
+  Arrival arrival(RobotId r) const { return record_.arrival[r]; }
+
+  // Gives robot r its turn to decide: under interleaved its arrival is applied
+  // now. Requires r to act in this step, not to have decided, and (under
+  // interleaved) the robot before it to have decided.
+  void turn(RobotId r);
+  // Returns true iff the model allows robot r, whose turn it is, to take p now.
+  bool allows(RobotId r, Port p) const;
+  // Robot r, whose turn it is, takes p (kNoPort: terminates). Returns nullopt
+  // and performs the decision if the model allows it; otherwise returns the
+  // departure and leaves the world as it was before the decision.
+  std::optional<Departure> take(RobotId r, Port p);
+  // Returns true iff robot r has decided in this step.
+  bool decided(RobotId r) const { return state_[r] == State::decided; }
+
+  // Ends the step in progress. Requires every acting robot to have decided.
+  void end_step();
+  // Abandons the step in progress and begins it again from the world before it.
+  void restart_step();
+  // Ends the step in progress with `successor`, a successor of previous()
+  // found by other means (the successor enumerator), instead of decisions.
+  void adopt(std::span<const std::uint8_t> successor);
+
+  // The last finished step: its joint move (kNoPort: terminated) and its record
+  // (choices in the order the robots decided; none after adopt()).
+  std::span<const Port> joint_move() const { return joint_move_; }
+  const StepRecord& record() const { return record_; }
+
+ private:
+  enum class State : std::uint8_t { idle, acting, turned, decided };
+
+  void sync_previous();
+
+  const Model& model_;
+  World world_, previous_;
+  // How previous_ catches up with world_ at the next begin_step(): by the
+  // recorded choices (pending_choices_), or by a copy (after adopt()).
+  bool previous_behind_ = false, copy_previous_ = false;
+  StepChoices pending_choices_;
+  std::uint64_t steps_ = 0;
+  bool in_step_ = false;
+  std::vector<Group> groups_;
+  std::vector<State> state_;
+  RobotId turn_ = 0;
+  bool has_turn_ = false;
+  StepRecord record_;
+  std::vector<Port> joint_move_;
+  std::vector<Port> arrival_scratch_;
+};
+
+}  // namespace mrdfs

@@ -1,0 +1,238 @@
+// The referee (see referee.hpp): one step at a time, robot by robot, with the
+// model's own rules (move_robots, arrive, allowed_ports, check_announcement,
+// announce) applied in place. What it adds is the bookkeeping of a step
+// refereed decision by decision: who acts where, whose turn it is, what was
+// announced in which order, and the words of a departure.
+#include "mrdfs/checker/referee.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "mrdfs/model/errors.hpp"
+
+namespace mrdfs {
+
+std::string describe_device(const Model& model, const std::uint8_t* w, Vertex v) {
+  const Graph& g = model.graph();
+  const WorldLayout& L = model.layout();
+  std::string s = fmt::format("device at vertex {}:", v);
+  for (Port p = 0; p < g.degree(v); ++p) {
+    std::size_t slot = g.first_slot(v) + p;
+    s += fmt::format(" port {} (to {}): {}{} departure{}", p, g.target(v, p).neighbour,
+                     (L.flags(w, slot) & kFinished) ? "finished, " : "", L.departures(w, slot),
+                     L.departures(w, slot) == 1 ? "" : "s");
+    for (std::size_t i = 0; i < model.robots(); ++i)
+      if (L.entrance(w, i, v) == p) s += fmt::format(", original entrance of robot {}", i);
+    s += ";";
+  }
+  std::string visitors;
+  for (std::size_t i = 0; i < model.robots(); ++i) {
+    Port e = L.entrance(w, i, v);
+    if (e == kNotVisited) continue;
+    Port left = L.last_left(w, i, v);
+    visitors += fmt::format(" robot {} (entered by {}, last left by {})", i,
+                            e == kNoEntrance ? std::string("none: root") : "port " + std::to_string(e),
+                            left == kNoPort ? std::string("none yet") : "port " + std::to_string(left));
+  }
+  s += visitors.empty() ? " no robot has been here" : " robots that have been here:" + visitors;
+  return s;
+}
+
+std::string port_words(Port p) { return p == kNoPort ? "terminate" : "port " + std::to_string(p); }
+
+namespace {
+
+std::string paper_line(const Model& m, int graph_line, int tree_line) {
+  return m.rules().algorithm == Algorithm::tree ? fmt::format("Algorithm 2 line {}", tree_line)
+                                                : fmt::format("Algorithm 1 line {}", graph_line);
+}
+
+// The rule that robot r breaks by announcing p, where allowed[0..n) is what
+// the model allows it (p is not among them).
+std::string rule_broken(const Model& m, const std::uint8_t* w, RobotId r, Port p, const Port* allowed) {
+  const Vertex v = m.layout().vertex(w, r);
+  if (p != kNoPort && p >= m.graph().degree(v))
+    return "a robot leaves by one of its vertex's ports (SEMANTICS.md, \"World\")";
+  const bool some_eligible = allowed[0] != kNoPort && m.eligible_for(w, v, allowed[0], r);
+  if (!some_eligible)
+    return allowed[0] == kNoPort
+               ? std::string("at the root with no eligible edge a robot terminates (SEMANTICS.md step 3)")
+               : fmt::format("with no eligible edge a robot returns by its original entrance edge ({})",
+                             paper_line(m, 15, 12));
+  if (p == kNoPort || !m.eligible_for(w, v, p, r))
+    return fmt::format("while some edge is eligible a robot takes an eligible edge ({})", paper_line(m, 12, 9));
+  return fmt::format("least-used rule, {}", paper_line(m, 13, 10));
+}
+
+std::string allowed_words(const Model& m, const std::uint8_t* w, Vertex v, const Port* allowed, std::size_t n) {
+  std::string s;
+  for (std::size_t a = 0; a < n; ++a) {
+    if (a) s += ", ";
+    s += port_words(allowed[a]);
+    if (allowed[a] != kNoPort && m.eligible(w, v, allowed[a])) {
+      unsigned d = m.layout().departures(w, m.graph().first_slot(v) + allowed[a]);
+      s += fmt::format(" ({} departure{})", d, d == 1 ? "" : "s");
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+Referee::Referee(const Model& model)
+    : model_(model), world_(model.genesis()), previous_(world_), state_(model.robots(), State::idle),
+      joint_move_(model.robots(), kNoPort), arrival_scratch_(model.robots()) {
+  const std::size_t k = model.robots();
+  record_.from.resize(k);
+  record_.moved.resize(k);
+  record_.arrival_port.resize(k);
+  record_.arrival.resize(k);
+}
+
+void Referee::sync_previous() {
+  if (!previous_behind_) return;
+  if (copy_previous_) {
+    previous_ = world_;
+  } else {
+    // The same announcements in the same order give the same world.
+    std::optional<StepViolation> violation = perform_step(model_, previous_.data(), pending_choices_);
+    MRDFS_INVARIANT(!violation, "a refereed step does not perform again");
+  }
+  previous_behind_ = copy_previous_ = false;
+}
+
+void Referee::begin_step() {
+  MRDFS_INVARIANT(!in_step_, "a step is already in progress");
+  MRDFS_INVARIANT(!final(), "every robot has terminated");
+  sync_previous();
+  const WorldLayout& L = model_.layout();
+  const std::size_t k = model_.robots();
+  std::uint8_t* w = world_.data();
+  const bool running = L.phase(w) == Phase::running;
+  for (std::size_t i = 0; i < k; ++i) {
+    record_.from[i] = L.vertex(w, i);
+    record_.moved[i] = running && L.status(w, i) == RobotStatus::active ? L.next_port(w, i) : kNoPort;
+  }
+  move_robots(model_, w, record_.arrival_port.data());
+  const bool interleaved = model_.rules().interleaved;
+  for (std::size_t i = 0; i < k; ++i)
+    record_.arrival[i] =
+        interleaved ? Arrival::none : arrive(model_, w, static_cast<RobotId>(i), record_.arrival_port[i]);
+  // Groups by increasing vertex; robots in increasing id within each.
+  std::vector<RobotId> active;
+  for (std::size_t i = 0; i < k; ++i) {
+    state_[i] = State::idle;
+    if (L.status(w, i) == RobotStatus::active) active.push_back(static_cast<RobotId>(i));
+  }
+  std::stable_sort(active.begin(), active.end(),
+                   [&](RobotId a, RobotId b) { return L.vertex(w, a) < L.vertex(w, b); });
+  groups_.clear();
+  for (RobotId r : active) {
+    const Vertex v = L.vertex(w, r);
+    if (groups_.empty() || groups_.back().vertex != v) groups_.push_back(Group{v, {}, {}});
+    (record_.arrival[r] == Arrival::bounce ? groups_.back().bouncers : groups_.back().announcers).push_back(r);
+    state_[r] = State::acting;
+  }
+  record_.choices.clear();
+  has_turn_ = false;
+  in_step_ = true;
+}
+
+void Referee::turn(RobotId r) {
+  MRDFS_INVARIANT(in_step_ && r < state_.size() && state_[r] == State::acting,
+                  "a robot's turn comes once per step, only if it acts");
+  if (model_.rules().interleaved) {
+    MRDFS_INVARIANT(!has_turn_ || state_[turn_] == State::decided,
+                    "under interleaved a robot decides before the next one arrives");
+    record_.arrival[r] = arrive(model_, world_.data(), r, record_.arrival_port[r]);
+  }
+  state_[r] = State::turned;
+  turn_ = r;
+  has_turn_ = true;
+}
+
+bool Referee::allows(RobotId r, Port p) const {
+  MRDFS_INVARIANT(state_[r] == State::turned, "only a robot whose turn it is decides");
+  if (record_.arrival[r] == Arrival::bounce) return p == record_.arrival_port[r];
+  Port allowed[256];
+  const std::size_t n = allowed_ports(model_, world_.data(), r, allowed);
+  return std::find(allowed, allowed + n, p) != allowed + n;
+}
+
+std::optional<Departure> Referee::take(RobotId r, Port p) {
+  MRDFS_INVARIANT(state_[r] == State::turned, "only a robot whose turn it is decides");
+  const WorldLayout& L = model_.layout();
+  std::uint8_t* w = world_.data();
+  const Vertex v = L.vertex(w, r);
+  auto depart = [&](std::string allowed, std::string rule, std::string message) {
+    return Departure{L.time(w), r, v, describe_device(model_, w, v), std::move(allowed), std::move(rule),
+                     std::move(message)};
+  };
+  auto record = [&] {
+    if (record_.choices.empty() || record_.choices.back().vertex != v) record_.choices.push_back({v, {}, {}});
+    record_.choices.back().order.push_back(r);
+    record_.choices.back().ports.push_back(p);
+  };
+  if (record_.arrival[r] == Arrival::bounce) {
+    const Port back = record_.arrival_port[r];
+    if (p != back)
+      return depart(port_words(back) + " (straight back)",
+                    "a bounce goes straight back through the edge it came by (Algorithm 1 lines 2-3)",
+                    fmt::format("robot {} at vertex {} at t = {} bounced in through port {} (not the edge it "
+                                "last left by) and must go straight back through it, but {}",
+                                r, v, L.time(w), back,
+                                p == kNoPort ? std::string("terminated") : "took port " + std::to_string(p)));
+    if (model_.rules().interleaved) record();
+    state_[r] = State::decided;
+    return std::nullopt;
+  }
+  if (std::optional<std::string> refusal = check_announcement(model_, w, r, p)) {
+    Port allowed[256];
+    const std::size_t n = allowed_ports(model_, w, r, allowed);
+    return depart(allowed_words(model_, w, v, allowed, n), rule_broken(model_, w, r, p, allowed), *refusal);
+  }
+  announce(model_, w, r, p);
+  record();
+  state_[r] = State::decided;
+  return std::nullopt;
+}
+
+void Referee::end_step() {
+  MRDFS_INVARIANT(in_step_, "no step is in progress");
+  const WorldLayout& L = model_.layout();
+  for (std::size_t i = 0; i < state_.size(); ++i) {
+    MRDFS_INVARIANT(state_[i] == State::idle || state_[i] == State::decided, "a robot has not decided");
+    joint_move_[i] = L.status(world_.data(), i) == RobotStatus::active ? L.next_port(world_.data(), i) : kNoPort;
+  }
+  record_.time = L.time(world_.data());
+  pending_choices_ = record_.choices;
+  previous_behind_ = true;
+  copy_previous_ = false;
+  in_step_ = false;
+  ++steps_;
+}
+
+void Referee::restart_step() {
+  MRDFS_INVARIANT(in_step_, "no step is in progress");
+  world_ = previous_;
+  in_step_ = false;
+  begin_step();
+}
+
+void Referee::adopt(std::span<const std::uint8_t> successor) {
+  MRDFS_INVARIANT(in_step_ && successor.size() == world_.size(), "a successor of the world before the step");
+  std::copy(successor.begin(), successor.end(), world_.begin());
+  // The arrivals, for the record (they do not depend on the order).
+  World scratch = previous_;
+  std::vector<Arrival> arrivals(model_.robots());
+  move_and_arrive(model_, scratch.data(), arrival_scratch_.data(), arrivals.data());
+  record_.arrival = std::move(arrivals);
+  record_.choices.clear();
+  for (std::size_t i = 0; i < state_.size(); ++i)
+    if (state_[i] != State::idle) state_[i] = State::decided;
+  end_step();
+  copy_previous_ = true;
+}
+
+}  // namespace mrdfs
