@@ -13,3 +13,9 @@ mrdfs_test(checker_sweep_tests LABEL unit
 mrdfs_test(checker_live_tests LABEL unit
   SOURCES live_test.cpp
   LIBS mrdfs::checker mrdfs::model)
+mrdfs_test(checker_certify_tests LABEL unit
+  SOURCES certify_test.cpp
+  LIBS mrdfs::checker mrdfs::properties mrdfs::model)
+mrdfs_test(checker_certify_memory_tests LABEL unit
+  SOURCES certify_memory_test.cpp
+  LIBS mrdfs::checker mrdfs::model)

@@ -14,3 +14,8 @@ add_test(NAME cli.sample
          COMMAND ${Python3_EXECUTABLE} -m unittest -v sample_test
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli.sample PROPERTIES LABELS unit ENVIRONMENT "MRDFS=$<TARGET_FILE:mrdfs>")
+add_test(NAME cli.certify
+         COMMAND ${Python3_EXECUTABLE} -m unittest -v certify_test
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli.certify PROPERTIES LABELS unit
+                     ENVIRONMENT "MRDFS=$<TARGET_FILE:mrdfs>;MRDFS_SOURCE=${PROJECT_SOURCE_DIR}")

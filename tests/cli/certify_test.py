@@ -1,0 +1,384 @@
+"""End-to-end tests of `mrdfs certify` and `mrdfs replay` for issue 14
+("certification you can trust"): each class pins one class of bug that a
+user found by certifying an implementation nobody on this project wrote.
+
+  SelfContradictoryTraces  1: every field of a trace is checked (choices against moves, the end line)
+  Culprit                  2: certify, replay and live blame the same robot, with the device it saw
+  ProcessHygiene           3: no process of the implementation is left behind
+  Summary                  4: the summary says exactly what happened
+  BadUsage                 5: bad usage is exit 2, and a batch gives a verdict per trace
+  Protocol                 6: an answer nobody asked for is a protocol error, not a departure
+  LiveClaims               8: every claim in scope is evaluated on each conforming live run
+
+Item 7 (linear time) is tests/checker/certify_memory_test.cpp and bench/certify_bench.cpp.
+The misbehaving implementations are tests/cli/implementations/misbehaving.py.
+"""
+import json
+import os
+import shlex
+import signal
+import subprocess
+import sys
+import tempfile
+import unittest
+
+MRDFS = os.environ.get("MRDFS", "mrdfs")
+SOURCE = os.environ.get("MRDFS_SOURCE", os.path.join(os.path.dirname(__file__), "..", ".."))
+PYTHON = shlex.quote(sys.executable)  # not a pyenv shim on PATH, which can take seconds to start
+EXAMPLES = os.path.join(SOURCE, "examples", "python")
+MISBEHAVING = os.path.join(SOURCE, "tests", "cli", "implementations", "misbehaving.py")
+REFERENCE = PYTHON + " " + shlex.quote(os.path.join(EXAMPLES, "mrdfs_robots.py"))
+FAULTY = PYTHON + " " + shlex.quote(os.path.join(EXAMPLES, "mrdfs_robots_faulty.py"))
+
+
+def run(*args):
+    return subprocess.run([MRDFS, *args], capture_output=True, text=True, timeout=120)
+
+
+def write_trace(path, lines):
+    with open(path, "w") as f:
+        for line in lines:
+            f.write(json.dumps(line) + "\n")
+
+
+def header(vertices, edges, robots, variant="canonical"):
+    return {"format": "mrdfs-trace", "version": 1, "graph": {"vertices": vertices, "edges": edges, "root": 0},
+            "robots": robots, "rules": {"algorithm": 1, "variant": variant}}
+
+
+def simulate(directory, family, robots, *extra):
+    trace = os.path.join(directory, "t.jsonl")
+    r = run("simulate", "--family", family, "--robots", str(robots), "--trace", trace, "--no-table", *extra)
+    assert r.returncode == 0, r.stdout + r.stderr
+    with open(trace) as f:
+        return [json.loads(line) for line in f]
+
+
+def summary(stdout):
+    """The last line, which is the summary."""
+    return stdout.strip().splitlines()[-1]
+
+
+class SelfContradictoryTraces(unittest.TestCase):
+    def test_choices_that_give_other_moves_depart_in_certify_and_replay(self):
+        with tempfile.TemporaryDirectory() as d:
+            # Two executions of the star with k = 2 whose first steps differ: take the
+            # moves of one (no choices after t = 0) and the choices of the other at t = 0.
+            first = simulate(d, "star:n=3", 2)
+            swapped = [first[0], dict(first[1], moves=first[1]["moves"][::-1])]
+            for line in first[2:]:
+                line = dict(line)
+                line.pop("choices", None)
+                swapped.append(line)
+            # Without choices the swapped moves are another valid execution: it must conform.
+            plain = os.path.join(d, "plain.jsonl")
+            write_trace(plain, [swapped[0], {"t": 0, "moves": swapped[1]["moves"]}] + swapped[2:])
+            self.assertEqual(run("certify", plain).returncode, 0)
+            bad = os.path.join(d, "bad.jsonl")
+            write_trace(bad, swapped)
+            self.assertEqual(swapped[1]["choices"], [{"order": [0, 1], "ports": [0, 1], "vertex": 0}])
+            self.assertEqual(swapped[1]["moves"], [1, 0])
+            message = ("at t = 0 the recorded announcements give the joint move [0, 1], but the trace records "
+                       "[1, 0]: robot 0 at vertex 0 announced port 0, its move says port 1")
+            c = run("certify", bad)
+            self.assertEqual(c.returncode, 1, c.stdout + c.stderr)
+            self.assertIn("bad.jsonl:2: DEPARTS from the model at t = 0: " + message, c.stdout)
+            r = run("replay", bad)
+            self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+            self.assertIn("bad.jsonl:2: " + message, r.stderr)
+
+    def test_a_wrong_end_line_departs(self):
+        with tempfile.TemporaryDirectory() as d:
+            lines = simulate(d, "star:n=3", 2)
+            self.assertEqual(lines[-1], {"end": {"exploration_time": 4, "finish_times": [4, 4]}})
+            cases = [
+                ({"exploration_time": 5, "finish_times": [4, 4]},
+                 "the end line says exploration_time 5, but the last robot (robot 0) terminated at t = 4"),
+                ({"exploration_time": 4, "finish_times": [4, 3]},
+                 "the end line's finish_times [4, 3] say robot 1 finished at 3, but it terminated at t = 4"),
+            ]
+            for end, message in cases:
+                path = os.path.join(d, "end.jsonl")
+                write_trace(path, lines[:-1] + [{"end": end}])
+                c = run("certify", path)
+                self.assertEqual(c.returncode, 1, c.stdout)
+                self.assertIn(f"end.jsonl:{len(lines)}: DEPARTS from the model at t = 4: {message}", c.stdout)
+                r = run("replay", path)
+                self.assertEqual(r.returncode, 2, r.stderr)
+                self.assertIn(message, r.stderr)
+            # An end line before every robot has terminated.
+            early = os.path.join(d, "early.jsonl")
+            write_trace(early, lines[:3] + [lines[-1]])
+            c = run("certify", early)
+            self.assertEqual(c.returncode, 1, c.stdout)
+            self.assertIn("the end line says the execution is over, but robot 0 has not terminated", c.stdout)
+            # The right end line conforms.
+            good = os.path.join(d, "good.jsonl")
+            write_trace(good, lines)
+            self.assertEqual(run("certify", good).returncode, 0)
+
+    def test_a_malformed_end_line_is_a_read_error(self):
+        with tempfile.TemporaryDirectory() as d:
+            lines = simulate(d, "path:n=2", 1)
+            for end, message in [({"exploration_time": 4}, 'missing "finish_times"'),
+                                 ({"exploration_time": 4, "finish_times": [4, 4]}, "exactly 1 entries"),
+                                 ({"exploration_time": -1, "finish_times": [4]}, "non-negative integer")]:
+                path = os.path.join(d, "end.jsonl")
+                write_trace(path, lines[:-1] + [{"end": end}])
+                r = run("replay", path)
+                self.assertEqual(r.returncode, 2, r.stderr)
+                self.assertIn(message, r.stderr)
+
+
+class Culprit(unittest.TestCase):
+    """docs/certify.md: the culprit is the first robot, in the recorded or
+    world-chosen order, whose move is not allowed; all routes name it."""
+
+    def assertBlames(self, path, stdout_fragments, replay_fragment):
+        c = run("certify", path)
+        self.assertEqual(c.returncode, 1, c.stdout + c.stderr)
+        for fragment in stdout_fragments:
+            self.assertIn(fragment, c.stdout)
+        r = run("replay", path)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn(replay_fragment, r.stderr)
+
+    def test_canonical_with_choices_blames_the_first_violator(self):
+        with tempfile.TemporaryDirectory() as d:
+            star = header(4, [[0, 1], [0, 2], [0, 3]], 3)
+            message = ("robot 1 at vertex 0 at t = 0 took port 0 with 1 departure while port 1 (0 departures), "
+                       "port 2 (0 departures) were eligible: least-used rule, Algorithm 1 line 13")
+            device = ("device at vertex 0: port 0 (to 1): 1 departure; port 1 (to 2): 0 departures; port 2 (to 3): "
+                      "0 departures; robots that have been here: robot 0 (entered by none: root, last left by "
+                      "port 0) robot 1 (entered by none: root, last left by none yet) robot 2 (entered by none: "
+                      "root, last left by none yet)")
+            for name, step in [("choices", {"t": 0, "moves": [0, 0, 0],
+                                            "choices": [{"vertex": 0, "order": [0, 1, 2], "ports": [0, 0, 0]}]}),
+                               ("moves", {"t": 0, "moves": [0, 0, 0]})]:
+                path = os.path.join(d, name + ".jsonl")
+                write_trace(path, [star, step])
+                self.assertBlames(path, [message, device], "jsonl:2: " + message)
+            # In another recorded order, another robot is the first to break the rule.
+            path = os.path.join(d, "order.jsonl")
+            write_trace(path, [star, {"t": 0, "moves": [0, 0, 0],
+                                      "choices": [{"vertex": 0, "order": [2, 0, 1], "ports": [0, 0, 0]}]}])
+            self.assertBlames(path, ["robot 0 at vertex 0 at t = 0 took port 0 with 1 departure"],
+                              "robot 0 at vertex 0 at t = 0 took port 0 with 1 departure")
+
+    def test_interleaved_with_choices_blames_the_robot_that_breaks_the_rule_in_the_recorded_order(self):
+        # The 4-cycle 0-1-2-3-0, k = 2: the robots go round both ways and reach
+        # vertex 2 together at t = 2. Under interleaved, in the order [0, 1],
+        # robot 0 arrives first and must take port 1 (robot 1 has not yet
+        # entered by it); robot 1 then finds nothing eligible and must return by
+        # port 1, its entrance. The trace has robot 1 take port 0: robot 1 breaks
+        # the rule, with robot 1's own arrival and robot 0's announcement on the
+        # device, and robot 0's move is allowed.
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "interleaved.jsonl")
+            write_trace(path, [
+                header(4, [[0, 1], [1, 2], [2, 3], [3, 0]], 2, "interleaved"),
+                {"t": 0, "moves": [0, 1], "choices": [{"vertex": 0, "order": [0, 1], "ports": [0, 1]}]},
+                {"t": 1, "moves": [1, 0], "choices": [{"vertex": 1, "order": [0], "ports": [1]},
+                                                       {"vertex": 3, "order": [1], "ports": [0]}]},
+                {"t": 2, "moves": [1, 0], "choices": [{"vertex": 2, "order": [0, 1], "ports": [1, 0]}]},
+            ])
+            message = ("robot 1 at vertex 2 at t = 2 took port 0, but no edge is eligible there, so it must return "
+                       "by its original entrance edge, port 1 (Algorithm 1 line 15)")
+            device = ("device at vertex 2: port 0 (to 1): 0 departures, original entrance of robot 0; port 1 (to 3): "
+                      "1 departure, original entrance of robot 1; robots that have been here: robot 0 (entered by "
+                      "port 0, last left by port 1) robot 1 (entered by port 1, last left by none yet)")
+            self.assertBlames(path, [message, device], message)
+
+    def test_live_names_the_robot_that_trace_certification_names(self):
+        # The faulty example (highest eligible port) live, and the same run as a trace.
+        r = run("certify", "--exec", FAULTY, "trees:e=2,index=1", "--robots", "2")
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        message = ("robot 1 at vertex 0 at t = 0 took port 1 with 1 departure while port 0 (0 departures) was "
+                   "eligible: least-used rule, Algorithm 1 line 13")
+        self.assertIn("run 1 on trees:e=2,index=1 (k = 2): " + message, r.stdout)
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "faulty.jsonl")
+            write_trace(path, [header(3, [[0, 1], [0, 2]], 2),
+                               {"t": 0, "moves": [1, 1],
+                                "choices": [{"vertex": 0, "order": [0, 1], "ports": [1, 1]}]}])
+            c = run("certify", path)
+            self.assertEqual(c.returncode, 1)
+            self.assertIn(message, c.stdout)
+            live_device = [line for line in r.stdout.splitlines() if "device at vertex" in line]
+            trace_device = [line for line in c.stdout.splitlines() if "device at vertex" in line]
+            self.assertEqual(live_device, trace_device)
+
+
+def running(pid):
+    """True iff process pid exists and is not a zombie."""
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            state = f.read().rsplit(")", 1)[1].split()[0]
+    except (FileNotFoundError, ProcessLookupError):
+        return False
+    return state != "Z"
+
+
+class ProcessHygiene(unittest.TestCase):
+    def certify_and_collect(self, kind, *extra):
+        with tempfile.TemporaryDirectory() as d:
+            pidfile = os.path.join(d, "pids")
+            command = f"{PYTHON} {shlex.quote(MISBEHAVING)} {kind} {shlex.quote(pidfile)}"
+            r = run("certify", "--exec", command, "trees:e=1..2", "--robots", "1", *extra)
+            with open(pidfile) as f:
+                pids = [int(p) for p in f.read().split()]
+        self.addCleanup(lambda: [os.kill(p, signal.SIGKILL) for p in pids if running(p)])
+        return r, pids
+
+    def test_an_implementation_that_ignores_bye_leaves_nothing_behind(self):
+        r, pids = self.certify_and_collect("ignores-bye")
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertEqual(len(pids), 3)
+        self.assertEqual([p for p in pids if running(p)], [])
+
+    def test_an_implementation_that_hangs_leaves_nothing_behind(self):
+        r, pids = self.certify_and_collect("hangs", "--timeout", "1")
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertIn("no answer within 1 s while waiting for robot 0's decision at t = 0 in run 1", r.stdout)
+        self.assertEqual([p for p in pids if running(p)], [])
+
+
+class Summary(unittest.TestCase):
+    def test_a_single_run_that_departs(self):
+        r = run("certify", "--exec", FAULTY, "trees:e=2,index=1", "--robots", "2")
+        self.assertEqual(r.returncode, 1)
+        self.assertEqual(summary(r.stdout),
+                         "certify: mrdfs_robots_faulty.py (ignores least-used): DEPARTS in run 1 on "
+                         "trees:e=2,index=1 (k = 2), after 0 conforming instance x k checks (1 run, 0 steps, "
+                         "2 decisions)")
+
+    def test_no_run_when_hello_fails(self):
+        r = run("certify", "--exec", "echo 1", "trees:e=1")
+        self.assertEqual(r.returncode, 1)
+        self.assertEqual(summary(r.stdout), "certify: echo 1: FAILS before the first run (no instance was checked)")
+        self.assertNotIn("announcement order", r.stdout)
+
+    def test_one_step_and_one_run(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "one.jsonl")
+            write_trace(path, [header(1, [], 1), {"t": 0, "moves": [None]}])
+            c = run("certify", path)
+            self.assertEqual(c.returncode, 0, c.stdout)
+            self.assertIn("one.jsonl: conforms (1 step, k = 1, canonical)", c.stdout)
+            self.assertEqual(summary(c.stdout),
+                             "certify: 1 trace: 1 conforms, 0 depart, 0 incomplete, 0 unreadable; 1 step checked")
+        r = run("certify", "--exec", REFERENCE, "trees:e=1", "--robots", "1")
+        self.assertEqual(summary(r.stdout),
+                         "certify: mrdfs_robots.py (Python reference example): conforms on 1 instance x k check "
+                         "(1 run, 3 steps, 3 decisions); every announcement order tried")
+
+    def test_runs_capped_by_max_runs(self):
+        with tempfile.TemporaryDirectory() as d:
+            cert = os.path.join(d, "cert.json")
+            r = run("certify", "--exec", REFERENCE, "trees:e=1..2", "--robots", "1..2", "--max-runs", "2",
+                    "--json", cert)
+            self.assertEqual(r.returncode, 0, r.stdout)
+            with open(cert) as f:
+                c = json.load(f)
+            # k = 1 has one run per tree; trees with k = 2 have more orders than 2 runs.
+            self.assertEqual((c["checks"], c["checks_capped"]), (6, 3))
+            self.assertFalse(c["all_announcement_orders"])
+            self.assertTrue(summary(r.stdout).endswith(
+                "every announcement order tried on 3 of 6 checks; the other 3 stopped at --max-runs 2 with orders "
+                "left"), r.stdout)
+
+
+class BadUsage(unittest.TestCase):
+    def assertBad(self, r, *fragments):
+        self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+        for fragment in fragments:
+            self.assertIn(fragment, r.stderr)
+
+    def test_timeout_must_be_a_positive_finite_number(self):
+        for value in ["0", "-1", "nan", "inf", "-inf", "1e400", "ten"]:
+            self.assertBad(run("certify", "--exec", REFERENCE, "trees:e=1", f"--timeout={value}"),
+                           f"--timeout {value}: expected a positive number of seconds")
+        r = run("certify", "--exec", REFERENCE, "trees:e=1", "--timeout", "1e30")
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+
+    def test_an_empty_command(self):
+        for command in ["", "  "]:
+            self.assertBad(run("certify", "--exec", command, "trees:e=1"), "--exec: the command is empty")
+
+    def test_a_directory_is_not_a_trace(self):
+        with tempfile.TemporaryDirectory() as d:
+            self.assertBad(run("certify", d), d + ": is a directory, not a trace file")
+            self.assertBad(run("replay", d), d + ": is a directory, not a trace file")
+
+    def test_every_trace_of_a_batch_gets_its_verdict(self):
+        with tempfile.TemporaryDirectory() as d:
+            lines = simulate(d, "path:n=2", 1)
+            paths = {}
+            for name, content in [("good", lines), ("short", lines[:3]),
+                                  ("bad", lines[:2] + [dict(lines[2], moves=[None])] + lines[3:])]:
+                paths[name] = os.path.join(d, name + ".jsonl")
+                write_trace(paths[name], content)
+            paths["missing"] = os.path.join(d, "missing.jsonl")
+            # Precedence: departs (1), then unreadable (2), then incomplete (3).
+            for names, code, verdict in [(["good", "missing", "short"], 2, "unreadable"),
+                                         (["missing", "bad", "short"], 1, "departs"),
+                                         (["short", "good"], 3, "incomplete"),
+                                         (["good", "good"], 0, "conforms")]:
+                cert = os.path.join(d, "cert.json")
+                r = run("certify", *[paths[n] for n in names], "--json", cert)
+                self.assertEqual(r.returncode, code, names)
+                with open(cert) as f:
+                    c = json.load(f)
+                self.assertEqual(c["verdict"], verdict)
+                expected = {"good": "conforms", "short": "incomplete", "bad": "departs", "missing": "unreadable"}
+                self.assertEqual([t["verdict"] for t in c["traces"]], [expected[n] for n in names])
+            r = run("certify", paths["good"], paths["missing"])
+            self.assertIn("missing.jsonl: cannot read this file", r.stderr)
+            self.assertIn("good.jsonl: conforms", r.stdout)
+
+
+class Protocol(unittest.TestCase):
+    def test_an_answer_nobody_asked_for_is_a_protocol_error(self):
+        with tempfile.TemporaryDirectory() as d:
+            cert = os.path.join(d, "cert.json")
+            command = f"{PYTHON} {shlex.quote(MISBEHAVING)} extra-line"
+            r = run("certify", "--exec", command, "trees:e=1..3", "--robots", "1..2", "--json", cert)
+            self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+            self.assertIn("protocol error: it wrote a line nobody asked for", r.stdout)
+            self.assertIn("'{\"port\": ", r.stdout)
+            self.assertNotIn("DEPARTS", r.stdout)
+            with open(cert) as f:
+                c = json.load(f)
+            self.assertEqual(c["verdict"], "fails")
+            self.assertNotIn("departure", c)
+
+
+class LiveClaims(unittest.TestCase):
+    def test_every_claim_in_scope_is_evaluated_on_each_conforming_run(self):
+        # Lemma 3's statement, read literally, fails on the cherry with k = 1
+        # (README); lemma 1 holds there; theorem 3 is about k = 2 only.
+        with tempfile.TemporaryDirectory() as d:
+            cert = os.path.join(d, "cert.json")
+            r = run("certify", "--exec", REFERENCE, "trees:e=2,index=1", "--robots", "1..2", "--json", cert)
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)  # a finding about the paper, not a departure
+            with open(cert) as f:
+                c = json.load(f)
+            runs = c["runs"]
+            self.assertEqual(c["claims"]["lemma1"], {"runs": runs, "fails": 0, "verdict": "holds"})
+            statement = c["claims"]["lemma3-statement"]
+            self.assertEqual(statement["verdict"], "fails")
+            self.assertGreaterEqual(statement["fails"], 1)
+            self.assertIn("trees:e=2,index=1 (k = 1) run 1: vertex 0 is visited by j = 1 robots",
+                          statement["first_failure"])
+            self.assertLess(c["claims"]["theorem3"]["runs"], runs)
+            self.assertIn("claim lemma3-statement fails on", r.stdout)
+            # The same execution as a trace gets the same verdict.
+            lines = simulate(d, "trees:e=2,index=1", 1)
+            trace = os.path.join(d, "t.jsonl")
+            tc = run("certify", trace, "--json", cert)
+            with open(cert) as f:
+                self.assertEqual(json.load(f)["traces"][0]["claims"]["lemma3-statement"], "fails")
+
+
+if __name__ == "__main__":
+    unittest.main()
