@@ -12,7 +12,10 @@
 // must be one the counterpart allows. Both sets being equal at every reachable
 // pair of worlds, the execution sets are equal. Counting the successors costs
 // their number, which grows exponentially with k: the claims apply up to
-// kMaxEquivalenceRobots robots.
+// kMaxEquivalenceRobots robots. Every step also copies whole worlds (the
+// counterpart's, and each successor), so the claims apply up to
+// kMaxEquivalenceEdges edges: on one long execution (a certified trace of a
+// 10^4-edge path) they would make its evaluation quadratic.
 #pragma once
 
 #include <optional>
@@ -24,6 +27,7 @@
 namespace mrdfs::properties {
 
 inline constexpr std::size_t kMaxEquivalenceRobots = 6;
+inline constexpr std::size_t kMaxEquivalenceEdges = 1000;
 
 class ExecutionEquivalence final : public checker::Property {
  public:
@@ -36,7 +40,8 @@ class ExecutionEquivalence final : public checker::Property {
 
   std::string_view id() const override { return id_; }
   bool applies(const Model& model) const override {
-    return model.robots() <= kMaxEquivalenceRobots && counterpart_(model).has_value();
+    return model.robots() <= kMaxEquivalenceRobots && model.graph().edge_count() <= kMaxEquivalenceEdges &&
+           counterpart_(model).has_value();
   }
   bool observes_steps() const override { return true; }
   std::size_t shared_monitor_bytes(const Model& model) const override { return model.layout().robots_offset; }

@@ -12,6 +12,7 @@
 
 #include <map>
 #include <tuple>
+#include <vector>
 
 #include "claims.hpp"
 #include "mrdfs/model/bounds.hpp"
@@ -19,15 +20,29 @@
 namespace mrdfs::properties {
 namespace {
 
-// Returns the first (k', r') with k' <= k, r' <= r where the recursion and
-// the closed form differ, or nullopt if none does.
+// Returns the first (k', r') with k' <= k, r' <= r (k' first) where the
+// recursion and the closed form differ, or nullopt if none does. The model's
+// own recursion is computed once, level by level (O(k^2 r): a trace of a path
+// of 10^4 edges has r = 10^4); any other (the tests' broken ones) pair by pair.
 std::optional<std::pair<std::uint64_t, std::uint64_t>> first_difference(Lemma5Recursion recursion, std::uint64_t k,
                                                                          std::uint64_t r) {
+  auto differs = [](std::uint64_t kk, std::uint64_t rr, std::optional<std::uint64_t> f) {
+    std::optional<std::uint64_t> c = binomial(kk + rr, kk - 1);
+    return !f || !c || *f + kk != *c;
+  };
+  if (recursion != &lemma5_recursion) {
+    for (std::uint64_t kk = 1; kk <= k; ++kk)
+      for (std::uint64_t rr = 1; rr <= r; ++rr)
+        if (differs(kk, rr, recursion(kk, rr))) return std::pair{kk, rr};
+    return std::nullopt;
+  }
+  std::vector<std::uint64_t> first_radius(k + 1, 0);  // per k', the first r' that differs (0: none yet)
+  lemma5_recursion_levels(k, r, [&](std::uint64_t rr, std::span<const std::optional<std::uint64_t>> f) {
+    for (std::uint64_t kk = 1; kk <= k; ++kk)
+      if (first_radius[kk] == 0 && differs(kk, rr, f[kk])) first_radius[kk] = rr;
+  });
   for (std::uint64_t kk = 1; kk <= k; ++kk)
-    for (std::uint64_t rr = 1; rr <= r; ++rr) {
-      std::optional<std::uint64_t> f = recursion(kk, rr), c = binomial(kk + rr, kk - 1);
-      if (!f || !c || *f + kk != *c) return std::pair{kk, rr};
-    }
+    if (first_radius[kk] != 0) return std::pair{kk, first_radius[kk]};
   return std::nullopt;
 }
 

@@ -74,10 +74,13 @@ std::optional<Rational> theorem2_abstract_bound(std::uint64_t edges, std::uint64
   return Rational{*p, robots};
 }
 
-std::optional<std::uint64_t> lemma5_recursion(std::uint64_t robots, std::uint64_t radius) {
+void lemma5_recursion_levels(
+    std::uint64_t robots, std::uint64_t radius,
+    const std::function<void(std::uint64_t, std::span<const std::optional<std::uint64_t>>)>& visit) {
   // f[i] = f(i, level) for i = 0..k, one radius level at a time.
   std::vector<std::optional<std::uint64_t>> f(robots + 1);
   for (std::uint64_t i = 0; i <= robots; ++i) f[i] = binomial(i, 2);
+  if (radius >= 1) visit(1, f);
   for (std::uint64_t level = 2; level <= radius; ++level) {
     std::vector<std::optional<std::uint64_t>> next(robots + 1);
     for (std::uint64_t i = 1; i <= robots; ++i) {
@@ -91,8 +94,15 @@ std::optional<std::uint64_t> lemma5_recursion(std::uint64_t robots, std::uint64_
       next[i] = ok ? std::optional<std::uint64_t>(static_cast<std::uint64_t>(sum)) : std::nullopt;
     }
     f.swap(next);
+    visit(level, f);
   }
-  return f[robots];
+}
+
+std::optional<std::uint64_t> lemma5_recursion(std::uint64_t robots, std::uint64_t radius) {
+  std::optional<std::uint64_t> last;
+  lemma5_recursion_levels(robots, radius,
+                          [&](std::uint64_t, std::span<const std::optional<std::uint64_t>> f) { last = f[robots]; });
+  return last;
 }
 
 }  // namespace mrdfs

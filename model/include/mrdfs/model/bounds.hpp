@@ -5,7 +5,9 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
+#include <span>
 
 #include "mrdfs/model/uint128.hpp"
 
@@ -43,6 +45,13 @@ std::optional<Rational> theorem2_abstract_bound(std::uint64_t edges, std::uint64
 // f(k, r) = C(k, 2) + sum_{i=2..k} f(i, r-1). Requires k >= 1, r >= 1;
 // nullopt on overflow. (The lemma says it equals C(k+r, k-1) - k.)
 std::optional<std::uint64_t> lemma5_recursion(std::uint64_t robots, std::uint64_t radius);
+
+// The same recursion level by level: calls visit(r', f) for r' = 1..radius,
+// with f[i] = f(i, r') for i = 0..robots (nullopt on overflow), in
+// O(robots^2 radius) in all (lemma5_recursion(k, r) is the last f[k]).
+void lemma5_recursion_levels(
+    std::uint64_t robots, std::uint64_t radius,
+    const std::function<void(std::uint64_t radius, std::span<const std::optional<std::uint64_t>> f)>& visit);
 
 // Theorem 3 (k = 2): e + r.
 inline std::uint64_t theorem3_bound(std::uint64_t edges, std::uint64_t radius) { return edges + radius; }
