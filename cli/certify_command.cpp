@@ -39,6 +39,7 @@ struct CertifyOptions {
   std::string timeout_text = "10";
   std::string orders = "all";
   std::uint64_t seed = 1;
+  std::string claims = "all";  // the claims of the paper evaluated on each conforming execution
 };
 
 // Returns "1 step", "2 steps", ...
@@ -118,7 +119,7 @@ int run_live(const CertifyOptions& o) {
   const OrderSearch search = o.orders == "all" ? OrderSearch::all : OrderSearch::sample;
   Rules rules = parse_rules(o.variant, o.algorithm);
   generators::InstanceSource source = generators::InstanceSource::parse(o.traces);
-  const std::vector<const checker::Property*> claims = properties::properties_of(properties::parse_claims("all"));
+  const std::vector<const checker::Property*> claims = properties::properties_of(properties::parse_claims(o.claims));
   std::unique_ptr<SubprocessImplementation> started;
   std::optional<LiveResult> bad;
   try {
@@ -274,7 +275,7 @@ TraceVerdict certify_one(const std::string& path, std::span<const checker::Prope
     std::ifstream in(path);
     if (!in) throw InputError(path + ": cannot read this file");
     Trace trace = read_trace(in, path);
-    Model model(trace.header.graph, trace.header.robots, trace.header.rules);
+    Model model(std::move(trace.header.graph), trace.header.robots, trace.header.rules);  // the trace keeps its steps
     TraceCertificate c = certify_trace(model, trace, claims);
     v.steps = c.steps_checked;
     v.verdict = !c.conforms ? "departs" : c.complete ? "conforms" : "incomplete";
@@ -326,7 +327,7 @@ TraceVerdict certify_one(const std::string& path, std::span<const checker::Prope
 
 int run_certify(const CertifyOptions& o) {
   if (o.live) return run_live(o);
-  const std::vector<const checker::Property*> claims = properties::properties_of(properties::parse_claims("all"));
+  const std::vector<const checker::Property*> claims = properties::properties_of(properties::parse_claims(o.claims));
   nlohmann::json runs = nlohmann::json::array();
   std::map<std::string, std::size_t> count;
   std::size_t steps = 0;
@@ -404,6 +405,10 @@ void register_certify(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "With --exec --orders sample: the seed")->capture_default_str();
   cmd->add_option("--timeout", o->timeout_text, "With --exec: seconds to wait for each answer (a positive number)")
+      ->capture_default_str();
+  cmd->add_option("--claims", o->claims,
+                  "The claims of the paper evaluated on each conforming trace or run (a list, or all; see\n"
+                  "mrdfs claims). Each costs what it costs: certification itself is linear in the trace")
       ->capture_default_str();
   cmd->add_option("--implementation", o->implementation, "Name of the implementation, for the certificate")
       ->type_name("NAME");

@@ -30,7 +30,7 @@ int run_replay(const ReplayOptions& o) {
   std::ifstream in(o.trace);
   if (!in) throw InputError(o.trace + ": cannot read this file");
   Trace trace = read_trace(in, o.trace);
-  Model model(trace.header.graph, trace.header.robots, trace.header.rules);
+  Model model(std::move(trace.header.graph), trace.header.robots, trace.header.rules);  // the trace keeps its steps
   if (!o.dot_dir.empty()) make_directory(o.dot_dir);
 
   // A first pass verifies the whole trace, so that a trace that does not

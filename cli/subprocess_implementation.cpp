@@ -120,10 +120,13 @@ void SubprocessImplementation::stop() {
 
 void SubprocessImplementation::fail(const std::string& what) {
   std::string status;
-  if (pid_ > 1) {
+  // A child that closed its output is usually exiting: a moment for its status.
+  for (int i = 0; pid_ > 1 && i < 10 && status.empty(); ++i) {
     siginfo_t info{};
     if (::waitid(P_PID, static_cast<id_t>(pid_), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == pid_)
       status = exit_status(info);
+    else
+      ::usleep(10000);
   }
   stop();
   throw ImplementationFailure(fmt::format("implementation \"{}\": {}{}", command_, what, status));

@@ -74,7 +74,9 @@ struct Reader {
   }
   // A short rendering of a JSON value for messages (never the whole of a long line).
   static std::string shown(const json& j) {
-    std::string text = j.is_structured() ? std::string(j.is_array() ? "a list" : "an object") : j.dump();
+    std::string text = j.is_array()    ? fmt::format("a list of {}", j.size())
+                       : j.is_object() ? std::string("an object")
+                                       : j.dump();
     return text.size() > 40 ? text.substr(0, 37) + "..." : text;
   }
   const json& field(const json& j, const char* key, const char* expected) const {
@@ -119,7 +121,7 @@ Trace read_trace(std::istream& in, const std::string& source) {
     json j;
     try {
       j = json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, or out_of_range for a number past any double
       r.fail(fmt::format("not valid JSON ({})", e.what()));
     }
     if (!j.is_object()) r.fail("expected a JSON object on each line");
@@ -141,7 +143,8 @@ Trace read_trace(std::istream& in, const std::string& source) {
         r.fail(fmt::format("the graph is disconnected: {} vertices need at least {} edges, \"edges\" lists {}", n,
                            n - 1, list.size()));
       for (const json& e : list) {
-        if (!e.is_array() || e.size() != 2) r.fail(fmt::format("edge {} is not a [u, v] pair", Reader::shown(e)));
+        if (!e.is_array() || e.size() != 2)
+          r.fail(fmt::format("edge {} is not a [u, v] pair, got {}", edges.size() + 1, Reader::shown(e)));
         const std::uint64_t u = r.natural(e[0], "an edge endpoint"), v = r.natural(e[1], "an edge endpoint");
         if (u >= n || v >= n)
           r.fail(fmt::format("edge [{}, {}]: endpoint is not a vertex (expected 0..{})", u, v, n - 1));

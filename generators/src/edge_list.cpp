@@ -71,6 +71,12 @@ Graph read_edge_list(std::istream& in, const std::string& source) {
     edges.push_back(e);
   }
   if (in.bad()) throw InputError(source + ": read error");
+  // A connected graph on n vertices has at least n - 1 edges: saying so now
+  // spares building a graph of a million vertices to find it out.
+  if (vertex_count > edges.size() + 1)
+    throw InputError(source + ": the graph is disconnected: the vertices are 0.." + std::to_string(vertex_count - 1) +
+                     " (the largest number used), which needs at least " + std::to_string(vertex_count - 1) +
+                     " edges, and the file has " + std::to_string(edges.size()));
   return Graph::from_edges(vertex_count, std::move(edges), root.value_or(0), source);
 }
 

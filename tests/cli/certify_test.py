@@ -7,6 +7,7 @@ user found by certifying an implementation nobody on this project wrote.
   ProcessHygiene           3: no process of the implementation is left behind
   Summary                  4: the summary says exactly what happened
   BadUsage                 5: bad usage is exit 2, and a batch gives a verdict per trace
+  MalformedTraces          5: every malformed trace is bad input naming its line, never a crash
   Protocol                 6: an answer nobody asked for is a protocol error, not a departure
   LiveClaims               8: every claim in scope is evaluated on each conforming live run
 
@@ -335,6 +336,105 @@ class BadUsage(unittest.TestCase):
             r = run("certify", paths["good"], paths["missing"])
             self.assertIn("missing.jsonl: cannot read this file", r.stderr)
             self.assertIn("good.jsonl: conforms", r.stdout)
+
+
+# Malformed traces (docs/reliability.md): each is refused by the reader with
+# exit 2 and a message naming the line and what was expected, by replay and by
+# certify alike; none crashes, none is truncated into another trace.
+HEADER = header(3, [[0, 1], [0, 2]], 2)
+
+
+def with_header(**changes):
+    h = json.loads(json.dumps(HEADER))
+    for key, value in changes.items():
+        if key.startswith("graph_"):
+            h["graph"][key[6:]] = value
+        elif value is None:
+            h.pop(key)
+        else:
+            h[key] = value
+    return json.dumps(h) + "\n"
+
+
+STEP = '{"t": 0, "moves": [0, 1]}\n'
+END = '{"end": {"exploration_time": 4, "finish_times": [4, 4]}}\n'
+MALFORMED = [
+    ("", "empty trace (expected a header line)"),
+    (with_header() + '{"t": 0, "moves": [0\n', ":2: not valid JSON"),
+    ("[1, 2]\n", ":1: expected a JSON object on each line"),
+    ('{"version": 1}\n', ':1: the first line must be the header, with "format": "mrdfs-trace"'),
+    (with_header(format=1), ':1: "format" must be a string, got 1'),
+    (with_header(version=2), ":1: trace version 2 is not supported (this mrdfs reads version 1)"),
+    (with_header(version=-1), ':1: "version" must be a non-negative integer, got -1'),
+    (with_header(graph=None), ':1: missing "graph"'),
+    (with_header(graph=[1]), ':1: expected an object with "vertices" (the number of vertices), got a list of 1'),
+    (with_header(graph_vertices=0, graph_edges=[]), ":1: a graph needs at least one vertex"),
+    (with_header(graph_vertices=4294967297), ":1: the graph is disconnected: 4294967297 vertices need at least"),
+    (with_header(graph_edges=3), ':1: "edges" must be a list, got 3'),
+    (with_header(graph_edges=[[0, 1, 2], [0, 2]]), ":1: edge 1 is not a [u, v] pair, got a list of 3"),
+    (with_header(graph_edges=[[0, "1"], [0, 2]]), ':1: an edge endpoint must be a non-negative integer, got "1"'),
+    (with_header(graph_edges=[[0, 3], [0, 2]]), ":1: edge [0, 3]: endpoint is not a vertex (expected 0..2)"),
+    (with_header(graph_edges=[[0, 4294967297], [0, 2]]), ":1: edge [0, 4294967297]: endpoint is not a vertex"),
+    (with_header(graph_edges=[[0, 0], [0, 2]]), ":1: edge 1 (0 0): self-loop"),
+    (with_header(graph_edges=[[0, 1], [1, 0]]), ":1: edge 2 (1 0): repeated edge"),
+    (with_header(graph_vertices=4, graph_edges=[[0, 1], [0, 2], [1, 2]]),
+     ":1: the graph is disconnected: vertex 3 cannot be reached from root 0"),
+    (with_header(graph_vertices=256, graph_edges=[[0, v] for v in range(1, 256)]),
+     ":1: vertex 0 has degree 255; the model supports degree at most 254"),
+    (with_header(graph_root=3), ":1: root 3 is not a vertex (expected 0..2)"),
+    (with_header(robots=None), ':1: missing "robots"'),
+    (with_header(robots=0), ':1: "robots" must be between 1 and 254'),
+    (with_header(robots=255), ':1: "robots" must be between 1 and 254'),
+    (with_header(robots=1.5), ':1: "robots" must be a non-negative integer, got 1.5'),
+    (with_header(rules="canonical"), ':1: "rules" must be an object'),
+    (with_header(rules={"algorithm": 3}), ':1: "algorithm" must be 1 or 2'),
+    (with_header(rules={"variant": "fast"}), ':1: unknown rule variant "fast"'),
+    (with_header(rules={"variant": 1}), ':1: "variant" must be a string, got 1'),
+    (with_header(graph_edges=[[0, 1], [0, 2], [1, 2]], rules={"algorithm": 2}),
+     ':1: "algorithm": 2 is for trees only, and this graph is not a tree'),
+    (with_header(policy=3), ':1: "policy" must be a string, got 3'),
+    (with_header() + '{"moves": [0, 1]}\n', ':2: missing "t"'),
+    (with_header() + '{"t": "0", "moves": [0, 1]}\n', ':2: "t" must be a non-negative integer, got "0"'),
+    (with_header() + '{"t": 4294967296, "moves": [0, 1]}\n', ':2: "t" must be at most 4294967295, got 4294967296'),
+    (with_header() + '{"t": 1, "moves": [0, 1]}\n', ":2: the first step must be t = 0"),
+    (with_header() + STEP + '{"t": 2, "moves": [0, 0]}\n', ":3: step t = 2 follows t = 0 (expected t = 1)"),
+    (with_header() + '{"t": 0}\n', ':2: missing "moves"'),
+    (with_header() + '{"t": 0, "moves": 0}\n', ':2: "moves" must list exactly 2 entries, one per robot'),
+    (with_header() + '{"t": 0, "moves": [0]}\n', ':2: "moves" must list exactly 2 entries, one per robot'),
+    (with_header() + '{"t": 0, "moves": [0, true]}\n', ":2: a move must be a non-negative integer, got true"),
+    (with_header() + '{"t": 0, "moves": [0, -1]}\n', ":2: a move must be a non-negative integer, got -1"),
+    (with_header() + '{"t": 0, "moves": [0, 254]}\n', ":2: a move must be at most 253, got 254"),
+    (with_header() + '{"t": 0, "moves": [0, 1], "choices": {}}\n', ':2: "choices" must be a list, got an object'),
+    (with_header() + '{"t": 0, "moves": [0, 1], "choices": [1]}\n', ':2: expected an object with "vertex"'),
+    (with_header() + '{"t": 0, "moves": [0, 1], "choices": [{"vertex": 0, "ports": [0, 1]}]}\n',
+     ':2: missing "order"'),
+    (with_header() + '{"t": 0, "moves": [0, 1], "choices": [{"vertex": 3, "order": [0, 1], "ports": [0, 1]}]}\n',
+     ':2: "vertex" must be at most 2, got 3'),
+    (with_header() + '{"t": 0, "moves": [0, 1], "choices": [{"vertex": 0, "order": [0, 256], "ports": [0, 1]}]}\n',
+     ':2: a robot in "order" must be at most 1, got 256'),
+    (with_header() + '{"t": 0, "moves": [0, 1], "choices": [{"vertex": 0, "order": [0, 1], "ports": [0]}]}\n',
+     ':2: at vertex 0: "order" and "ports" differ in length'),
+    (with_header() + STEP + '{"end": {"exploration_time": 4}}\n', ':3: missing "finish_times"'),
+    (with_header() + STEP + '{"end": {"exploration_time": 4, "finish_times": [4]}}\n',
+     ':3: "finish_times" must list exactly 2 entries, one per robot'),
+    (with_header() + STEP + '{"end": {"exploration_time": 4294967296, "finish_times": [4, 4]}}\n',
+     ':3: "exploration_time" must be at most 4294967295'),
+    (with_header() + STEP + END + STEP, ':4: a line follows the "end" line'),
+    (with_header() + "[" * 100000 + "]" * 100000 + "\n", ":2: expected a JSON object on each line"),
+]
+
+
+class MalformedTraces(unittest.TestCase):
+    def test_every_malformed_trace_is_bad_input_naming_its_line(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "t.jsonl")
+            for text, message in MALFORMED:
+                with open(path, "w") as f:
+                    f.write(text)
+                for command in ("replay", "certify"):
+                    r = run(command, path)
+                    self.assertEqual(r.returncode, 2, f"{command}: {message}: {r.stdout}{r.stderr}")
+                    self.assertIn(path + message if message.startswith(":") else message, r.stderr, command)
 
 
 class Protocol(unittest.TestCase):

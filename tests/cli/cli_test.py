@@ -286,12 +286,19 @@ class CertifyLive(unittest.TestCase):
         cases = [
             ("sleep 30", "no answer within 1 s"),
             ("echo 1", "the first answer must be"),
-            (PYTHON + " -c 'print(\"{\\\"type\\\": \\\"hello\\\"}\", flush=True)'", "closed its output"),
+            # Says hello and exits: the next request finds its input closed, or its
+            # answer finds its output closed, whichever comes first.
+            (PYTHON + " -c 'print(\"{\\\"type\\\": \\\"hello\\\"}\", flush=True)'",
+             ("closed its output", "stopped reading its input")),
         ]
         for command, message in cases:
             r = run("certify", "--exec", command, "trees:e=1", "--robots", "1", "--timeout", "1")
             self.assertEqual(r.returncode, 1, command + ": " + r.stdout + r.stderr)
-            self.assertIn(message, r.stdout, command)
+            if isinstance(message, tuple):
+                self.assertTrue(any(m in r.stdout for m in message), r.stdout)
+                self.assertIn("(it exited with status 0)", r.stdout)
+            else:
+                self.assertIn(message, r.stdout, command)
 
 
 class Mutants(unittest.TestCase):
