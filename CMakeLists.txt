@@ -30,6 +30,25 @@ if(MRDFS_ASAN)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The ubsan preset: UBSan alone, with the float checks that -fsanitize=undefined
+# leaves out under GCC (a NaN or infinite time-out cast to an integer, say).
+option(MRDFS_UBSAN "Build with UBSan only (float-cast-overflow and float-divide-by-zero included)" OFF)
+if(MRDFS_UBSAN)
+  add_compile_options(-fsanitize=undefined,float-cast-overflow,float-divide-by-zero -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=undefined,float-cast-overflow,float-divide-by-zero)
+endif()
+
+# The fuzz preset (clang-14 and libFuzzer): every library instrumented for
+# coverage, with ASan and UBSan; tests/fuzz links the fuzzer into each target.
+# The GCC-only flags above are then ignored, quietly.
+option(MRDFS_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; the fuzz preset)" OFF)
+if(MRDFS_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -Wno-unknown-warning-option -Wno-ignored-optimization-argument)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 include(cmake/Dependencies.cmake)
 
 add_subdirectory(model)
