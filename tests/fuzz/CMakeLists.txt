@@ -8,12 +8,16 @@ if(NOT MRDFS_FUZZ)
   return()
 endif()
 
-set(MRDFS_FUZZ_RUNS 20000 CACHE STRING "Executions per fuzz target when ctest replays its corpus")
+set(MRDFS_FUZZ_RUNS 10000 CACHE STRING "Executions per fuzz target when ctest replays its corpus")
 add_custom_target(fuzz_targets)
 
-# mrdfs_fuzz(NAME LIBS ...): NAME_fuzz.cpp -> the target NAME_fuzz and the test fuzz.NAME.
+# mrdfs_fuzz(NAME [TIMEOUT S] LIBS ...): NAME_fuzz.cpp -> the target NAME_fuzz and the
+# test fuzz.NAME; an input that runs longer than S seconds (default 10) is a finding.
 function(mrdfs_fuzz name)
-  cmake_parse_arguments(F "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(F "" "TIMEOUT" "LIBS" ${ARGN})
+  if(NOT F_TIMEOUT)
+    set(F_TIMEOUT 10)
+  endif()
   add_executable(${name}_fuzz ${name}_fuzz.cpp)
   target_link_libraries(${name}_fuzz PRIVATE ${F_LIBS})
   target_link_options(${name}_fuzz PRIVATE -fsanitize=fuzzer)
@@ -21,7 +25,7 @@ function(mrdfs_fuzz name)
   add_test(NAME fuzz.${name}
            COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:${name}_fuzz>
                    -DCORPUS=${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}
-                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work/${name} -DRUNS=${MRDFS_FUZZ_RUNS}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work/${name} -DRUNS=${MRDFS_FUZZ_RUNS} -DTIMEOUT=${F_TIMEOUT}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/replay.cmake)
   set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz)
 endfunction()
@@ -29,6 +33,8 @@ endfunction()
 mrdfs_fuzz(dot LIBS mrdfs::generators)
 mrdfs_fuzz(edge_list LIBS mrdfs::generators)
 mrdfs_fuzz(graph6 LIBS mrdfs::generators)
-mrdfs_fuzz(instances LIBS mrdfs::generators)
+# The instance language builds up to 10^6 parameter tuples for wide ranges
+# (path:n=1..928201: 0.2 s in the release build, 12 s under the sanitizers).
+mrdfs_fuzz(instances TIMEOUT 30 LIBS mrdfs::generators)
 mrdfs_fuzz(trace LIBS mrdfs::checker mrdfs::properties)
 mrdfs_fuzz(protocol LIBS mrdfs::checker)

@@ -8,8 +8,11 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstdio>
+#include <optional>
+#include <sstream>
 #include <string>
 
+#include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/graph.hpp"
 
 namespace mrdfs::fuzz {
@@ -25,7 +28,22 @@ inline void require(bool holds, const char* what) {
   std::abort();
 }
 
-// Returns true iff a and b are the same rooted graph with the same ports.
-inline bool same_graph(const Graph& a, const Graph& b) { return a == b; }
+// The graph readers' rule: read(text) returns a graph or throws InputError,
+// and a graph it returns reads back `same` after write.
+template <class Read, class Write, class Same>
+int round_trip(const std::string& text, Read read, Write write, Same same) {
+  std::optional<Graph> g;
+  try {
+    std::istringstream in(text);
+    g = read(in, "fuzz");
+  } catch (const InputError&) {
+    return 0;
+  }
+  std::ostringstream out;
+  write(out, *g);
+  std::istringstream again(out.str());
+  require(same(read(again, "written"), *g), "a graph written does not read back the same");
+  return 0;
+}
 
 }  // namespace mrdfs::fuzz

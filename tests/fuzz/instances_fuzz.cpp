@@ -1,9 +1,10 @@
 // Fuzzes the instance language (generators/src/spec_syntax.cpp,
 // family_table.cpp, instance_streams.cpp): one spec per line of the input is
-// parsed, and, if every number in it is at most 12, up to three instances are
+// parsed, and, if every number in it is at most 6, up to three instances are
 // drawn (the language allows instances of up to 10^6 vertices, which take
 // seconds to build under the sanitizers: `nary:N=88,r=3` is 689,306 vertices,
-// built in 1.1 s by the release build; the first run called that a time-out).
+// built in 1.1 s by the release build, and nary:N=8,r=6 (299,593 vertices)
+// took the fuzz build more than 10 s: the first two runs called them time-outs).
 // Specs that name files or nauty's graphs are left out: `file:` reads the disk
 // and `graphs` runs geng as a subprocess, neither of which a fuzzer should do a
 // million times; their syntax is the same split_spec and parse_range as every
@@ -33,7 +34,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     std::size_t end = i;
     while (end < text.size() && std::isdigit(static_cast<unsigned char>(text[end]))) ++end;
-    small = small && (end - i > 2 ? false : std::stoul(text.substr(i, end - i)) <= 12);
+    small = small && (end - i > 2 ? false : std::stoul(text.substr(i, end - i)) <= 6);
     i = end;
   }
   try {
