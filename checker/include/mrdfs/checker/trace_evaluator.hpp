@@ -14,9 +14,12 @@
 // anything malformed into a read error.
 //
 // Each kind of line is one method that brings the one Referee (referee.hpp)
-// forward; the checks of a robot's decision live there. Trace format v2
-// (one event per line, for asynchronous robots) adds a method beside step()
-// for its event line, made of the same Referee decisions.
+// forward; the checks of a robot's decision (Referee::take: the rule broken,
+// the culprit, the device it saw) live there, not here. Trace format v2 (one
+// event per line, for asynchronous robots; issue 12) adds an event() method
+// beside step(): a choose event is one Referee::take, and an arrive event
+// needs the referee to move and arrive one robot (the model's move and
+// arrive for one robot) where begin_step() moves them all.
 #pragma once
 
 #include <cstdint>
