@@ -11,13 +11,18 @@ endif()
 set(MRDFS_FUZZ_RUNS 10000 CACHE STRING "Executions per fuzz target when ctest replays its corpus")
 add_custom_target(fuzz_targets)
 
-# mrdfs_fuzz(NAME [TIMEOUT S] LIBS ...): NAME_fuzz.cpp -> the target NAME_fuzz and the
-# test fuzz.NAME; an input that runs longer than S seconds (default 10) is a finding.
+# mrdfs_fuzz(NAME [TIMEOUT S] LIBS ...): NAME_fuzz.cpp and the seeds in corpus/NAME/ ->
+# the target NAME_fuzz and the test fuzz.NAME; an input that runs longer than S seconds
+# (default 10) is a finding. NAME_fuzz.timeout tells scripts/fuzz the same S.
 function(mrdfs_fuzz name)
   cmake_parse_arguments(F "" "TIMEOUT" "LIBS" ${ARGN})
   if(NOT F_TIMEOUT)
     set(F_TIMEOUT 10)
   endif()
+  if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+    message(FATAL_ERROR "fuzz target ${name}: put its seed inputs in tests/fuzz/corpus/${name}/")
+  endif()
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${name}_fuzz.timeout "${F_TIMEOUT}\n")
   add_executable(${name}_fuzz ${name}_fuzz.cpp)
   target_link_libraries(${name}_fuzz PRIVATE ${F_LIBS})
   target_link_options(${name}_fuzz PRIVATE -fsanitize=fuzzer)
