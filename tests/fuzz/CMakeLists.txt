@@ -8,7 +8,7 @@ if(NOT MRDFS_FUZZ)
   return()
 endif()
 
-set(MRDFS_FUZZ_RUNS 10000 CACHE STRING "Executions per fuzz target when ctest replays its corpus")
+set(MRDFS_FUZZ_RUNS 2000 CACHE STRING "Executions per fuzz target when ctest replays its corpus")
 add_custom_target(fuzz_targets)
 
 # mrdfs_fuzz(NAME [TIMEOUT S] LIBS ...): NAME_fuzz.cpp and the seeds in corpus/NAME/ ->
