@@ -362,6 +362,9 @@ MALFORMED = [
     ("", "empty trace (expected a header line)"),
     (with_header() + '{"t": 0, "moves": [0\n', ":2: not valid JSON"),
     ("[1, 2]\n", ":1: expected a JSON object on each line"),
+    # The fuzzer's first trace finding: nlohmann_json throws out_of_range, not parse_error, for this.
+    (with_header() + '{"t": 0, "moves": [0, 1e400]}\n',
+     ":2: not valid JSON ([json.exception.out_of_range.406] number overflow parsing '1e400')"),
     ('{"version": 1}\n', ':1: the first line must be the header, with "format": "mrdfs-trace"'),
     (with_header(format=1), ':1: "format" must be a string, got 1'),
     (with_header(version=2), ":1: trace version 2 is not supported (this mrdfs reads version 1)"),

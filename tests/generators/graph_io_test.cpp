@@ -169,6 +169,11 @@ TEST_F(GraphFileTest, BadEdgeListsNameTheLine) {
   EXPECT_THAT(error_of(write("twice.edges", "0 1\n1 2\n2 1\n")), HasSubstr("twice.edges:3: repeated edge 2 1"));
   EXPECT_THAT(error_of(write("huge.edges", "0 4000000000\n")), HasSubstr("huge.edges:1: vertex 4000000000 is too large"));
   EXPECT_THAT(error_of(write("apart.edges", "0 1\n2 3\n")), HasSubstr("apart.edges: the graph is disconnected"));
+  // One edge to vertex 999999 once built a graph of a million vertices before it said
+  // so (slow under the fuzzer's sanitizers); the count of edges says it at once.
+  EXPECT_THAT(error_of(write("sparse.edges", "0 999999\n")),
+              HasSubstr("sparse.edges: the graph is disconnected: the vertices are 0..999999 (the largest number "
+                        "used), which needs at least 999999 edges, and the file has 1"));
   EXPECT_THAT(error_of(write("noroot.edges", "root 5\n0 1\n")), HasSubstr("noroot.edges: root 5 is not a vertex"));
   EXPECT_THAT(error_of(::testing::TempDir() + "/missing.edges"), HasSubstr("missing.edges: cannot open the graph file"));
   EXPECT_THAT(error_of(write("bad.g6", "B!\n")), HasSubstr("bad.g6:1: not graph6: byte '!'"));
