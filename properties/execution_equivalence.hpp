@@ -22,6 +22,10 @@
 // bytes, robot i's block in robot i's bytes, so it is renamed with the
 // robots). Counting successors in exact mode costs their number, which grows
 // exponentially with k: the claims apply up to kMaxEquivalenceRobots robots.
+// Every step also copies whole worlds (the counterpart's, and each successor),
+// so the claims apply up to kMaxEquivalenceEdges edges: on one long execution
+// (a certified trace of a 10^4-edge path) they would make its evaluation
+// quadratic.
 #pragma once
 
 #include <optional>
@@ -33,6 +37,7 @@
 namespace mrdfs::properties {
 
 inline constexpr std::size_t kMaxEquivalenceRobots = 6;
+inline constexpr std::size_t kMaxEquivalenceEdges = 1000;
 
 class ExecutionEquivalence final : public checker::Property {
  public:
@@ -45,7 +50,8 @@ class ExecutionEquivalence final : public checker::Property {
 
   std::string_view id() const override { return id_; }
   bool applies(const Model& model) const override {
-    return model.robots() <= kMaxEquivalenceRobots && model.rules().timed() && model.rules().crash == 0 &&
+    return model.robots() <= kMaxEquivalenceRobots && model.graph().edge_count() <= kMaxEquivalenceEdges &&
+           model.rules().timed() && model.rules().crash == 0 &&
            counterpart_(model).has_value();
   }
   std::string not_applicable_reason(const Model& model) const override;

@@ -22,3 +22,9 @@ mrdfs_test(checker_reductions_tests LABEL exhaustive
 mrdfs_test(checker_report_reader_tests LABEL unit
   SOURCES report_reader_test.cpp
   LIBS mrdfs::checker mrdfs::properties mrdfs::model)
+mrdfs_test(checker_certify_tests LABEL unit
+  SOURCES certify_test.cpp
+  LIBS mrdfs::checker mrdfs::properties mrdfs::model)
+mrdfs_test(checker_certify_memory_tests LABEL unit
+  SOURCES certify_memory_test.cpp
+  LIBS mrdfs::checker mrdfs::model)

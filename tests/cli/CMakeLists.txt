@@ -26,3 +26,8 @@ if(MRDFS_MPI AND MPIEXEC_EXECUTABLE)
   set_tests_properties(cli.mpi PROPERTIES LABELS unit
                        ENVIRONMENT "MRDFS=$<TARGET_FILE:mrdfs>;MPIEXEC=${MPIEXEC_EXECUTABLE}")
 endif()
+add_test(NAME cli.certify
+         COMMAND ${Python3_EXECUTABLE} -m unittest -v certify_test
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli.certify PROPERTIES LABELS unit
+                     ENVIRONMENT "MRDFS=$<TARGET_FILE:mrdfs>;MRDFS_SOURCE=${PROJECT_SOURCE_DIR}")
