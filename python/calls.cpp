@@ -104,17 +104,21 @@ Execution simulate(const std::string& instance, std::size_t robots, const std::s
 Execution replay(const std::string& text, const std::string& source) {
   Trace trace = read_trace_text(text, source);
   Model model(trace.header.graph, trace.header.robots, trace.header.rules);
-  Replay replayed = replay_trace(model, trace, source);
   EdgeUsage usage(model);
-  std::uint64_t moves = 0;
-  for (const StepRecord& record : replayed.records) moves += usage.add(record);
+  std::uint64_t moves = 0, records = 0;
+  std::vector<std::vector<Vertex>> positions;
+  const Replay replayed = replay_trace(model, trace, source, [&](const StepRecord& record, const std::uint8_t* world) {
+    moves += usage.add(record);
+    ++records;
+    positions.push_back(positions_of(model, world));
+  });
   // The first record is genesis (the announcements at time 0), not a step of time.
-  const std::uint64_t steps = replayed.records.empty() ? 0 : replayed.records.size() - 1;
-  World last = replayed.worlds.empty() ? model.genesis() : replayed.worlds.back();
+  const std::uint64_t steps = records == 0 ? 0 : records - 1;
+  const World last = records == 0 ? model.genesis() : replayed.last;
   Execution x = execution_of(model, summarize(model, last.data(), usage, moves, steps));
   x.instance = source;
   x.policy = trace.header.policy;
-  for (const World& w : replayed.worlds) x.positions.push_back(positions_of(model, w.data()));
+  x.positions = std::move(positions);
   x.trace = text;
   return x;
 }
@@ -122,7 +126,10 @@ Execution replay(const std::string& text, const std::string& source) {
 TraceVerdict certify_trace(const std::string& text, const std::string& source) {
   Trace trace = read_trace_text(text, source);
   Model model(trace.header.graph, trace.header.robots, trace.header.rules);
-  TraceCertificate c = mrdfs::certify_trace(model, trace);
+  // The paper's claims on a conforming execution: findings about the paper,
+  // not about the implementation, so they do not change the verdict.
+  const auto properties = properties::properties_of(properties::parse_claims("all"));
+  TraceCertificate c = mrdfs::certify_trace(model, trace, properties);
   TraceVerdict v;
   v.source = source;
   v.verdict = !c.conforms ? "departs" : c.complete ? "conforms" : "incomplete";
@@ -131,14 +138,9 @@ TraceVerdict certify_trace(const std::string& text, const std::string& source) {
   v.robots = model.robots();
   v.steps_checked = c.steps_checked;
   if (c.departure) v.departure = departure_of(*c.departure, source, model.robots(), 0);
-  if (c.conforms) {
-    // The paper's claims on this execution: findings about the paper, not
-    // about the implementation, so they do not change the verdict.
-    auto chosen = properties::parse_claims("all");
-    for (const ClaimOnExecution& r : check_claims_on_execution(model, trace, c, properties::properties_of(chosen))) {
-      v.claims[r.id] = std::string(checker::verdict_name(r.verdict));
-      if (r.verdict == checker::Verdict::fails) v.explanations[r.id] = r.explanation;
-    }
+  for (const checker::ExecutionVerdict& r : c.claims) {
+    v.claims[r.id] = std::string(checker::verdict_name(r.verdict));
+    if (r.verdict == checker::Verdict::fails) v.explanations[r.id] = r.explanation;
   }
   return v;
 }

@@ -45,6 +45,7 @@ def test_the_faulty_copy_is_rejected_where_it_breaks_the_least_used_rule():
     # Two robots at the root of the tree with two leaves: robot 0 has taken
     # port 1, so port 0 has fewer departures, but robot 1 takes port 1 again.
     assert (d.instance, d.robots, d.time, d.robot, d.vertex) == ("trees:e=2,index=1", 2, 0, 1, 0)
-    assert d.allowed == "port 0"
-    assert d.rule == ("robot 1 at vertex 0 at t = 0 took port 1 with 1 departure while port 0 (0 departures) "
-                      "was eligible: least-used rule, Algorithm 1 line 13")
+    assert d.allowed == "port 0 (0 departures)"
+    assert d.rule == "least-used rule, Algorithm 1 line 13"
+    assert d.message == ("robot 1 at vertex 0 at t = 0 took port 1 with 1 departure while port 0 (0 departures) "
+                         "was eligible: least-used rule, Algorithm 1 line 13")

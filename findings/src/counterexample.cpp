@@ -62,7 +62,7 @@ std::string edges_text(const Graph& g) {
 
 ReplayedCounterexample replay_counterexample(const nlohmann::json& cx, const std::string& claim) {
   const std::string source = source_of(cx, claim);
-  ReplayedCounterexample out{counterexample_model(cx, source), {}};
+  ReplayedCounterexample out{counterexample_model(cx, source), {}, {}, {}};
   Trace trace;
   const nlohmann::json& moves = cx.at("joint_moves");
   for (std::size_t t = 0; t < moves.size(); ++t) {
@@ -78,13 +78,16 @@ ReplayedCounterexample replay_counterexample(const nlohmann::json& cx, const std
     }
     trace.steps.push_back(std::move(step));
   }
-  out.replay = replay_trace(out.model, trace, source);
+  out.replay = replay_trace(out.model, trace, source, [&](const StepRecord& record, const std::uint8_t* world) {
+    out.records.push_back(record);
+    out.worlds.emplace_back(world, world + out.model.layout().bytes);
+  });
   return out;
 }
 
 std::string counterexample_dot(const nlohmann::json& cx, const std::string& claim) {
   ReplayedCounterexample r = replay_counterexample(cx, claim);
-  const World last = r.replay.worlds.empty() ? r.model.genesis() : r.replay.worlds.back();
+  const World last = r.worlds.empty() ? r.model.genesis() : r.worlds.back();
   std::ostringstream out;
   write_world_dot(out, r.model, last.data(),
                   fmt::format("{} fails on {}, k = {}, {}, t = {}", claim, cx.at("instance").get<std::string>(),

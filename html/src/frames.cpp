@@ -71,13 +71,14 @@ Frame world_frame(const Model& model, const std::uint8_t* w) {
   return f;
 }
 
-std::vector<Frame> synchronous_frames(const Model& model, const Replay& replay) {
+std::vector<Frame> synchronous_frames(const Model& model, std::span<const StepRecord> records,
+                                      std::span<const World> worlds) {
   const Graph& g = model.graph();
   const WorldLayout& L = model.layout();
   std::vector<Frame> frames;
-  for (std::size_t t = 0; t < replay.worlds.size(); ++t) {
-    const std::uint8_t* w = replay.worlds[t].data();
-    const StepRecord& record = replay.records[t];
+  for (std::size_t t = 0; t < worlds.size(); ++t) {
+    const std::uint8_t* w = worlds[t].data();
+    const StepRecord& record = records[t];
     Frame f = world_frame(model, w);
     std::string event;
     auto add = [&](const std::string& s) { event += (event.empty() ? "" : "; ") + s; };
@@ -122,7 +123,7 @@ Animation animate_counterexample(const nlohmann::json& claim) {
     }
   }
   a.layout = layout_graph(g);
-  a.frames = synchronous_frames(model, replayed.replay);
+  a.frames = synchronous_frames(model, replayed.records, replayed.worlds);
   if (a.frames.empty()) {
     const World genesis = model.genesis();
     a.frames.push_back(world_frame(model, genesis.data()));

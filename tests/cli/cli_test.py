@@ -504,7 +504,8 @@ class Report(unittest.TestCase):
                 json.dump(report, f)
             r = run("report", bad, "--html", out)
             self.assertEqual(r.returncode, 2, r.stderr)
-            self.assertIn("counterexample of lemma2 on graphs:n=5,index=46: step t = 3", r.stderr)
+            self.assertIn("counterexample of lemma2 on graphs:n=5,index=46", r.stderr)
+            self.assertIn("at t = 3 took port 0, which is not eligible", r.stderr)
             self.assertEqual(sorted(os.listdir(d)), ["bad.json"])
 
 

@@ -12,12 +12,12 @@ namespace {
 
 TEST(Counterexample, TheStarIsExploredOutAndBackTwice) {
   const ReplayedCounterexample r = replay_counterexample(test::star_counterexample(), "lemma3-statement");
-  ASSERT_EQ(r.replay.worlds.size(), 5u);
+  ASSERT_EQ(r.worlds.size(), 5u);
   const WorldLayout& L = r.model.layout();
   const std::vector<Vertex> at = {0, 1, 0, 2, 0};  // port 0 leads to 1, port 1 to 2
-  for (std::size_t t = 0; t < at.size(); ++t) EXPECT_EQ(L.vertex(r.replay.worlds[t].data(), 0), at[t]) << "t = " << t;
+  for (std::size_t t = 0; t < at.size(); ++t) EXPECT_EQ(L.vertex(r.worlds[t].data(), 0), at[t]) << "t = " << t;
   EXPECT_TRUE(r.replay.complete);
-  EXPECT_EQ(r.model.exploration_time(r.replay.worlds.back().data()), 4u);
+  EXPECT_EQ(r.model.exploration_time(r.worlds.back().data()), 4u);
   EXPECT_EQ(edges_text(r.model.graph()), "3 vertices, root 0, edges 0-1, 0-2");
 }
 
@@ -26,7 +26,7 @@ TEST(Counterexample, TheRecordedGraphIsUsedBeforeTheSpec) {
   // The same star with its edges listed the other way round: port 0 of the root now leads to 2.
   cx["graph"] = nlohmann::json::parse(R"({"vertices": 3, "edges": [[0, 2], [0, 1]], "root": 0})");
   const ReplayedCounterexample r = replay_counterexample(cx, "lemma3-statement");
-  EXPECT_EQ(r.model.layout().vertex(r.replay.worlds[1].data(), 0), 2u);
+  EXPECT_EQ(r.model.layout().vertex(r.worlds[1].data(), 0), 2u);
   cx["graph"]["edges"] = nlohmann::json::parse("[[0, 2], [0]]");
   EXPECT_THROW(counterexample_graph(cx, "report.json"), InputError);
 }
@@ -38,9 +38,9 @@ TEST(Counterexample, AJointMoveTheModelForbidsNamesTheStep) {
     replay_counterexample(cx, "lemma3-statement");
     FAIL() << "a forbidden joint move replayed";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("counterexample of lemma3-statement on trees:e=2,index=1: step t = 2"),
-              std::string::npos)
-        << e.what();
+    const std::string what = e.what();
+    EXPECT_NE(what.find("counterexample of lemma3-statement on trees:e=2,index=1"), std::string::npos) << what;
+    EXPECT_NE(what.find("robot 0 at vertex 0 at t = 2 took port 0, which is not eligible"), std::string::npos) << what;
   }
   cx = test::star_counterexample();
   cx["variant"] = "bogus";
@@ -54,12 +54,12 @@ TEST(Counterexample, EveryCommittedFindingReplaysToItsTime) {
     const nlohmann::json& cx = c["smallest_counterexample"];
     if (cx.is_null()) continue;
     const ReplayedCounterexample x = replay_counterexample(cx, c["id"]);
-    EXPECT_EQ(x.model.layout().time(x.replay.worlds.back().data()), cx["time"].get<std::uint32_t>()) << c["id"];
+    EXPECT_EQ(x.model.layout().time(x.worlds.back().data()), cx["time"].get<std::uint32_t>()) << c["id"];
     ++replayed;
     if (c["id"] == "lemma2") {
       // "the robots finish at different times: robot 0 at 10, robot 1 at 12"
-      EXPECT_EQ(x.model.layout().finish_time(x.replay.worlds.back().data(), 0), 10u);
-      EXPECT_EQ(x.model.layout().finish_time(x.replay.worlds.back().data(), 1), 12u);
+      EXPECT_EQ(x.model.layout().finish_time(x.worlds.back().data(), 0), 10u);
+      EXPECT_EQ(x.model.layout().finish_time(x.worlds.back().data(), 1), 12u);
     }
   }
   EXPECT_EQ(replayed, 3u);  // lemma2, lemma3-statement, nary-symmetry

@@ -80,7 +80,7 @@ class TestReplayAndCertifyTrace:
         c = mrdfs.certify_trace(trace_of([0], [0], [None]))
         assert c.verdict == "departs" and not c.conforms
         d = c.departure
-        assert (d.time, d.robot, d.vertex, d.allowed) == (1, 0, 1, "an eligible edge: port 1")
+        assert (d.time, d.robot, d.vertex, d.allowed) == (1, 0, 1, "port 1 (0 departures)")
         with pytest.raises(mrdfs.InputError, match="t = 1"):
             mrdfs.replay(trace_of([0], [0], [None]))
 
@@ -203,8 +203,10 @@ class TestCertify:
         assert c.verdict == "departs" and c.checks == 1
         d = c.departure
         assert (d.instance, d.robots, d.run, d.time, d.robot, d.vertex, d.allowed) == ("path:n=1", 1, 1, 0, 0, 0,
-                                                                                      "port 0")
-        assert d.message.startswith("run 1 on path:n=1 (k = 1): t = 0: robot 0 at vertex 0 answered terminate")
+                                                                                      "port 0 (0 departures)")
+        # The referee's sentence, the same as certify of a trace and replay give.
+        assert d.message == ("robot 0 at vertex 0 at t = 0 terminated while port 0 (0 departures) was eligible: "
+                             "Algorithm 1 line 13")
 
     def test_keyboard_interrupt_is_not_the_robots_failure(self):
         class Interrupted:

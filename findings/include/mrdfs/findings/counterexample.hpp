@@ -24,7 +24,11 @@ std::string edges_text(const Graph& graph);
 // A counterexample and its execution through the model.
 struct ReplayedCounterexample {
   Model model;
-  Replay replay;  // replay.worlds[t]: the world after the announcements at time t
+  Replay replay;
+  // Per step line (the announcements at time t = 0, 1, ...): its record and
+  // the world after it, as the replay observed them.
+  std::vector<StepRecord> records;
+  std::vector<World> worlds;
 };
 
 // Replays the joint moves of a report's counterexample of `claim`, checking

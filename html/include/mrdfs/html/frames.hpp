@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -72,7 +73,8 @@ struct Frame {
 
 // Returns one frame per world of a synchronous replay: frame t is the world
 // after the announcements at time t (replay.worlds[t]).
-std::vector<Frame> synchronous_frames(const Model& model, const Replay& replay);
+std::vector<Frame> synchronous_frames(const Model& model, std::span<const StepRecord> records,
+                                      std::span<const World> worlds);
 
 // Returns the frame of `world` with no event (robots at vertices).
 Frame world_frame(const Model& model, const std::uint8_t* world);
