@@ -19,7 +19,7 @@ run() {  # label, then the arguments of mrdfs verify
   local out; out=$(mktemp)
   local rc=0
   /usr/bin/time -f '%e %M' -o "$out.time" "$mrdfs" verify "$@" --json "$out.json" >"$out" 2>&1 || rc=$?
-  read -r seconds kb <"$out.time"
+  read -r seconds kb < <(tail -1 "$out.time")  # GNU time prefixes a line on a non-zero exit
   local states; states=$(grep -oE '[0-9]+ states' "$out" | tail -1 | cut -d' ' -f1)
   printf '| `%s` | %s | %s s | %.2f GB | exit %s |\n' "$label" "${states:-?}" "$seconds" \
     "$(echo "$kb / 1048576" | bc -l)" "$rc"

@@ -81,7 +81,7 @@ using BigInt = boost::multiprecision::cpp_int;
 
 constexpr std::size_t kPartitions = 64;
 constexpr std::size_t kChunkStates = 1024;
-constexpr std::uint32_t kEmpty = std::numeric_limits<std::uint32_t>::max();
+constexpr std::uint32_t kEmpty = kEmptySlot;
 // Layers smaller than this are expanded by one thread.
 constexpr std::size_t kParallelLayer = 2048;
 constexpr std::size_t kStatesPerChunk = 512;
@@ -149,16 +149,7 @@ struct Part {
     if (it == big.end()) it = big.emplace(i, big_of(paths[i])).first;
     it->second += *c.big;
   }
-  void grow() {
-    const std::size_t capacity = table.empty() ? 16 : table.size() * 2;
-    table.assign(capacity, kEmpty);
-    mask = capacity - 1;
-    for (std::uint32_t i = 0; i < size; ++i) {
-      std::size_t h = hash[i] & mask;
-      while (table[h] != kEmpty) h = (h + 1) & mask;
-      table[h] = i;
-    }
-  }
+  void grow() { rebuild_table(table, mask, table.empty() ? 16 : table.size() * 2, hash.data(), size); }
 };
 
 class TimedSearch final : public Engine {

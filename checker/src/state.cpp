@@ -93,4 +93,15 @@ std::uint64_t hash_bytes(const std::uint8_t* p, std::size_t bytes) {
   return h;
 }
 
+void rebuild_table(std::vector<std::uint32_t>& table, std::size_t& mask, std::size_t capacity,
+                   const std::uint64_t* hashes, std::uint32_t size) {
+  table.assign(capacity, kEmptySlot);
+  mask = capacity - 1;
+  for (std::uint32_t i = 0; i < size; ++i) {
+    std::size_t slot = hashes[i] & mask;
+    while (table[slot] != kEmptySlot) slot = (slot + 1) & mask;
+    table[slot] = i;
+  }
+}
+
 }  // namespace mrdfs::checker

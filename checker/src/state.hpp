@@ -71,4 +71,11 @@ bool join_changes(const StateLayout& layout, const std::uint8_t* from, const std
 // Returns a 64-bit hash of `bytes` bytes (multiply-rotate over 8-byte words).
 std::uint64_t hash_bytes(const std::uint8_t* p, std::size_t bytes);
 
+// The open-addressing tables of both searches: slots hold state indices
+// (kEmptySlot: free), probed linearly from the state's hash. Rebuilds `table`
+// with `capacity` slots (a power of two) from the hashes of states 0..size-1.
+inline constexpr std::uint32_t kEmptySlot = 0xFFFFFFFFu;
+void rebuild_table(std::vector<std::uint32_t>& table, std::size_t& mask, std::size_t capacity,
+                   const std::uint64_t* hashes, std::uint32_t size);
+
 }  // namespace mrdfs::checker

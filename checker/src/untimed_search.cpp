@@ -25,7 +25,7 @@ namespace mrdfs::checker {
 namespace {
 
 using BigInt = boost::multiprecision::cpp_int;
-constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+constexpr std::uint32_t kNone = kEmptySlot;
 constexpr std::size_t kChunkStates = 1024;
 
 BigInt big_of(Uint128 n) {
@@ -91,16 +91,7 @@ std::uint32_t UntimedSearch::find(const std::uint8_t* state, std::uint64_t h) co
   return kNone;
 }
 
-void UntimedSearch::grow() {
-  const std::size_t capacity = table_.empty() ? 1024 : table_.size() * 2;
-  table_.assign(capacity, kNone);
-  mask_ = capacity - 1;
-  for (std::uint32_t i = 0; i < size_; ++i) {
-    std::size_t slot = hash_[i] & mask_;
-    while (table_[slot] != kNone) slot = (slot + 1) & mask_;
-    table_[slot] = i;
-  }
-}
+void UntimedSearch::grow() { rebuild_table(table_, mask_, table_.empty() ? 1024 : table_.size() * 2, hash_.data(), size_); }
 
 std::uint32_t UntimedSearch::insert(const std::uint8_t* state, std::uint64_t h, std::uint32_t parent) {
   if (2 * (std::size_t{size_} + 1) > table_.size()) grow();
