@@ -143,6 +143,16 @@ void run_verify(const VerifyOptions& o) {
   checker::SweepOptions options;
   options.robots = parse_robots(o.robots);
   options.variants = parse_variants(o.variants);
+  // crash:f needs f + 1 robots; a sweep's other robot counts still run, but
+  // a request that leaves nothing to search is bad usage.
+  for (const Rules& rules : options.variants) {
+    bool any = false;
+    for (std::size_t k : options.robots) any |= rules.crash < k;
+    if (!any)
+      throw InputError(fmt::format("--variant {} with --robots {}: crash:{} needs at least {} robots (at least one "
+                                   "survives)",
+                                   rules.variant_name(), o.robots, rules.crash, rules.crash + 1));
+  }
   std::optional<checker::Reductions> reductions = checker::parse_reductions(o.reductions);
   if (!reductions) {
     std::string names;

@@ -85,6 +85,15 @@ class BadInput(unittest.TestCase):
         self.assertBad(run("simulate", "--family", "path:n=3", "--robots", "1", "--variant", "bogus"),
                        "--variant bogus", "literal-bounce")
 
+    def test_crashes_that_leave_no_survivor(self):
+        # crash:f needs f + 1 robots: with no robot count left to search, bad usage.
+        self.assertBad(run("verify", "trees:e=2", "--robots", "2", "--variant", "crash:2"),
+                       "--variant crash:2 with --robots 2", "needs at least 3 robots")
+        self.assertBad(run("simulate", "--family", "path:n=3", "--robots", "2", "--variant", "crash:2"), "crash")
+
+    def test_async_with_interleaved(self):
+        self.assertBad(run("verify", "trees:e=2", "--variant", "async+interleaved"), "async", "interleaved")
+
     def test_unknown_family(self):
         self.assertBad(run("simulate", "--family", "spiral:n=3", "--robots", "1"), "spiral")
 
