@@ -190,6 +190,29 @@ std::string Engine::explain(std::size_t p, const ConcretePath& path, bool at_ste
                                layout_.monitor(path.before.data(), p, exact()));
 }
 
+bool Engine::needs_exact_rerun(std::size_t p) const {
+  if (exact()) return false;
+  const Property& property = *properties_[p];
+  return property.shared_monitor_bytes(model_) + property.robot_monitor_bytes(model_) != 0 ||
+         property.exact_shared_monitor_bytes(model_) != property.shared_monitor_bytes(model_) ||
+         property.exact_robot_monitor_bytes(model_) != property.robot_monitor_bytes(model_);
+}
+
+std::optional<Counterexample> Engine::exact_counterexample(std::size_t p) const {
+  SearchOptions o = options_;
+  o.exact_monitors = true;
+  o.stop_at_first_violation = true;
+  o.record_largest = false;
+  const Property* one[] = {properties_[p]};
+  SearchResult r = search(model_, one, o);
+  if (r.properties[0].verdict == Verdict::fails) return r.properties[0].counterexample;
+  if (r.properties[0].verdict == Verdict::holds) return std::nullopt;
+  Counterexample cx;
+  cx.explanation = "the search found a violation, but reading the execution back stopped at a limit (" +
+                   r.stopped_by + ")";
+  return cx;
+}
+
 bool Engine::limit_hit(std::uint64_t states_stored, std::uint64_t depth) {
   const SearchLimits& limits = options_.limits;
   const char* why = nullptr;

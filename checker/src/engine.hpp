@@ -126,6 +126,15 @@ class Engine {
   // `path` (at its last transition iff at_step).
   std::string explain(std::size_t p, const ConcretePath& path, bool at_step) const;
 
+  // Returns true iff a fast-search violation of property p must be read back
+  // by searching again in exact mode (its monitor is joined, or differs in
+  // exact mode: property.hpp).
+  bool needs_exact_rerun(std::size_t p) const;
+  // Searches again with property p alone in exact mode and returns its first
+  // violation, nullopt if exact mode confirms none, or a counterexample that
+  // says the read-back stopped at a limit.
+  std::optional<Counterexample> exact_counterexample(std::size_t p) const;
+
   // Returns true iff a limit stops the search now (stopped_by_ says which).
   bool limit_hit(std::uint64_t states_stored, std::uint64_t depth);
 

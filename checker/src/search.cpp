@@ -189,8 +189,6 @@ class TimedSearch final : public Engine {
   std::vector<std::uint32_t> chain(std::uint32_t layer, std::uint32_t state) const;
   ConcretePath read_chain(std::uint32_t layer, std::uint32_t state, std::optional<std::uint32_t> ordinal);
   std::optional<Counterexample> read_seen(std::size_t p, const Seen& s);
-  bool needs_exact_rerun(std::size_t p) const;
-
   std::vector<Links> links_;
   std::uint64_t stored_ = 0;
   std::vector<std::vector<std::uint32_t>> sorted_;
@@ -310,32 +308,8 @@ Engine::ConcretePath TimedSearch::read_chain(std::uint32_t layer, std::uint32_t 
       ordinal, false);
 }
 
-bool TimedSearch::needs_exact_rerun(std::size_t p) const {
-  if (exact()) return false;
-  const Property& property = *properties_[p];
-  return property.shared_monitor_bytes(model_) + property.robot_monitor_bytes(model_) != 0 ||
-         property.exact_shared_monitor_bytes(model_) != property.shared_monitor_bytes(model_) ||
-         property.exact_robot_monitor_bytes(model_) != property.robot_monitor_bytes(model_);
-}
-
-std::optional<Counterexample> exact_counterexample(const Model& model, const Property* property,
-                                                   const SearchOptions& options) {
-  SearchOptions o = options;
-  o.exact_monitors = true;
-  o.stop_at_first_violation = true;
-  o.record_largest = false;
-  const Property* one[] = {property};
-  SearchResult r = search(model, one, o);
-  if (r.properties[0].verdict == Verdict::fails) return r.properties[0].counterexample;
-  if (r.properties[0].verdict == Verdict::holds) return std::nullopt;
-  Counterexample cx;
-  cx.explanation = "the search found a violation, but reading the execution back stopped at a limit (" +
-                   r.stopped_by + ")";
-  return cx;
-}
-
 std::optional<Counterexample> TimedSearch::read_seen(std::size_t p, const Seen& s) {
-  if (needs_exact_rerun(p)) return exact_counterexample(model_, properties_[p], options_);
+  if (needs_exact_rerun(p)) return exact_counterexample(p);
   ConcretePath path = read_chain(s.layer, s.state, s.at_step ? std::optional<std::uint32_t>(s.ordinal) : std::nullopt);
   Counterexample cx = counterexample_of(path, std::nullopt);
   cx.explanation = explain(p, path, s.at_step);

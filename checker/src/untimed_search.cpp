@@ -468,23 +468,7 @@ SearchResult UntimedSearch::run() {
   assemble(
       result, seen, !stopped,
       [&](std::size_t p, const Seen& s) -> std::optional<Counterexample> {
-        const Property& property = *properties_[p];
-        const bool monitored = !exact() && (property.shared_monitor_bytes(model_) + property.robot_monitor_bytes(model_) != 0 ||
-                                            property.exact_shared_monitor_bytes(model_) != property.shared_monitor_bytes(model_) ||
-                                            property.exact_robot_monitor_bytes(model_) != property.robot_monitor_bytes(model_));
-        if (monitored) {
-          SearchOptions o = options_;
-          o.exact_monitors = true;
-          o.stop_at_first_violation = true;
-          const Property* one[] = {properties_[p]};
-          SearchResult r = search(model_, one, o);
-          if (r.properties[0].verdict == Verdict::fails) return r.properties[0].counterexample;
-          if (r.properties[0].verdict == Verdict::holds) return std::nullopt;
-          Counterexample cx;
-          cx.explanation = "the search found a violation, but reading the execution back stopped at a limit (" +
-                           r.stopped_by + ")";
-          return cx;
-        }
+        if (needs_exact_rerun(p)) return exact_counterexample(p);
         ConcretePath path = read_states(parent_chain(s.state),
                                         s.at_step ? std::optional<std::uint32_t>(s.ordinal) : std::nullopt,
                                         reduced_[s.state] != 0);
