@@ -22,18 +22,26 @@ struct NautyWorkspace {
   }
 };
 
-}  // namespace
-
-std::vector<Vertex> orbit_representatives(std::size_t vertex_count, std::span<const Edge> edges) {
+// Returns the graph in nauty's dense form and its words per row (m).
+std::vector<graph> nauty_graph(std::size_t vertex_count, std::span<const Edge> edges, int& m) {
   MRDFS_INVARIANT(vertex_count >= 1 && vertex_count < static_cast<std::size_t>(NAUTY_INFINITY - 2),
                   "vertex count out of nauty's range");
   const int n = static_cast<int>(vertex_count);
-  const int m = SETWORDSNEEDED(n);
+  m = SETWORDSNEEDED(n);
   nauty_check(WORDSIZE, m, n, NAUTYVERSIONID);
   std::vector<graph> adjacency(static_cast<std::size_t>(m) * vertex_count, 0);
   for (const Edge& e : edges) {
     ADDONEEDGE(adjacency.data(), static_cast<int>(e.u), static_cast<int>(e.v), m);
   }
+  return adjacency;
+}
+
+}  // namespace
+
+std::vector<Vertex> orbit_representatives(std::size_t vertex_count, std::span<const Edge> edges) {
+  const int n = static_cast<int>(vertex_count);
+  int m = 0;
+  std::vector<graph> adjacency = nauty_graph(vertex_count, edges, m);
   std::vector<int> lab(vertex_count), ptn(vertex_count), orbits(vertex_count);
   DEFAULTOPTIONS_GRAPH(options);
   options.getcanon = FALSE;
@@ -70,15 +78,9 @@ void collect(int, int* perm, int*, int, int, int n) {
 
 std::vector<std::vector<Vertex>> root_fixing_automorphisms(const Graph& instance) {
   const std::size_t vertex_count = instance.vertex_count();
-  MRDFS_INVARIANT(vertex_count >= 1 && vertex_count < static_cast<std::size_t>(NAUTY_INFINITY - 2),
-                  "vertex count out of nauty's range");
   const int n = static_cast<int>(vertex_count);
-  const int m = SETWORDSNEEDED(n);
-  nauty_check(WORDSIZE, m, n, NAUTYVERSIONID);
-  std::vector<graph> adjacency(static_cast<std::size_t>(m) * vertex_count, 0);
-  for (const Edge& e : instance.edges()) {
-    ADDONEEDGE(adjacency.data(), static_cast<int>(e.u), static_cast<int>(e.v), m);
-  }
+  int m = 0;
+  std::vector<graph> adjacency = nauty_graph(vertex_count, instance.edges(), m);
   // The root alone in the first cell: automorphisms that fix it.
   std::vector<int> lab(vertex_count), ptn(vertex_count), orbits(vertex_count);
   lab[0] = static_cast<int>(instance.root());
