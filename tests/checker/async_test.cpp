@@ -29,12 +29,6 @@
 namespace mrdfs::checker {
 namespace {
 
-std::string describe(const Graph& g, std::size_t k, const Rules& rules) {
-  std::string s = "k=" + std::to_string(k) + " " + rules.variant_name() + " edges:";
-  for (const Edge& e : g.edges()) s += " " + std::to_string(e.u) + "-" + std::to_string(e.v);
-  return s;
-}
-
 std::vector<const Property*> all_properties() {
   return properties::properties_of(properties::parse_claims("all"));
 }
@@ -117,7 +111,7 @@ TEST(AsyncNaive, EveryInterleavingOfSmallInstances) {
           if (collect) {
             EXPECT_EQ(naive.sequences.size(), static_cast<std::size_t>(naive.executions));
           }
-          compare_search(model, props, naive.verdicts, to_string(naive.executions), describe(g, k, rules));
+          compare_search(model, props, naive.verdicts, to_string(naive.executions), test::describe(g, k, rules));
         }
   Model triangle(Graph::from_edges(3, {{0, 1}, {0, 2}, {1, 2}}), 2, reading("async"));
   test::NaiveAsyncResult naive = test::NaiveAsyncEnumerator(triangle, props).run();
@@ -137,7 +131,7 @@ TEST(AsyncNaive, MemoisedCountsOnTreesUpToFiveEdgesAndGraphsUpToFourVertices) {
   for (const auto& [g, largest] : instances)
     for (std::size_t k = 1; k <= largest; ++k) {
       Model model(g, k, reading("async"));
-      const std::string where = describe(g, k, model.rules());
+      const std::string where = test::describe(g, k, model.rules());
       SearchResult plain = run(model, props, Reductions{false, false, false});
       ASSERT_TRUE(plain.complete) << where;
       EXPECT_EQ(to_string(plain.summary.executions), memoised_count(model)) << where;

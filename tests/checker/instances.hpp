@@ -10,6 +10,7 @@
 
 #include "../model/fixtures.hpp"
 #include "mrdfs/model/graph.hpp"
+#include "mrdfs/model/rules.hpp"
 
 namespace mrdfs::test {
 
@@ -66,6 +67,13 @@ inline std::vector<Graph> rooted_trees(std::size_t edges) {
     if (i == edges) break;
   }
   return out;
+}
+
+// Names an instance in a failure message: "k=2 canonical edges: 0-1 0-2".
+inline std::string describe(const Graph& g, std::size_t k, const Rules& rules) {
+  std::string s = "k=" + std::to_string(k) + " " + rules.variant_name() + " edges:";
+  for (const Edge& e : g.edges()) s += " " + std::to_string(e.u) + "-" + std::to_string(e.v);
+  return s;
 }
 
 }  // namespace mrdfs::test

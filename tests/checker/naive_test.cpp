@@ -13,24 +13,18 @@
 namespace mrdfs::checker {
 namespace {
 
-std::string describe(const Graph& g, std::size_t k, const Rules& rules) {
-  std::string s = "k=" + std::to_string(k) + " " + rules.variant_name() + " edges:";
-  for (const Edge& e : g.edges()) s += " " + std::to_string(e.u) + "-" + std::to_string(e.v);
-  return s;
-}
-
 // Compares checker and naive on one instance; returns the executions.
 Uint128 compare(const Graph& g, std::size_t k, const Rules& rules) {
   Model model(g, k, rules);
   std::vector<const properties::Claim*> claims = properties::parse_claims("all");
   std::vector<const Property*> props = properties::properties_of(claims);
   test::NaiveResult naive = test::NaiveEnumerator(model, props).run();
-  EXPECT_EQ(naive.distinct_sequences, static_cast<std::size_t>(naive.executions)) << describe(g, k, rules);
+  EXPECT_EQ(naive.distinct_sequences, static_cast<std::size_t>(naive.executions)) << test::describe(g, k, rules);
   for (bool symmetry : {false, true}) {
     SearchOptions o;
     o.reductions.robot_symmetry = symmetry;
     SearchResult r = search(model, props, o);
-    const std::string where = describe(g, k, rules) + (symmetry ? " robot-symmetry" : " none");
+    const std::string where = test::describe(g, k, rules) + (symmetry ? " robot-symmetry" : " none");
     EXPECT_TRUE(r.complete) << where;
     EXPECT_EQ(to_string(r.summary.executions), to_string(naive.executions)) << where;
     EXPECT_EQ(r.summary.min_exploration_time, naive.min_exploration_time) << where;
