@@ -37,6 +37,12 @@ void add_long_run_options(CLI::App& command, LongRunOptions& o) {
                    "lines every 10 s; on by default, rewritten in place, when stderr is a terminal");
   command.add_option("--write-baseline", o.write_baseline,
                      "Write the report, without timings, as a baseline for --baseline (only if complete)");
+  command.add_option("--distribute", o.distribute,
+                     "Under mpirun: 'instances' hands whole instances to the ranks as they ask (many\n"
+                     "instances); 'states' searches each instance on all ranks together, every time layer\n"
+                     "split between them by state hash and exchanged once per layer (one instance too\n"
+                     "large for one machine; timed readings only). Without mpirun both are the same")
+      ->capture_default_str();
 }
 
 std::optional<std::uint64_t> shard_instance_count(const std::vector<std::string>& specs, std::size_t shard_index,
@@ -73,17 +79,20 @@ checker::SweepCheckpoint read_resume(const std::string& path, std::span<const ch
   return checker::read_checkpoint(read, source);
 }
 
-// Runs the sweep in this process (rank 0 under mpirun, with `session`).
+// Runs the sweep in this process (rank 0 under mpirun, with `session` when
+// it hands out instances). Only the `writer` writes checkpoints and shows
+// progress (the other ranks of --distribute states run the same sweep).
 checker::SweepReport run_here(const std::vector<std::string>& specs, std::span<const checker::Property* const> properties,
                               const std::vector<checker::ClaimLabel>& labels, checker::SweepOptions options,
-                              const LongRunOptions& o, [[maybe_unused]] const Session* session) {
+                              const LongRunOptions& o, [[maybe_unused]] const Session* session, bool writer = true) {
   std::optional<checker::SweepCheckpoint> resumed;
   if (!o.resume.empty()) {
     resumed = read_resume(o.resume, properties, options, specs);
     options.resume = &*resumed;
-    std::cerr << fmt::format("verify: resuming {}: {} instances done\n", o.resume, resumed->finished.instances);
+    if (writer)
+      std::cerr << fmt::format("verify: resuming {}: {} instances done\n", o.resume, resumed->finished.instances);
   }
-  const std::string checkpoint = o.checkpoint.empty() ? o.resume : o.checkpoint;
+  const std::string checkpoint = writer ? (o.checkpoint.empty() ? o.resume : o.checkpoint) : std::string();
   if (!checkpoint.empty()) {
     auto write = [checkpoint, labels, specs](const checker::SweepCheckpoint& c) {
       const nlohmann::json j = checker::checkpoint_json(c, labels, specs);
@@ -98,7 +107,7 @@ checker::SweepReport run_here(const std::vector<std::string>& specs, std::span<c
 
   std::optional<ProgressLine> progress;
   const bool terminal = isatty(STDERR_FILENO) != 0;
-  if (o.progress || terminal) {
+  if (writer && (o.progress || terminal)) {
     progress.emplace("verify", "instances", "states",
                      shard_instance_count(specs, options.shard_index, options.shard_count),
                      resumed ? resumed->finished.instances : 0, terminal);
@@ -131,6 +140,14 @@ std::optional<checker::SweepReport> run_long_sweep(const std::vector<std::string
                                                    checker::SweepOptions options, const LongRunOptions& o) {
   if (o.checkpoint_interval < 0)
     throw InputError(fmt::format("--checkpoint-interval {}: expected seconds >= 0", o.checkpoint_interval));
+  if (o.distribute != "instances" && o.distribute != "states")
+    throw InputError(fmt::format("--distribute {}: expected 'instances' or 'states'", o.distribute));
+  if (o.distribute == "states")
+    for (const Rules& rules : options.variants)
+      if (!rules.timed())
+        throw InputError(fmt::format("--distribute states: the reading '{}' has no time layers to split (it is "
+                                     "searched untimed); use --distribute instances",
+                                     rules.variant_name()));
   StopSignals signals;
   options.stop = &signals.flag();
 #ifdef MRDFS_HAVE_MPI
@@ -142,6 +159,15 @@ std::optional<checker::SweepReport> run_long_sweep(const std::vector<std::string
   if (session && session->size() > 1) {
     options.ranks = static_cast<std::size_t>(session->size());
     try {
+      if (o.distribute == "states") {
+        const std::unique_ptr<checker::Exchange> exchange = checker::mpi::layer_exchange(*session);
+        options.exchange = exchange.get();
+        if (session->rank() != 0) {
+          run_here(specs, properties, labels, options, o, nullptr, false);
+          return std::nullopt;
+        }
+        return run_here(specs, properties, labels, options, o, nullptr);
+      }
       if (session->rank() != 0) {
         checker::mpi::serve(*session, properties, labels, specs, options, resident_memory);
         return std::nullopt;

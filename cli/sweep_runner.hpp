@@ -12,7 +12,9 @@
 // - Progress goes to stderr when it is a terminal, or with --progress.
 // - --write-baseline FILE writes the report as a baseline for --baseline.
 // - Under mpirun, rank 0 runs the sweep and hands instances to the other
-//   ranks, which only search (distributed.hpp); built with MRDFS_MPI only.
+//   ranks, which only search (distributed.hpp); or, with --distribute states,
+//   all ranks search each instance together, its layers split between them.
+//   Built with MRDFS_MPI only.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -34,10 +36,11 @@ struct LongRunOptions {
   double checkpoint_interval = 30;
   bool progress = false;
   std::string write_baseline;
+  std::string distribute = "instances";  // under mpirun: "instances" or "states"
 };
 
-// Adds --checkpoint, --resume, --checkpoint-interval, --progress and
-// --write-baseline to verify.
+// Adds --checkpoint, --resume, --checkpoint-interval, --progress,
+// --write-baseline and --distribute to verify.
 void add_long_run_options(CLI::App& command, LongRunOptions& options);
 
 // Runs the sweep of the specs as checker::sweep does, with the long-run

@@ -154,6 +154,87 @@ void Session::abort(int code) const {
   std::abort();  // MPI_Abort does not return
 }
 
+namespace {
+
+// Waits for MPI requests by polling (Idle, above).
+void wait_polling(std::vector<MPI_Request>& requests) {
+  Idle idle;
+  while (true) {
+    int done = 0;
+    MPI_Testall(static_cast<int>(requests.size()), requests.data(), &done, MPI_STATUSES_IGNORE);
+    if (done) return;
+    idle.wait();
+  }
+}
+
+class LayerExchange final : public Exchange {
+ public:
+  explicit LayerExchange(const Session& session)
+      : rank_(static_cast<std::size_t>(session.rank())), ranks_(static_cast<std::size_t>(session.size())) {
+    MPI_Comm_dup(MPI_COMM_WORLD, &comm_);
+  }
+  ~LayerExchange() override { MPI_Comm_free(&comm_); }
+  std::size_t rank() const override { return rank_; }
+  std::size_t ranks() const override { return ranks_; }
+
+  std::vector<Bytes> all_to_all(std::vector<Bytes> outgoing) override {
+    MRDFS_INVARIANT(outgoing.size() == ranks_, "an exchange with a message per rank");
+    std::vector<std::uint64_t> send(ranks_), receive(ranks_);
+    for (std::size_t r = 0; r < ranks_; ++r) send[r] = r == rank_ ? 0 : outgoing[r].size();
+    std::vector<MPI_Request> requests(1);
+    MPI_Ialltoall(send.data(), 1, MPI_UINT64_T, receive.data(), 1, MPI_UINT64_T, comm_, &requests[0]);
+    wait_polling(requests);
+    std::vector<Bytes> incoming(ranks_);
+    incoming[rank_] = std::move(outgoing[rank_]);
+    requests.clear();
+    // Messages of at most kPiece bytes; those between two ranks arrive in order.
+    constexpr std::uint64_t kPiece = std::uint64_t{1} << 30;
+    for (std::size_t r = 0; r < ranks_; ++r) {
+      if (r == rank_) continue;
+      incoming[r].resize(receive[r]);
+      for (std::uint64_t at = 0; at < receive[r]; at += kPiece)
+        MPI_Irecv(incoming[r].data() + at, static_cast<int>(std::min(kPiece, receive[r] - at)), MPI_BYTE,
+                  static_cast<int>(r), 0, comm_, &requests.emplace_back());
+      for (std::uint64_t at = 0; at < send[r]; at += kPiece)
+        MPI_Isend(outgoing[r].data() + at, static_cast<int>(std::min(kPiece, send[r] - at)), MPI_BYTE,
+                  static_cast<int>(r), 0, comm_, &requests.emplace_back());
+    }
+    wait_polling(requests);
+    return incoming;
+  }
+
+  std::vector<Bytes> all_gather(std::span<const std::uint8_t> mine) override {
+    MRDFS_INVARIANT(mine.size() < (std::size_t{1} << 30), "a gathered message above 1 GiB");
+    int size = static_cast<int>(mine.size());
+    std::vector<int> sizes(ranks_), starts(ranks_);
+    std::vector<MPI_Request> requests(1);
+    MPI_Iallgather(&size, 1, MPI_INT, sizes.data(), 1, MPI_INT, comm_, &requests[0]);
+    wait_polling(requests);
+    std::size_t total = 0;
+    for (std::size_t r = 0; r < ranks_; ++r) {
+      starts[r] = static_cast<int>(total);
+      total += static_cast<std::size_t>(sizes[r]);
+    }
+    MRDFS_INVARIANT(total < (std::size_t{1} << 31), "gathered messages above 2 GiB");
+    Bytes all(total);
+    MPI_Iallgatherv(mine.data(), size, MPI_BYTE, all.data(), sizes.data(), starts.data(), MPI_BYTE, comm_,
+                    &requests[0]);
+    wait_polling(requests);
+    std::vector<Bytes> out(ranks_);
+    for (std::size_t r = 0; r < ranks_; ++r)
+      out[r].assign(all.begin() + starts[r], all.begin() + starts[r] + sizes[r]);
+    return out;
+  }
+
+ private:
+  std::size_t rank_, ranks_;
+  MPI_Comm comm_{};
+};
+
+}  // namespace
+
+std::unique_ptr<Exchange> layer_exchange(const Session& session) { return std::make_unique<LayerExchange>(session); }
+
 std::function<void(SweepDispatch&)> coordinator(const Session& session, std::vector<ClaimLabel> labels,
                                                 std::vector<std::string> specs,
                                                 std::function<void(std::uint64_t)> memory) {

@@ -22,8 +22,12 @@
 #include <mutex>
 #include <numeric>
 #include <unordered_map>
+#include <utility>
+
+#include <nlohmann/json.hpp>
 
 #include "engine.hpp"
+#include "mrdfs/checker/exchange.hpp"
 #include "mrdfs/checker/pool.hpp"
 #include "mrdfs/model/errors.hpp"
 
@@ -154,24 +158,42 @@ struct Part {
 
 class TimedSearch final : public Engine {
  public:
-  using Engine::Engine;
+  TimedSearch(const Model& model, std::span<const Property* const> properties, const SearchOptions& options)
+      : Engine(model, properties, options),
+        exchange_(options.exchange && options.exchange->ranks() > 1 ? options.exchange : nullptr),
+        rank_(exchange_ ? exchange_->rank() : 0),
+        ranks_(exchange_ ? exchange_->ranks() : 1) {
+    MRDFS_INVARIANT(ranks_ <= kPartitions, "a layer split between more ranks than it has partitions");
+  }
   SearchResult run();
 
  private:
+  // A layer: this rank's partitions (the others are empty), its states in
+  // the layer's global order, and where each partition starts.
   struct Layer {
     std::array<Part, kPartitions> parts;
-    std::vector<std::uint64_t> order;  // global index -> (partition << 32 | local index)
-    std::uint8_t* state(std::uint32_t g) { return parts[order[g] >> 32].at(static_cast<std::uint32_t>(order[g])); }
-    CountView count(std::uint32_t g) const {
-      return parts[order[g] >> 32].count(static_cast<std::uint32_t>(order[g]));
+    std::vector<std::uint64_t> order;  // local position -> (partition << 32 | local index), in global order
+    std::array<std::uint32_t, kPartitions + 1> offset{};  // the global index of partition p's first state; [kPartitions]: all
+    std::array<std::uint32_t, kPartitions + 1> first{};   // the local position of partition p's first state
+    std::uint8_t* state(std::uint32_t at) { return parts[order[at] >> 32].at(static_cast<std::uint32_t>(order[at])); }
+    CountView count(std::uint32_t at) const {
+      return parts[order[at] >> 32].count(static_cast<std::uint32_t>(order[at]));
     }
-    std::size_t size() const { return order.size(); }
+    std::uint32_t global(std::uint32_t at) const {
+      const std::size_t p = order[at] >> 32;
+      return offset[p] + (at - first[p]);
+    }
+    std::uint32_t local_size() const { return static_cast<std::uint32_t>(order.size()); }
+    std::size_t size() const { return offset[kPartitions]; }
   };
+  // What is kept of an expanded layer: per state this rank owns (by local
+  // position) its parent's global index and its hash.
   struct Links {
     std::vector<std::uint32_t> parent;
     std::vector<std::uint64_t> hash;
+    std::array<std::uint32_t, kPartitions + 1> offset{}, first{};
   };
-  // What one worker found while expanding a layer.
+  // What one worker (and then one rank) found while expanding a layer.
   struct Local {
     BigInt executions = 0;
     std::uint64_t final_states = 0;
@@ -180,24 +202,88 @@ class TimedSearch final : public Engine {
     std::uint32_t min_state = 0, max_state = 0;
     std::vector<Seen> seen;
     bool stopped = false;
+    std::string stopped_by;   // why it stopped (from another rank)
+    std::string model_limit;  // the first ModelLimit met, if any
   };
+  static void merge(Local& into, const Local& from);
+  Bytes encode(const Local& local, const std::array<std::uint32_t, kPartitions>& sizes) const;
+  void decode(const Bytes& bytes, Local& local, std::array<std::uint32_t, kPartitions>& sizes) const;
 
+  std::size_t owner(std::size_t partition) const { return partition % ranks_; }
   void insert(Layer& next, const std::uint8_t* state, const CountView& count, std::uint64_t key);
+  void insert_here(Part& part, std::uint64_t h, const std::uint8_t* state, const CountView& count, std::uint64_t key);
   void expand_range(Layer& current, Layer& next, std::uint32_t layer, std::uint32_t begin, std::uint32_t end,
                     std::size_t worker, Local& local);
-  void finish_layer(Layer& next);
-  std::vector<std::uint32_t> chain(std::uint32_t layer, std::uint32_t state) const;
+  void receive(Layer& next);
+  // Agrees with the other ranks on whether to stop (`mine`: this rank would),
+  // and on why.
+  bool agree_stop(bool mine);
+  void finish_layer(Layer& next, const std::array<std::uint32_t, kPartitions>& sizes);
+  // The hashes of the states on the chain of parents to `state` of `layer`,
+  // by layer (collective).
+  std::vector<std::uint64_t> chain(std::uint32_t layer, std::uint32_t state);
   ConcretePath read_chain(std::uint32_t layer, std::uint32_t state, std::optional<std::uint32_t> ordinal);
   std::optional<Counterexample> read_seen(std::size_t p, const Seen& s);
+
+  Exchange* exchange_;  // null: this process alone
+  std::size_t rank_, ranks_;
   std::vector<Links> links_;
   std::uint64_t stored_ = 0;
   std::vector<std::vector<std::uint32_t>> sorted_;
 };
 
-void TimedSearch::insert(Layer& next, const std::uint8_t* state, const CountView& count, std::uint64_t key) {
+void TimedSearch::merge(Local& into, const Local& from) {
+  into.executions += from.executions;
+  into.final_states += from.final_states;
+  if (from.any_final) {
+    if (!into.any_final || std::pair(from.min_time, from.min_state) < std::pair(into.min_time, into.min_state))
+      into.min_time = from.min_time, into.min_state = from.min_state;
+    if (!into.any_final || from.max_time > into.max_time ||
+        (from.max_time == into.max_time && from.max_state < into.max_state))
+      into.max_time = from.max_time, into.max_state = from.max_state;
+    into.any_final = true;
+  }
+  for (std::size_t p = 0; p < into.seen.size(); ++p) into.seen[p].merge(from.seen[p]);
+  into.stopped = into.stopped || from.stopped;
+  if (into.model_limit.empty()) into.model_limit = from.model_limit;
+}
+
+Bytes TimedSearch::encode(const Local& l, const std::array<std::uint32_t, kPartitions>& sizes) const {
+  nlohmann::json seen = nlohmann::json::array();
+  for (const Seen& s : l.seen) seen.push_back({s.found, s.at_step, s.layer, s.key, s.state, s.ordinal});
+  const nlohmann::json j = {{"executions", l.executions.str()},
+                            {"final_states", l.final_states},
+                            {"any_final", l.any_final},
+                            {"time", {l.min_time, l.min_state, l.max_time, l.max_state}},
+                            {"seen", std::move(seen)},
+                            {"stopped", l.stopped},
+                            {"stopped_by", stopped_by_},
+                            {"model_limit", l.model_limit},
+                            {"sizes", sizes}};
+  return nlohmann::json::to_cbor(j);
+}
+
+void TimedSearch::decode(const Bytes& bytes, Local& l, std::array<std::uint32_t, kPartitions>& sizes) const {
+  const nlohmann::json j = nlohmann::json::from_cbor(bytes);
+  l.executions = BigInt(j.at("executions").get<std::string>());
+  l.final_states = j.at("final_states");
+  l.any_final = j.at("any_final");
+  const auto& t = j.at("time");
+  l.min_time = t[0], l.min_state = t[1], l.max_time = t[2], l.max_state = t[3];
+  l.seen.resize(j.at("seen").size());
+  for (std::size_t p = 0; p < l.seen.size(); ++p) {
+    const auto& s = j["seen"][p];
+    l.seen[p] = Seen{s[0], s[1], s[2], s[3], s[4], s[5]};
+  }
+  l.stopped = j.at("stopped");
+  l.stopped_by = j.at("stopped_by");
+  l.model_limit = j.at("model_limit");
+  sizes = j.at("sizes");
+}
+
+void TimedSearch::insert_here(Part& part, std::uint64_t h, const std::uint8_t* state, const CountView& count,
+                              std::uint64_t key) {
   const std::size_t identity = layout_.identity_bytes;
-  const std::uint64_t h = hash_bytes(state, identity);
-  Part& part = next.parts[h >> 58];
   std::unique_lock<std::mutex> guard(part.lock, std::defer_lock);
   if (options_.pool) guard.lock();
   if (2 * (std::size_t{part.size} + 1) > part.table.size()) part.grow();
@@ -227,16 +313,118 @@ void TimedSearch::insert(Layer& next, const std::uint8_t* state, const CountView
   part.table[slot] = i;
 }
 
+// Every successor is merged into this rank's partitions first, those it does
+// not own too, so that a state reached many times crosses to its owner once.
+void TimedSearch::insert(Layer& next, const std::uint8_t* state, const CountView& count, std::uint64_t key) {
+  const std::uint64_t h = hash_bytes(state, layout_.identity_bytes);
+  insert_here(next.parts[h >> 58], h, state, count, key);
+}
+
+// The partitions other ranks own are sent to them, each state as its bytes,
+// its key and its count (a tag byte, then 16 bytes, or the length and bytes
+// of a big count), and merged there into the owner's.
+void TimedSearch::receive(Layer& next) {
+  std::vector<Bytes> outgoing(ranks_);
+  for (std::size_t p = 0; p < kPartitions; ++p) {
+    if (owner(p) == rank_) continue;
+    Part& part = next.parts[p];
+    Bytes& out = outgoing[owner(p)];
+    auto put = [&out](const void* data, std::size_t n) {
+      const auto* b = static_cast<const std::uint8_t*>(data);
+      out.insert(out.end(), b, b + n);
+    };
+    for (std::uint32_t i = 0; i < part.size; ++i) {
+      put(part.at(i), layout_.bytes);
+      put(&part.key[i], sizeof(std::uint64_t));
+      const CountView count = part.count(i);
+      if (!count.big) {
+        out.push_back(0);
+        put(&count.small, sizeof count.small);
+      } else {
+        Bytes digits;
+        boost::multiprecision::export_bits(*count.big, std::back_inserter(digits), 8);
+        const std::uint32_t n = static_cast<std::uint32_t>(digits.size());
+        out.push_back(1);
+        put(&n, sizeof n);
+        put(digits.data(), n);
+      }
+    }
+    part.reset();
+  }
+  std::vector<Bytes> incoming = exchange_->all_to_all(std::move(outgoing));
+  // Where each record starts, then the records inserted in parallel.
+  std::vector<const std::uint8_t*> records;
+  for (std::size_t r = 0; r < ranks_; ++r) {
+    if (r == rank_) continue;
+    const std::uint8_t* at = incoming[r].data();
+    const std::uint8_t* end = at + incoming[r].size();
+    while (at < end) {
+      records.push_back(at);
+      at += layout_.bytes + sizeof(std::uint64_t);
+      if (*at++ == 0) {
+        at += sizeof(Uint128);
+      } else {
+        std::uint32_t n;
+        std::memcpy(&n, at, sizeof n);
+        at += sizeof n + n;
+      }
+    }
+    MRDFS_INVARIANT(at == end, "a layer exchange cut a record");
+  }
+  auto insert_range = [&](std::size_t begin, std::size_t end) {
+    BigInt big;
+    for (std::size_t i = begin; i < end; ++i) {
+      const std::uint8_t* at = records[i];
+      std::uint64_t key;
+      std::memcpy(&key, at + layout_.bytes, sizeof key);
+      const std::uint8_t* c = at + layout_.bytes + sizeof key;
+      CountView count;
+      if (*c == 0) {
+        std::memcpy(&count.small, c + 1, sizeof count.small);
+      } else {
+        std::uint32_t n;
+        std::memcpy(&n, c + 1, sizeof n);
+        boost::multiprecision::import_bits(big, c + 1 + sizeof n, c + 1 + sizeof n + n, 8);
+        count.big = &big;
+      }
+      const std::uint64_t h = hash_bytes(at, layout_.identity_bytes);
+      insert_here(next.parts[h >> 58], h, at, count, key);
+    }
+  };
+  if (options_.pool && records.size() >= kParallelLayer) {
+    const std::size_t chunks = (records.size() + kStatesPerChunk - 1) / kStatesPerChunk;
+    options_.pool->parallel_for(chunks, options_.worker, [&](std::size_t chunk, std::size_t) {
+      insert_range(chunk * kStatesPerChunk, std::min(records.size(), (chunk + 1) * kStatesPerChunk));
+    });
+  } else {
+    insert_range(0, records.size());
+  }
+}
+
+bool TimedSearch::agree_stop(bool mine) {
+  if (!exchange_) return mine;
+  const std::string why = mine ? stopped_by_ : std::string();
+  const std::vector<Bytes> all =
+      exchange_->all_gather(std::span(reinterpret_cast<const std::uint8_t*>(why.data()), why.size()));
+  for (const Bytes& b : all)
+    if (!b.empty()) {
+      if (stopped_by_.empty()) stopped_by_.assign(b.begin(), b.end());
+      return true;
+    }
+  return false;
+}
+
 void TimedSearch::expand_range(Layer& current, Layer& next, std::uint32_t layer, std::uint32_t begin,
                                std::uint32_t end, std::size_t worker, Local& local) {
   Context& c = context(worker);
-  for (std::uint32_t g = begin; g < end; ++g) {
-    if ((g & 255) == 0 && limit_hit(stored_, layer)) {
+  for (std::uint32_t at = begin; at < end; ++at) {
+    if ((at & 255) == 0 && limit_hit(stored_, layer)) {
       local.stopped = true;
       return;
     }
-    const std::uint8_t* s = current.state(g);
-    const CountView count = current.count(g);
+    const std::uint32_t g = current.global(at);
+    const std::uint8_t* s = current.state(at);
+    const CountView count = current.count(at);
     if (model_.is_final(s)) {
       local.executions += count.big ? *count.big : big_of(count.small);
       ++local.final_states;
@@ -259,7 +447,7 @@ void TimedSearch::expand_range(Layer& current, Layer& next, std::uint32_t layer,
   }
 }
 
-void TimedSearch::finish_layer(Layer& next) {
+void TimedSearch::finish_layer(Layer& next, const std::array<std::uint32_t, kPartitions>& sizes) {
   // Each partition in the order of its keys, the partitions one after another.
   std::vector<std::vector<std::uint32_t>>& sorted = sorted_;
   sorted.resize(kPartitions);
@@ -270,40 +458,71 @@ void TimedSearch::finish_layer(Layer& next) {
     std::iota(idx.begin(), idx.end(), 0u);
     std::sort(idx.begin(), idx.end(), [&](std::uint32_t a, std::uint32_t b) { return part.key[a] < part.key[b]; });
   };
-  std::size_t total = 0;
-  for (std::size_t p = 0; p < kPartitions; ++p) total += next.parts[p].size;
-  if (options_.pool && total >= kParallelLayer)
+  std::size_t local = 0;
+  for (std::size_t p = 0; p < kPartitions; ++p) local += next.parts[p].size;
+  if (options_.pool && local >= kParallelLayer)
     options_.pool->parallel_for(kPartitions, options_.worker, [&](std::size_t p, std::size_t) { sort_part(p); });
   else
     for (std::size_t p = 0; p < kPartitions; ++p) sort_part(p);
   next.order.clear();
-  next.order.reserve(total);
+  next.order.reserve(local);
   Links links;
-  links.parent.reserve(total);
-  links.hash.reserve(total);
-  for (std::size_t p = 0; p < kPartitions; ++p)
+  links.parent.reserve(local);
+  links.hash.reserve(local);
+  std::uint64_t global = 0;
+  for (std::size_t p = 0; p < kPartitions; ++p) {
+    MRDFS_INVARIANT(global + sizes[p] < kEmpty, "more than 2^32-1 states in one layer");
+    next.offset[p] = static_cast<std::uint32_t>(global);
+    next.first[p] = static_cast<std::uint32_t>(next.order.size());
+    global += sizes[p];
     for (std::uint32_t i : sorted[p]) {
       next.order.push_back((std::uint64_t{p} << 32) | i);
       links.parent.push_back(static_cast<std::uint32_t>(next.parts[p].key[i] >> 32));
       links.hash.push_back(next.parts[p].hash[i]);
     }
+  }
+  next.offset[kPartitions] = static_cast<std::uint32_t>(global);
+  next.first[kPartitions] = static_cast<std::uint32_t>(next.order.size());
+  links.offset = next.offset;
+  links.first = next.first;
   links_.push_back(std::move(links));
 }
 
-std::vector<std::uint32_t> TimedSearch::chain(std::uint32_t layer, std::uint32_t state) const {
-  std::vector<std::uint32_t> out(layer + 1);
-  out[layer] = state;
-  for (std::uint32_t l = layer; l > 0; --l) out[l - 1] = links_[l].parent[out[l]];
-  return out;
+std::vector<std::uint64_t> TimedSearch::chain(std::uint32_t layer, std::uint32_t state) {
+  std::vector<std::uint64_t> hashes(layer + 1);
+  std::uint32_t g = state;
+  for (std::uint32_t l = layer;; --l) {
+    const Links& links = links_[l];
+    const std::size_t p =
+        static_cast<std::size_t>(std::upper_bound(links.offset.begin(), links.offset.end(), g) - links.offset.begin()) - 1;
+    std::array<std::uint8_t, 12> mine{};
+    const bool here = owner(p) == rank_;
+    if (here) {
+      const std::uint32_t at = links.first[p] + (g - links.offset[p]);
+      std::memcpy(mine.data(), &links.parent[at], 4);
+      std::memcpy(mine.data() + 4, &links.hash[at], 8);
+    }
+    if (exchange_) {
+      const std::vector<Bytes> all = exchange_->all_gather(here ? std::span<const std::uint8_t>(mine) :
+                                                                  std::span<const std::uint8_t>());
+      const Bytes& from = all[owner(p)];
+      MRDFS_INVARIANT(from.size() == mine.size(), "a parent link missing from its owner");
+      std::copy(from.begin(), from.end(), mine.begin());
+    }
+    std::memcpy(&hashes[l], mine.data() + 4, 8);
+    if (l == 0) break;
+    std::memcpy(&g, mine.data(), 4);
+  }
+  return hashes;
 }
 
 Engine::ConcretePath TimedSearch::read_chain(std::uint32_t layer, std::uint32_t state,
                                              std::optional<std::uint32_t> ordinal) {
-  const std::vector<std::uint32_t> c = chain(layer, state);
+  const std::vector<std::uint64_t> hashes = chain(layer, state);
   return read_back(
       layer,
       [&](std::size_t s, std::uint32_t, const std::uint8_t* candidate) {
-        return hash_bytes(candidate, layout_.identity_bytes) == links_[s + 1].hash[c[s + 1]];
+        return hash_bytes(candidate, layout_.identity_bytes) == hashes[s + 1];
       },
       ordinal, false);
 }
@@ -325,82 +544,126 @@ SearchResult TimedSearch::run() {
     options_.pool = own_pool.get();
     options_.worker = 0;
   }
+  const std::size_t workers = options_.pool ? options_.pool->workers() : 1;
   auto current = std::make_unique<Layer>();
   auto next = std::make_unique<Layer>();
   for (Layer* l : {current.get(), next.get()})
     for (Part& p : l->parts) p.record = layout_.bytes;
+  auto local_sizes = [&](const Layer& layer) {
+    std::array<std::uint32_t, kPartitions> sizes{};
+    for (std::size_t p = 0; p < kPartitions; ++p) sizes[p] = layer.parts[p].size;
+    return sizes;
+  };
 
-  // Layer 0: genesis.
+  // Layer 0: genesis, on the rank that owns it.
   {
     Context& c = context(options_.worker);
     std::vector<std::uint8_t> g(layout_.bytes);
     genesis_state(g.data());
     c.canon->canonicalize(g.data(), c.canonical.data());
-    insert(*next, c.canonical.data(), CountView{1, nullptr}, 0);
-    finish_layer(*next);
-    links_.back().parent[0] = kEmpty;
+    const std::uint64_t h = hash_bytes(c.canonical.data(), layout_.identity_bytes);
+    std::array<std::uint32_t, kPartitions> sizes{};
+    sizes[h >> 58] = 1;
+    if (owner(h >> 58) == rank_) insert_here(next->parts[h >> 58], h, c.canonical.data(), CountView{1, nullptr}, 0);
+    finish_layer(*next, sizes);
+    if (!links_.back().parent.empty()) links_.back().parent[0] = kEmpty;
   }
   std::vector<Seen> seen(properties_.size());
   BigInt executions = 0;
   bool any_final = false, stopped = false;
   std::uint32_t min_layer = 0, max_layer = 0, min_state = 0, max_state = 0;
   std::uint64_t expanded = 0;
-  const std::size_t workers = options_.pool ? options_.pool->workers() : 1;
   std::vector<Local> locals(workers);
   for (std::uint32_t layer = 0; next->size() > 0 && !stopped; ++layer) {
     std::swap(current, next);
     for (Part& p : next->parts) p.reset();
     next->order.clear();
-    const std::uint32_t n = static_cast<std::uint32_t>(current->size());
-    stored_ += n;
-    if (limit_hit(stored_, layer)) {
+    next->offset.fill(0);
+    next->first.fill(0);
+    const std::uint32_t n = current->local_size();
+    const std::size_t layer_states = current->size();
+    stored_ += layer_states;
+    if (agree_stop(limit_hit(stored_, layer))) {
       stopped = true;
       break;
     }
-    result.peak_states = std::max<std::uint64_t>(result.peak_states, n);
+    result.peak_states = std::max<std::uint64_t>(result.peak_states, layer_states);
     for (Local& l : locals) {
       l = Local{};
       l.seen.assign(properties_.size(), Seen{});
     }
+    // A ModelLimit is met by one rank alone: it is passed on to all.
+    auto guarded = [&](Local& local, auto&& body) {
+      if (!exchange_) return body();
+      try {
+        body();
+      } catch (const ModelLimit& limit) {
+        local.stopped = true;
+        if (local.model_limit.empty()) local.model_limit = limit.what();
+      }
+    };
     if (options_.pool && n >= kParallelLayer) {
       const std::size_t chunks = (n + kStatesPerChunk - 1) / kStatesPerChunk;
       options_.pool->parallel_for(chunks, options_.worker, [&](std::size_t chunk, std::size_t worker) {
         const std::uint32_t b = static_cast<std::uint32_t>(chunk * kStatesPerChunk);
-        expand_range(*current, *next, layer, b, std::min<std::uint32_t>(n, b + kStatesPerChunk), worker,
-                     locals[worker]);
+        guarded(locals[worker], [&] {
+          expand_range(*current, *next, layer, b, std::min<std::uint32_t>(n, b + kStatesPerChunk), worker,
+                       locals[worker]);
+        });
       });
     } else {
-      expand_range(*current, *next, layer, 0, n, options_.worker, locals[options_.worker % workers]);
+      Local& local = locals[options_.worker % workers];
+      guarded(local, [&] { expand_range(*current, *next, layer, 0, n, options_.worker, local); });
     }
-    expanded += n;
-    std::size_t next_states = 0;
-    for (const Part& p : next->parts) next_states += p.size;
-    result.peak_states = std::max<std::uint64_t>(result.peak_states, n + next_states);
+    expanded += layer_states;
     // Fold the workers' findings: a strictly better time wins, a tie goes
-    // to the earlier layer, then to the smaller index, whichever worker saw it.
-    for (Local& l : locals) {
-      stopped = stopped || l.stopped;
-      executions += l.executions;
-      summary.final_states += l.final_states;
-      if (l.any_final) {
-        if (!any_final || l.min_time < summary.min_exploration_time ||
-            (l.min_time == summary.min_exploration_time && layer == min_layer && l.min_state < min_state)) {
-          summary.min_exploration_time = l.min_time;
-          min_layer = layer;
-          min_state = l.min_state;
-        }
-        if (!any_final || l.max_time > summary.max_exploration_time ||
-            (l.max_time == summary.max_exploration_time && layer == max_layer && l.max_state < max_state)) {
-          summary.max_exploration_time = l.max_time;
-          max_layer = layer;
-          max_state = l.max_state;
-        }
-        any_final = true;
+    // to the earlier layer, then to the smaller index, whichever worker (or
+    // rank) saw it.
+    Local found;
+    found.seen.assign(properties_.size(), Seen{});
+    for (const Local& l : locals) merge(found, l);
+    std::array<std::uint32_t, kPartitions> sizes;
+    if (exchange_) {
+      receive(*next);
+      const std::vector<Bytes> all = exchange_->all_gather(encode(found, local_sizes(*next)));
+      found = Local{};
+      found.seen.assign(properties_.size(), Seen{});
+      sizes.fill(0);
+      for (const Bytes& b : all) {
+        Local l;
+        std::array<std::uint32_t, kPartitions> s;
+        decode(b, l, s);
+        merge(found, l);
+        for (std::size_t p = 0; p < kPartitions; ++p) sizes[p] += s[p];
+        // A reason to stop comes from the first rank that gives one.
+        if (l.stopped && stopped_by_.empty()) stopped_by_ = l.stopped_by;
       }
-      for (std::size_t p = 0; p < properties_.size(); ++p) seen[p].merge(l.seen[p]);
+      if (!found.model_limit.empty()) throw ModelLimit(found.model_limit);
+    } else {
+      sizes = local_sizes(*next);
     }
+    std::size_t next_states = 0;
+    for (std::uint32_t s : sizes) next_states += s;
+    result.peak_states = std::max<std::uint64_t>(result.peak_states, layer_states + next_states);
+    stopped = found.stopped;
+    executions += found.executions;
+    summary.final_states += found.final_states;
+    if (found.any_final) {
+      if (!any_final || found.min_time < summary.min_exploration_time) {
+        summary.min_exploration_time = found.min_time;
+        min_layer = layer;
+        min_state = found.min_state;
+      }
+      if (!any_final || found.max_time > summary.max_exploration_time) {
+        summary.max_exploration_time = found.max_time;
+        max_layer = layer;
+        max_state = found.max_state;
+      }
+      any_final = true;
+    }
+    for (std::size_t p = 0; p < properties_.size(); ++p) seen[p].merge(found.seen[p]);
     if (stopped) break;
-    if (next_states > 0) finish_layer(*next);
+    if (next_states > 0) finish_layer(*next, sizes);
     if (options_.stop_at_first_violation &&
         std::any_of(seen.begin(), seen.end(), [](const Seen& s) { return s.found; }))
       break;

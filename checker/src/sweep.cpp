@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "mrdfs/checker/checkpoint.hpp"
+#include "mrdfs/checker/exchange.hpp"
 #include "mrdfs/checker/pool.hpp"
 #include "mrdfs/model/errors.hpp"
 
@@ -214,6 +215,7 @@ SweepReport search_instance(const SweepInstance& instance, std::uint64_t positio
       search_options.automorphism_generators = instance.automorphisms;
       search_options.pool = pool;
       search_options.worker = worker;
+      search_options.exchange = options.exchange;
       fold_search(report, instance, position, k, rules, model, search(model, properties, search_options), options);
     }
   return report;
@@ -267,8 +269,21 @@ class Sweep final : public SweepDispatch {
     std::lock_guard<std::mutex> lock(mutex_);
     while (true) {
       if (stop_ || error_ || exhausted_) return false;
-      if (options_.stop && options_.stop->load()) return stop("interrupted");
-      if (options_.deadline && std::chrono::steady_clock::now() > *options_.deadline) return stop("time-limit");
+      std::string why;
+      if (options_.stop && options_.stop->load())
+        why = "interrupted";
+      else if (options_.deadline && std::chrono::steady_clock::now() > *options_.deadline)
+        why = "time-limit";
+      // Ranks searching together stop together, for the reasons any of them has.
+      if (options_.exchange) {
+        bool any = false;
+        for (const Bytes& b :
+             options_.exchange->all_gather(std::span(reinterpret_cast<const std::uint8_t*>(why.data()), why.size())))
+          if (!b.empty()) any = true, stop(std::string(b.begin(), b.end()));
+        if (any) return false;
+      } else if (!why.empty()) {
+        return stop(why);
+      }
       if (!feed_(instance)) {
         exhausted_ = true;
         return false;
@@ -325,6 +340,9 @@ class Sweep final : public SweepDispatch {
   }
 
   void work(std::size_t worker) {
+    // Searching with other ranks, one instance at a time: the other workers
+    // help with its layers.
+    if (options_.exchange && worker != 0) return;
     try {
       SweepInstance instance;
       std::uint64_t position = 0;

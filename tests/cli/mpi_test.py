@@ -11,6 +11,7 @@ import os
 import signal
 import subprocess
 import tempfile
+import time
 import unittest
 
 from long_runs import MRDFS, report_text, run, wait_for_instances
@@ -130,6 +131,52 @@ class Mpi(unittest.TestCase):
             r = run(*args, "--resume", checkpoint, "--json", final)
             self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
             self.assertEqual(report_text(final), report_text(reference))
+
+    def test_states_split_between_ranks_give_the_single_process_report(self):
+        # --distribute states: every instance searched by all ranks together,
+        # each layer split between them; large layers (the spider and the star)
+        # and counterexamples read back across ranks (Lemma 2 on graphs:n=5).
+        args = ["verify", "graphs:n=2..5", "star:n=10", "--robots", "1..3", "--tightness", "--jobs", "1"]
+        reference = os.path.join(self.dir.name, "states-single.json")
+        single = run(*args, "--json", reference)
+        self.assertEqual(single.returncode, 1, single.stdout + single.stderr)
+        for ranks in (2, 3):
+            with self.subTest(ranks=ranks):
+                out = os.path.join(self.dir.name, f"states{ranks}.json")
+                r = mpirun(ranks, *args, "--distribute", "states", "--json", out)
+                self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+                self.assertEqual(report_text(out), report_text(reference))
+                self.assertEqual(table(r.stdout), table(single.stdout))
+        out = os.path.join(self.dir.name, "states-threads.json")
+        r = mpirun(2, *args[:-1], "2", "--distribute", "states", "--json", out)
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertEqual(report_text(out), report_text(reference))
+
+    def test_states_cannot_be_split_without_time_layers(self):
+        r = mpirun(2, "verify", "trees:e=1..3", "--variant", "async", "--distribute", "states")
+        self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+        self.assertIn("--distribute states: the reading 'async' has no time layers", r.stderr)
+        r = run("verify", "trees:e=1..3", "--distribute", "lines")
+        self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+        self.assertIn("--distribute lines: expected 'instances' or 'states'", r.stderr)
+
+    def test_a_signal_to_rank_0_stops_the_ranks_splitting_an_instance(self):
+        args = ["verify", "star:n=13", "--robots", "5", "--claims", "theorem1", "--jobs", "1",
+                "--distribute", "states"]
+        with tempfile.TemporaryDirectory() as d:
+            partial = os.path.join(d, "partial.json")
+            process = subprocess.Popen([MPIEXEC, "--oversubscribe", "--bind-to", "none", "-np", "2", MRDFS, *args,
+                                        "--json", partial, "--progress"],
+                                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
+            time.sleep(3)
+            os.kill(rank_0(process.pid), signal.SIGTERM)
+            stdout, stderr = process.communicate(timeout=120)
+            self.assertEqual(process.returncode, 3, stdout + stderr)
+            self.assertIn("INCOMPLETE (stopped by interrupted)", stdout)
+            with open(partial) as f:
+                report = json.load(f)
+            self.assertEqual(report["stopped_by"], "interrupted")
+            self.assertEqual(report["ranks"], 2)
 
     def test_an_error_on_rank_0_ends_every_rank(self):
         with tempfile.TemporaryDirectory() as d:

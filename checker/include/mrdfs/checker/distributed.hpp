@@ -14,6 +14,10 @@
 // order-free (sweep.hpp), so rank 0's report is the single process's, apart
 // from timings and the number of ranks.
 //
+// With `--distribute states` the ranks instead search every instance
+// together, one after another, each layer split between them by state hash
+// (layer_exchange below; search.hpp).
+//
 // Stopping: a signal or the deadline on any rank stops the sweep on rank 0
 // (a report cut short by either stops it, sweep.hpp), which tells every rank
 // to stop its searches; their cut-short reports still come back, so the
@@ -22,10 +26,12 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "mrdfs/checker/exchange.hpp"
 #include "mrdfs/checker/property.hpp"
 #include "mrdfs/checker/report.hpp"
 #include "mrdfs/checker/sweep.hpp"
@@ -72,5 +78,13 @@ std::function<void(SweepDispatch&)> coordinator(const Session& session, std::vec
 // command line).
 void serve(const Session& session, std::span<const Property* const> properties, const std::vector<ClaimLabel>& labels,
            const std::vector<std::string>& specs, const SweepOptions& options, std::function<std::uint64_t()> memory);
+
+// The Exchange of a search split between every rank (exchange.hpp;
+// `--distribute states`): point-to-point messages of at most 1 GiB on a
+// communicator of its own, and non-blocking gathers, each waited for by
+// polling with short sleeps (as above: a rank that waits for a slower one
+// leaves the core to it). Collective: every rank creates it, on the thread
+// that created the session, and only that thread may use it.
+std::unique_ptr<Exchange> layer_exchange(const Session& session);
 
 }  // namespace mrdfs::checker::mpi

@@ -85,6 +85,7 @@ struct SearchLimits {
 };
 
 class WorkerPool;
+class Exchange;
 
 struct SearchOptions {
   Reductions reductions;
@@ -102,6 +103,12 @@ struct SearchOptions {
   std::size_t threads = 1;
   WorkerPool* pool = nullptr;
   std::size_t worker = 0;
+  // Timed readings: split each layer between the ranks of `exchange`
+  // (exchange.hpp; null or one rank: this process alone). Every rank calls
+  // search() with the same model, properties and options, and each gets the
+  // single process's result. Untimed readings ignore it: every rank searches
+  // the whole space.
+  Exchange* exchange = nullptr;
   // Stop at the first violation of any property (the search for a
   // counterexample in exact mode).
   bool stop_at_first_violation = false;

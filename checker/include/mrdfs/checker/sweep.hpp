@@ -37,6 +37,7 @@
 namespace mrdfs::checker {
 
 class WorkerPool;
+class Exchange;
 
 // One instance of the feed.
 struct SweepInstance {
@@ -110,6 +111,12 @@ struct SweepOptions {
   // layer); returns when none of its instances is outstanding. May be empty.
   std::function<void(SweepDispatch&)> coordinate;
   std::size_t ranks = 1;  // processes searching, for the report
+  // Search every instance together with the other ranks of `exchange`, each
+  // layer split between them (SearchOptions::exchange): the instances are
+  // searched one after another (the jobs threads all work on the one
+  // instance), every rank runs the same sweep, and all stop together. Every
+  // rank's report is the single process's. Null: this process alone.
+  Exchange* exchange = nullptr;
 };
 
 // The totals of one row: (family, size, robots, variant).
