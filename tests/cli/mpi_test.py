@@ -161,15 +161,25 @@ class Mpi(unittest.TestCase):
         self.assertIn("--distribute lines: expected 'instances' or 'states'", r.stderr)
 
     def test_a_signal_to_rank_0_stops_the_ranks_splitting_an_instance(self):
-        args = ["verify", "star:n=13", "--robots", "5", "--claims", "theorem1", "--jobs", "1",
-                "--distribute", "states"]
+        # 5.4 M states (about 40 s here): still searching when the signal comes.
+        args = ["verify", "star:n=12", "--robots", "4", "--reductions", "robot-symmetry", "--claims", "theorem1",
+                "--jobs", "1", "--distribute", "states"]
         with tempfile.TemporaryDirectory() as d:
             partial = os.path.join(d, "partial.json")
             process = subprocess.Popen([MPIEXEC, "--oversubscribe", "--bind-to", "none", "-np", "2", MRDFS, *args,
                                         "--json", partial, "--progress"],
                                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
-            time.sleep(3)
-            os.kill(rank_0(process.pid), signal.SIGTERM)
+            pid = None
+            for _ in range(200):
+                time.sleep(0.1)
+                try:
+                    pid = rank_0(process.pid)
+                    break
+                except AssertionError:
+                    pass
+            self.assertIsNotNone(pid, "rank 0 did not start")
+            time.sleep(2)
+            os.kill(pid, signal.SIGTERM)
             stdout, stderr = process.communicate(timeout=120)
             self.assertEqual(process.returncode, 3, stdout + stderr)
             self.assertIn("INCOMPLETE (stopped by interrupted)", stdout)
