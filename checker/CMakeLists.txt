@@ -8,6 +8,7 @@ add_library(mrdfs_checker
   src/draw.cpp
   src/live.cpp
   src/trace.cpp
+  src/counterexample_trace.cpp
   src/search.cpp
   src/untimed_search.cpp
   src/engine.cpp

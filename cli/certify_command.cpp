@@ -118,6 +118,10 @@ int run_live(const CertifyOptions& o) {
   if (o.max_runs == 0) throw InputError("--max-runs 0: expected at least 1 run per instance and k");
   const OrderSearch search = o.orders == "all" ? OrderSearch::all : OrderSearch::sample;
   Rules rules = parse_rules(o.variant, o.algorithm);
+  if (rules.erase_finished > 0)
+    throw InputError("--variant " + o.variant + ": live certification does not take erase-finished (its runs need "
+                     "not end, so a run could not be told from an implementation that never stops); certify its "
+                     "traces instead");
   generators::InstanceSource source = generators::InstanceSource::parse(o.traces);
   const std::vector<const checker::Property*> claims = properties::properties_of(properties::parse_claims(o.claims));
   std::unique_ptr<SubprocessImplementation> started;
@@ -131,7 +135,8 @@ int run_live(const CertifyOptions& o) {
   const std::string name = o.implementation != "unnamed implementation" ? o.implementation
                            : started                                    ? started->name()
                                                                         : o.exec;
-  std::uint64_t runs = 0, steps = 0, decisions = 0, instances = 0, checked = 0, capped = 0, conforming = 0;
+  std::uint64_t runs = 0, steps = 0, events = 0, decisions = 0, instances = 0, checked = 0, capped = 0,
+                conforming = 0;
   std::map<std::string, ClaimTotal> totals;
   std::string cases;
   generators::Instance instance;
@@ -144,6 +149,7 @@ int run_live(const CertifyOptions& o) {
       ++checked;
       runs += r.runs;
       steps += r.steps;
+      events += r.events;
       decisions += r.decisions;
       if (r.capped) ++capped;
       std::string failure =
@@ -195,6 +201,7 @@ int run_live(const CertifyOptions& o) {
                                 {"checks_capped", capped},
                                 {"runs", runs},
                                 {"steps_checked", steps},
+                                {"events_checked", events},
                                 {"decisions_checked", decisions},
                                 {"orders", o.orders},
                                 {"max_runs", o.max_runs},
@@ -227,8 +234,10 @@ int run_live(const CertifyOptions& o) {
     write_file_atomically(o.json_out, [&](std::ostream& out) { out << certificate.dump(2) << '\n'; });
   if (!o.junit_out.empty()) write_junit(o.junit_out, name, checked, bad ? 1 : 0, cases);
   // The summary says exactly what happened.
-  const std::string done = fmt::format("{}, {}, {}", counted(runs, "run"), counted(steps, "step"),
+  const std::string done = fmt::format("{}, {}, {}", counted(runs, "run"),
+                                       rules.async ? counted(events, "event") : counted(steps, "step"),
                                        counted(decisions, "decision"));
+  const std::string orders_word = rules.async ? "event order" : "announcement order";
   std::string summary;
   if (!started) {
     summary = "FAILS before the first run (no instance was checked)";
@@ -242,16 +251,15 @@ int run_live(const CertifyOptions& o) {
     if (checked == 0)
       how = "no instance x k check: no instance in scope";
     else if (search == OrderSearch::sample)
-      how = fmt::format("announcement orders sampled ({} per instance and k)", counted(o.max_runs, "run"));
+      how = fmt::format("{}s sampled ({} per instance and k)", orders_word, counted(o.max_runs, "run"));
     else if (capped == 0)
-      how = "every announcement order tried";
+      how = "every " + orders_word + " tried";
     else if (capped == checked)
-      how = fmt::format("not every announcement order tried: every check stopped at --max-runs {} with orders left",
+      how = fmt::format("not every {} tried: every check stopped at --max-runs {} with orders left", orders_word,
                         o.max_runs);
     else
-      how = fmt::format("every announcement order tried on {} of {}; the other {} stopped at --max-runs {} with "
-                        "orders left",
-                        checked - capped, counted(checked, "check"), capped, o.max_runs);
+      how = fmt::format("every {} tried on {} of {}; the other {} stopped at --max-runs {} with orders left",
+                        orders_word, checked - capped, counted(checked, "check"), capped, o.max_runs);
     summary = fmt::format("conforms on {} ({}); {}", counted(checked, "instance x k check"), done, how);
   }
   std::cout << fmt::format("certify: {}: {}\n", name, summary);
@@ -277,21 +285,25 @@ TraceVerdict certify_one(const std::string& path, std::span<const checker::Prope
     Trace trace = read_trace(in, path);
     Model model(std::move(trace.header.graph), trace.header.robots, trace.header.rules);  // the trace keeps its steps
     TraceCertificate c = certify_trace(model, trace, claims);
-    v.steps = c.steps_checked;
-    v.verdict = !c.conforms ? "departs" : c.complete ? "conforms" : "incomplete";
+    v.steps = c.steps_checked + c.events_checked;
+    // A lasso whose loop closes is a whole (infinite) run: it conforms.
+    v.verdict = !c.conforms ? "departs" : c.complete || c.lasso ? "conforms" : "incomplete";
     v.json = {{"trace", path},
               {"robots", model.robots()},
               {"edges", model.graph().edge_count()},
               {"variant", model.rules().variant_name()},
               {"algorithm", static_cast<int>(model.rules().algorithm)},
+              {"trace_version", trace.version},
               {"steps_checked", c.steps_checked},
+              {"events_checked", c.events_checked},
+              {"lasso", c.lasso},
               {"verdict", v.verdict}};
     if (c.departure) {
       const Departure& d = *c.departure;
       v.json["departure"] = departure_json(d);
       v.json["departure"]["line"] = c.departure_line;
-      std::cout << fmt::format("{}:{}: DEPARTS from the model at t = {}: {}\n", path, c.departure_line, d.time,
-                               d.message);
+      std::cout << fmt::format("{}:{}: DEPARTS from the model at {} {}: {}\n", path, c.departure_line,
+                               model.rules().async ? "event" : "t =", d.time, d.message);
       print_departure(d);
       v.failure = d.message;
       return v;
@@ -299,11 +311,16 @@ TraceVerdict certify_one(const std::string& path, std::span<const checker::Prope
     if (!c.complete) {
       std::cout << fmt::format("{}: incomplete: {} conform, but the trace ends before every robot has "
                                "terminated\n",
-                               path, counted(c.steps_checked, "step"));
+                               path, counted(c.steps_checked + c.events_checked, "line"));
       v.failure = "incomplete trace";
     } else {
-      std::cout << fmt::format("{}: conforms ({}, k = {}, {})\n", path, counted(c.steps_checked, "step"),
-                               model.robots(), model.rules().variant_name());
+      std::cout << fmt::format("{}: conforms ({}{}, k = {}, {}){}\n", path,
+                               model.rules().async ? counted(c.events_checked, "event") : counted(c.steps_checked, "step"),
+                               !model.rules().async && c.events_checked ? ", " + counted(c.events_checked, "fault") : "",
+                               model.robots(), model.rules().variant_name(),
+                               c.lasso ? fmt::format("; a lasso: the loop from line {} returns to where it began, so the "
+                                                     "run never terminates", trace.loop->line)
+                                       : "");
     }
     // The paper's claims on this execution: findings about the paper, not
     // about the implementation, so they do not change the verdict.

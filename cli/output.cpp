@@ -86,6 +86,38 @@ void print_step_table_row(std::ostream& out, const Model& model, const StepRecor
   out << "  " << marks << '\n';
 }
 
+void print_event_table_header(std::ostream& out) {
+  out << fmt::format("{:>6}  {:>5}  {:<6}  {}\n", "event", "robot", "kind", "what");
+}
+
+void print_event_table_row(std::ostream& out, const Model& model, std::uint64_t n, const Event& e,
+                           const std::uint8_t* before, const std::uint8_t* after) {
+  const WorldLayout& L = model.layout();
+  std::string what;
+  switch (e.kind) {
+    case EventKind::choose:
+      what = e.port == kNoPort ? fmt::format("terminates at {}", L.vertex(before, e.robot))
+                               : fmt::format("at {} takes port {} (to {})", L.vertex(before, e.robot), e.port,
+                                             model.graph().target(L.vertex(before, e.robot), e.port).neighbour);
+      break;
+    case EventKind::arrive:
+      what = fmt::format("{} > {}{}", L.vertex(before, e.robot), L.vertex(after, e.robot),
+                         L.status(after, e.robot) == RobotStatus::active ? " (bounces back)" : "");
+      break;
+    case EventKind::crash: what = fmt::format("crashes at {}", L.vertex(before, e.robot)); break;
+    case EventKind::erase: what = fmt::format("finished mark of port {} at {} erased", e.port, e.vertex); break;
+  }
+  out << fmt::format("{:>6}  {:>5}  {:<6}  {}\n", n, e.kind == EventKind::erase ? std::string("-") : std::to_string(e.robot),
+                     event_kind_name(e.kind), what);
+}
+
+void print_fault_row(std::ostream& out, std::uint32_t t, const Event& e) {
+  if (e.kind == EventKind::crash)
+    out << fmt::format("  (before t = {}: robot {} crashes)\n", t, e.robot);
+  else
+    out << fmt::format("  (before t = {}: the finished mark of port {} at {} is erased)\n", t, e.port, e.vertex);
+}
+
 namespace {
 
 std::string rational_text(const Rational& r) {

@@ -42,6 +42,15 @@ void print_step_table_header(std::ostream& out, const Model& model);
 void print_step_table_row(std::ostream& out, const Model& model, const StepRecord& record,
                           const std::uint8_t* world);
 
+// Prints the header of the event table (async runs: one row per event).
+void print_event_table_header(std::ostream& out);
+// Prints the row of event number n (from 1): the robot, the kind, and what
+// it did, read from the worlds before and after it.
+void print_event_table_row(std::ostream& out, const Model& model, std::uint64_t n, const Event& event,
+                           const std::uint8_t* before, const std::uint8_t* after);
+// Prints a fault made between two synchronous steps, before step t's move.
+void print_fault_row(std::ostream& out, std::uint32_t t, const Event& fault);
+
 // Prints the summary: e, r, k, t_c, finishing times, multiplicities, bounds.
 void print_summary(std::ostream& out, const Model& model, const RunSummary& summary);
 // The same summary as one JSON object (keys documented in docs/cli.md).

@@ -1,11 +1,13 @@
 // `mrdfs replay`: replays a trace through the model, verifying every step,
 // and prints the same table and summary as `mrdfs simulate`.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "mrdfs/checker/draw.hpp"
@@ -24,6 +26,62 @@ struct ReplayOptions {
   bool json = false, no_table = false;
 };
 
+// The verdict line and the exit status: 0 the trace replays to termination
+// (or is a lasso whose loop closes), 3 it stops before.
+int finish(const ReplayOptions& o, const Trace& trace, const Replay& replay) {
+  if (replay.lasso) {
+    if (!o.json)
+      std::cout << fmt::format("replay: every line conforms to the model, and the loop from line {} returns to the "
+                               "world where it began: this run never terminates\n",
+                               trace.loop->line);
+    return 0;
+  }
+  if (!replay.complete) {
+    std::cerr << fmt::format("mrdfs replay: incomplete: {} ends after {} step{} and {} event{} before every robot "
+                             "has terminated\n",
+                             o.trace, replay.steps, replay.steps == 1 ? "" : "s", replay.events,
+                             replay.events == 1 ? "" : "s");
+    return 3;
+  }
+  if (!o.json) std::cout << "replay: every step conforms to the model\n";
+  return 0;
+}
+
+// An asynchronous trace: one row per event, and the work each robot did.
+int replay_events(const ReplayOptions& o, const Model& model, const Trace& trace) {
+  const bool table = !o.json && !o.no_table;
+  if (table) print_event_table_header(std::cout);
+  std::uint64_t n = 0;
+  Replay replay = replay_trace(model, trace, o.trace, {}, [&](const Event& e, const std::uint8_t* before,
+                                                             const std::uint8_t* after) {
+    ++n;
+    if (table) print_event_table_row(std::cout, model, n, e, before, after);
+    if (!o.dot_dir.empty())
+      write_file_atomically(fmt::format("{}/event-{:05}.dot", o.dot_dir, n), [&](std::ostream& out) {
+        write_world_dot(out, model, after, fmt::format("event {}", n));
+      });
+  });
+  // The work: one traversal per arrive event.
+  std::vector<std::uint64_t> work(model.robots(), 0);
+  for (const TraceEvent& e : trace.events)
+    if (e.event.kind == EventKind::arrive) ++work[e.event.robot];
+  std::uint64_t total = 0;
+  for (std::uint64_t w : work) total += w;
+  if (o.json) {
+    nlohmann::json j = {{"reading", model.rules().variant_name()}, {"complete", replay.complete},
+                        {"lasso", replay.lasso}, {"events", replay.events}, {"work", work}, {"total_work", total}};
+    std::cout << j.dump() << '\n';
+  } else {
+    std::cout << fmt::format("{}: {} after {} events; work (edge traversals) per robot: {}, total {}; 2e = {}\n",
+                             model.rules().variant_name(),
+                             replay.lasso      ? "a lasso"
+                             : replay.complete ? "every robot has terminated or crashed"
+                                               : "not finished",
+                             replay.events, fmt::join(work, " "), total, 2 * model.graph().edge_count());
+  }
+  return finish(o, trace, replay);
+}
+
 int run_replay(const ReplayOptions& o) {
   std::error_code error;
   if (std::filesystem::is_directory(o.trace, error)) throw InputError(o.trace + ": is a directory, not a trace file");
@@ -35,52 +93,53 @@ int run_replay(const ReplayOptions& o) {
 
   // A first pass verifies the whole trace, so that a trace that does not
   // replay prints no table and leaves no drawing; the second prints and draws
-  // each step as it is replayed. Neither keeps a world but the current one.
+  // each line as it is replayed. Neither keeps a world but the current one.
   replay_trace(model, trace, o.trace);
+  if (model.rules().async) return replay_events(o, model, trace);
   const bool table = !o.json && !o.no_table;
   if (table) print_step_table_header(std::cout, model);
   EdgeUsage usage(model);
   std::uint64_t moves = 0, steps = 0;
   std::uint32_t last_time = 0;
-  Replay replay = replay_trace(model, trace, o.trace, [&](const StepRecord& record, const std::uint8_t* world) {
-    moves += usage.add(record);
-    ++steps;
-    last_time = record.time;
-    if (table) print_step_table_row(std::cout, model, record, world);
-    if (!o.dot_dir.empty())
-      write_file_atomically(fmt::format("{}/step-{:05}.dot", o.dot_dir, record.time), [&](std::ostream& out) {
-        write_world_dot(out, model, world, fmt::format("t = {}", record.time));
+  Replay replay = replay_trace(
+      model, trace, o.trace,
+      [&](const StepRecord& record, const std::uint8_t* world) {
+        moves += usage.add(record);
+        ++steps;
+        last_time = record.time;
+        if (table) print_step_table_row(std::cout, model, record, world);
+        if (!o.dot_dir.empty())
+          write_file_atomically(fmt::format("{}/step-{:05}.dot", o.dot_dir, steps - 1), [&](std::ostream& out) {
+            write_world_dot(out, model, world, fmt::format("t = {}", steps - 1));
+          });
+      },
+      [&](const Event& fault, const std::uint8_t*, const std::uint8_t*) {
+        if (table) print_fault_row(std::cout, static_cast<std::uint32_t>(steps), fault);
       });
-  });
   RunSummary summary = summarize(model, replay.last.data(), usage, moves, steps > 0 ? steps - 1 : 0);
   if (o.json)
     std::cout << summary_json(model, summary, trace.header.policy) << '\n';
-  else {
+  else
     print_summary(std::cout, model, summary);
-    if (replay.complete) std::cout << "replay: every step conforms to the model\n";
-  }
-  if (!replay.complete) {
-    std::cerr << fmt::format("mrdfs replay: incomplete: {} ends at t = {} before every robot has "
-                             "terminated\n",
-                             o.trace, last_time);
-    return 3;
-  }
-  return 0;
+  (void)last_time;
+  return finish(o, trace, replay);
 }
-
 }  // namespace
 
 void register_replay(CLI::App& app) {
   auto o = std::make_shared<ReplayOptions>();
   CLI::App* cmd = app.add_subcommand(
       "replay",
-      "Replay a JSON Lines trace (docs/trace-format.md) through the reference model, verifying\n"
-      "every line with the same evaluator as certify: with recorded announcements, each must follow\n"
+      "Replay a JSON Lines trace (docs/trace-format.md, versions 1 and 2) through the reference model,\n"
+      "verifying every line with the same evaluator as certify: with recorded announcements, each must follow\n"
       "the rules and give the recorded moves; without, each joint move must be one the model allows;\n"
       "an end line must give the execution's exploration and finishing times. Prints the same table\n"
-      "and summary as simulate.\n"
-      "Exit status: 0 the trace replays to termination, 2 it does not replay (the step and the\n"
-      "rule are named), 3 it ends before every robot has terminated.");
+      "and summary as simulate. Version 2: under async one event per line (choose, arrive, crash,\n"
+      "erase), each checked against the rules; under the synchronous readings with faults, crash and\n"
+      "erase lines between steps; a lasso's loop ({\"loop\": true} where it begins) must return to\n"
+      "the world where it began.\n"
+      "Exit status: 0 the trace replays to termination (or is a lasso whose loop closes), 2 it does\n"
+      "not replay (the line, robot and rule are named), 3 it ends before every robot has terminated.");
   cmd->add_option("trace", o->trace, "The trace file")->required()->type_name("TRACE");
   cmd->add_option("--dot-dir", o->dot_dir, "Write one Graphviz DOT drawing per time step into DIR")
       ->type_name("DIR");

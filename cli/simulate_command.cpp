@@ -38,40 +38,24 @@ struct SimulateOptions {
 int run_simulate_events(const SimulateOptions& o, const Model& model) {
   if (o.policy != "first" && o.policy != "random")
     throw InputError("--policy " + o.policy + ": under async the policy is first or random (it chooses who acts)");
-  if (!o.trace.empty())
-    throw InputError("--trace: asynchronous runs are written in trace format v2 (one event per line), which "
-                     "`mrdfs simulate` does not write yet; use --dot-dir or --json");
-  const WorldLayout& L = model.layout();
   const std::uint64_t max_events = o.max_steps ? o.max_steps : 16 * model.graph().edge_count() * model.robots() + 64;
   std::mt19937_64 rng(o.seed);
   const bool table = !o.json && !o.no_table;
-  if (table) std::cout << fmt::format("{:>6}  {:>5}  {:<6}  {}\n", "event", "robot", "kind", "what");
+  if (table) print_event_table_header(std::cout);
   if (!o.dot_dir.empty()) make_directory(o.dot_dir);
+  std::unique_ptr<AtomicFile> trace;
+  if (!o.trace.empty()) {
+    trace = std::make_unique<AtomicFile>(o.trace);
+    write_trace_header(trace->stream(), TraceHeader{model.graph(), model.robots(), model.rules(), o.policy});
+  }
   World world;
+  std::uint64_t n = 0;
   EventRunSummary summary = run_events(
       model, o.policy == "random" ? &rng : nullptr, max_events, world,
       [&](const Event& e, const std::uint8_t* before, const std::uint8_t* after) {
-        static std::uint64_t n = 0;
         ++n;
-        if (table) {
-          std::string what;
-          switch (e.kind) {
-            case EventKind::choose:
-              what = e.port == kNoPort ? fmt::format("terminates at {}", L.vertex(before, e.robot))
-                                       : fmt::format("at {} takes port {} (to {})", L.vertex(before, e.robot), e.port,
-                                                     model.graph().target(L.vertex(before, e.robot), e.port).neighbour);
-              break;
-            case EventKind::arrive:
-              what = fmt::format("{} > {}{}", L.vertex(before, e.robot), L.vertex(after, e.robot),
-                                 L.status(after, e.robot) == RobotStatus::active ? " (bounces back)" : "");
-              break;
-            case EventKind::crash: what = fmt::format("crashes at {}", L.vertex(before, e.robot)); break;
-            case EventKind::erase: what = fmt::format("finished mark of port {} at {} erased", e.port, e.vertex); break;
-          }
-          std::cout << fmt::format("{:>6}  {:>5}  {:<6}  {}\n", n,
-                                   e.kind == EventKind::erase ? std::string("-") : std::to_string(e.robot),
-                                   event_kind_name(e.kind), what);
-        }
+        if (table) print_event_table_row(std::cout, model, n, e, before, after);
+        if (trace) write_trace_event(trace->stream(), e);
         if (!o.dot_dir.empty()) {
           std::string path = fmt::format("{}/event-{:05}.dot", o.dot_dir, n);
           write_file_atomically(path, [&](std::ostream& out) {
@@ -79,6 +63,10 @@ int run_simulate_events(const SimulateOptions& o, const Model& model) {
           });
         }
       });
+  if (trace) {
+    if (summary.complete) write_trace_work_end(trace->stream(), summary.work);
+    trace->commit();
+  }
   std::uint64_t total = 0;
   for (std::uint64_t w : summary.work) total += w;
   if (o.json) {
@@ -108,9 +96,6 @@ int run_simulate(const SimulateOptions& o) {
   auto policy = make_policy(o.policy, o.seed);
   if (!policy) throw InputError("--policy " + o.policy + ": expected first, random or homogeneous");
   const bool faults = rules.crash > 0 || rules.erase_finished > 0;
-  if (faults && !o.trace.empty())
-    throw InputError("--trace: runs with crashes or erasures are written in trace format v2, which `mrdfs "
-                     "simulate` does not write yet; use --dot-dir or --json");
   const std::uint64_t max_steps = o.max_steps ? o.max_steps : 8 * model.graph().edge_count() + 16;
   std::mt19937_64 fault_rng(o.seed ^ 0x5EEDFA17u);
 
@@ -124,6 +109,8 @@ int run_simulate(const SimulateOptions& o) {
   if (table) print_step_table_header(std::cout, model);
 
   World world;
+  std::vector<std::uint64_t> work(model.robots(), 0);
+  std::size_t steps_written = 0;
   RunSummary summary = run_policy(model, *policy, max_steps, world, [&](const StepRecord& record,
                                                                         const std::uint8_t* w) {
     if (table) {
@@ -131,8 +118,14 @@ int run_simulate(const SimulateOptions& o) {
       if (record.erased_slot != kNoSlot) std::cout << fmt::format("  (before t = {}: a finished mark is erased, port slot {})\n", record.time, record.erased_slot);
       print_step_table_row(std::cout, model, record, w);
     }
+    for (std::size_t i = 0; i < model.robots(); ++i)
+      if (record.moved[i] != kNoPort) ++work[i];
     if (trace) {
-      TraceStep step{record.time, {}, record.choices};
+      // The faults made before this step come first (trace format v2).
+      for (RobotId r : record.crashed) write_trace_event(trace->stream(), Event{EventKind::crash, r, kNoPort, 0});
+      if (record.erased_slot != kNoSlot)
+        write_trace_event(trace->stream(), erasure_of_slot(model.graph(), record.erased_slot));
+      TraceStep step{static_cast<std::uint32_t>(steps_written++), {}, record.choices};
       for (std::size_t i = 0; i < model.robots(); ++i)
         step.moves.push_back(model.layout().status(w, i) == RobotStatus::active
                                  ? model.layout().next_port(w, i)
@@ -147,7 +140,10 @@ int run_simulate(const SimulateOptions& o) {
     }
   }, faults && o.policy == "random" ? &fault_rng : nullptr);
   if (trace) {
-    if (summary.complete) write_trace_end(trace->stream(), summary.exploration_time, summary.finish_times);
+    if (summary.complete && rules.timed())
+      write_trace_end(trace->stream(), summary.exploration_time, summary.finish_times);
+    else if (summary.complete)
+      write_trace_work_end(trace->stream(), work);
     trace->commit();
   }
   if (o.json)

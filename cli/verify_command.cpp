@@ -23,6 +23,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "mrdfs/checker/counterexample_trace.hpp"
 #include "mrdfs/checker/draw.hpp"
 #include "mrdfs/checker/report.hpp"
 #include "mrdfs/checker/report_reader.hpp"
@@ -68,54 +69,25 @@ std::map<checker::RowKey, checker::Row> read_baseline(const std::string& path) {
   return checker::read_report(in, "--baseline " + path, checker::ReportParts::rows).report.rows;
 }
 
-// Writes one counterexample as DIR/<claim>.trace.jsonl (the end line only if
-// it ends in a final world) and its violating world drawn as DIR/<claim>.dot.
+// Writes one counterexample as DIR/<claim>.trace.jsonl (trace format v1 for
+// the synchronous readings, v2 with events, faults and a lasso's loop marker
+// for the others; the end line only if it ends in a final world) and its
+// violating world (a lasso: the world its loop returns to) drawn as
+// DIR/<claim>.dot.
 void write_counterexample(const std::string& dir, const std::string& claim, const checker::FoundCounterexample& found) {
-  if (found.rules.async || found.rules.crash > 0 || found.rules.erase_finished > 0) {
-    // Events and faults need trace format v2, which is not written yet: the
-    // counterexample is in the JSON report, and here in words.
-    write_file_atomically(dir + "/" + claim + ".txt", [&](std::ostream& out) {
-      out << claim << ": " << checker::counterexample_summary(found) << ": " << found.counterexample.explanation
-          << "\n(the trace of this reading needs trace format v2, which mrdfs does not write yet; the events are in "
-             "the --json report)\n";
-    });
-    return;
-  }
   Model model(found.graph, found.robots, found.rules);
-  SuccessorEnumerator enumerator(model);
-  World world = model.genesis();
-  for (const std::vector<Port>& move : found.counterexample.joint_moves) {
-    World next;
-    enumerator.for_each(world.data(), [&](std::span<const Port> m, std::span<const std::uint8_t> s) {
-      if (std::equal(m.begin(), m.end(), move.begin(), move.end())) next.assign(s.begin(), s.end());
-    });
-    MRDFS_INVARIANT(!next.empty(), "a counterexample's joint move is not a successor");
-    world.swap(next);
-  }
+  const checker::Counterexample& cx = found.counterexample;
+  World world;
+  write_file_atomically(dir + "/" + claim + ".trace.jsonl", [&](std::ostream& out) {
+    world = write_counterexample_trace(out, model, cx, "mrdfs verify: counterexample to " + found.instance);
+  });
+  const std::string when = cx.loop_start ? fmt::format("a lasso looping from {} {}", model.rules().async ? "event" : "step", *cx.loop_start)
+                           : model.rules().async ? fmt::format("after {} events", cx.events.size())
+                                                 : fmt::format("t = {}", cx.time);
   write_file_atomically(dir + "/" + claim + ".dot", [&](std::ostream& out) {
     write_world_dot(out, model, world.data(),
-                    fmt::format("{} fails on {}, k = {}, {}, t = {}: {}", claim, found.instance, found.robots,
-                                found.rules.variant_name(), found.counterexample.time,
-                                found.counterexample.explanation));
-  });
-  write_file_atomically(dir + "/" + claim + ".trace.jsonl", [&](std::ostream& out) {
-    TraceHeader header;
-    header.graph = found.graph;
-    header.robots = found.robots;
-    header.rules = found.rules;
-    header.policy = "mrdfs verify: counterexample to " + found.instance;
-    write_trace_header(out, header);
-    for (std::size_t t = 0; t < found.counterexample.joint_moves.size(); ++t) {
-      TraceStep step;
-      step.time = static_cast<std::uint32_t>(t);
-      step.moves = found.counterexample.joint_moves[t];
-      write_trace_step(out, step);
-    }
-    if (model.is_final(world.data())) {
-      std::vector<std::uint32_t> finish;
-      for (std::size_t i = 0; i < found.robots; ++i) finish.push_back(model.layout().finish_time(world.data(), i));
-      write_trace_end(out, model.exploration_time(world.data()), finish);
-    }
+                    fmt::format("{} fails on {}, k = {}, {}, {}: {}", claim, found.instance, found.robots,
+                                found.rules.variant_name(), when, cx.explanation));
   });
 }
 

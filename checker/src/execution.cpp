@@ -52,6 +52,20 @@ void ExecutionMonitor::step(const std::uint8_t* before, std::span<const Port> jo
   }
 }
 
+void ExecutionMonitor::event(const std::uint8_t* before, const Event& e, const std::uint8_t* after) {
+  for (std::size_t p = 0; p < running_.size(); ++p) {
+    Running& r = running_[p];
+    if (verdicts_[p].verdict != Verdict::holds || !r.property->observes_steps()) continue;
+    if (r.property->event(model_, before, e, after, r.monitor())) {
+      r.property->event(model_, before, e, after, r.shadow_monitor());
+      continue;
+    }
+    verdicts_[p].verdict = Verdict::fails;
+    verdicts_[p].time = model_.layout().time(after);
+    verdicts_[p].explanation = r.property->explain_event(model_, before, e, after, ConstMonitor(r.shadow_monitor()));
+  }
+}
+
 std::vector<ExecutionVerdict> ExecutionMonitor::finish(const std::uint8_t* last, bool complete,
                                                        std::uint64_t steps) {
   InstanceSummary summary;

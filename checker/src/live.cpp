@@ -56,11 +56,148 @@ void nth_permutation(std::vector<RobotId>& items, std::uint64_t index) {
   }
 }
 
+// Adds one conforming run's verdicts to the tallies.
+void tally(LiveResult& result, std::uint64_t run, const std::vector<checker::ExecutionVerdict>& verdicts) {
+  for (std::size_t p = 0; p < verdicts.size(); ++p) {
+    ClaimTally& tally = result.claims[p];
+    if (verdicts[p].verdict != checker::Verdict::holds && verdicts[p].verdict != checker::Verdict::fails) continue;
+    ++tally.runs;
+    if (verdicts[p].verdict == checker::Verdict::fails && tally.fails++ == 0)
+      tally.first_failure = fmt::format("run {}: {}", run, verdicts[p].explanation);
+  }
+}
+
+// The events the world may schedule next in an asynchronous run: each robot
+// that can act (ready: its choose, whose port the implementation decides;
+// travelling: its arrival), in id order, then each live robot's crash while
+// the budget lasts. The ports of a choose are the implementation's.
+std::vector<Event> schedulable(const Model& m, const std::uint8_t* w) {
+  const WorldLayout& L = m.layout();
+  std::vector<Event> events;
+  for (std::size_t i = 0; i < L.robots; ++i) {
+    const RobotStatus s = L.status(w, i);
+    if (s == RobotStatus::ready) events.push_back(Event{EventKind::choose, static_cast<RobotId>(i), kNoPort, 0});
+    if (s == RobotStatus::active) events.push_back(Event{EventKind::arrive, static_cast<RobotId>(i), kNoPort, 0});
+  }
+  if (crash_budget(m, w) > 0)
+    for (std::size_t i = 0; i < L.robots; ++i)
+      if (m.live(w, i)) events.push_back(Event{EventKind::crash, static_cast<RobotId>(i), kNoPort, 0});
+  return events;
+}
+
+// certify_live under async: the world chooses the interleaving.
+LiveResult certify_events(const Model& model, const std::string& instance, Implementation& impl,
+                          std::uint64_t max_runs, std::uint64_t first_run, OrderSearch search, std::uint64_t seed,
+                          std::span<const checker::Property* const> properties) {
+  std::mt19937_64 rng(seed);
+  const std::size_t k = model.robots();
+  const WorldLayout& L = model.layout();
+  const std::uint64_t max_events = 16 * model.graph().edge_count() * k + 64;
+  LiveResult result;
+  result.instance = instance;
+  result.robots = k;
+  for (const checker::Property* property : properties) result.claims.push_back({std::string(property->id()), 0, 0, {}});
+  // The events chosen so far: (index, number of schedulable events) per choice point.
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> trail;
+  World before;
+  while (true) {
+    const std::uint64_t run = first_run + result.runs;
+    ++result.runs;
+    result.run = run;
+    std::size_t position = 0;
+    try {
+      impl.start_run(run, k, instance);
+      Referee referee(model);
+      checker::ExecutionMonitor monitor(model, properties, referee.world());
+      const bool observes = monitor.observes_steps();
+      auto ask = [&](RobotId r, Port arrival) {
+        ++result.decisions;
+        const std::uint8_t* w = referee.world();
+        Observation o = observe(model, w, run, r, arrival, {r}, {});
+        o.time = static_cast<std::uint32_t>(referee.events());
+        return impl.decide(o);
+      };
+      // The port each ready robot arrived by (kNoPort: the start at root).
+      std::vector<Port> arrived(k, kNoPort);
+      while (!model.is_final(referee.world())) {
+        if (referee.events() >= max_events) {
+          result.failure = fmt::format("run {} on {} (k = {}): the robots have not all terminated after {} events",
+                                       run, instance, k, max_events);
+          return result;
+        }
+        const std::vector<Event> options = schedulable(model, referee.world());
+        std::size_t pick = 0;
+        if (options.size() > 1) {
+          if (search == OrderSearch::sample) {
+            if (result.runs > 1) pick = static_cast<std::size_t>(uniform_below(rng, options.size()));
+          } else {
+            if (position == trail.size()) trail.push_back({0, options.size()});
+            pick = static_cast<std::size_t>(trail[position++].first);
+          }
+        }
+        Event e = options[pick];
+        if (e.kind == EventKind::choose) e.port = ask(e.robot, arrived[e.robot]);
+        if (observes) before.assign(referee.world(), referee.world() + L.bytes);
+        if (std::optional<Departure> departure = referee.event(e)) {
+          impl.check_unasked(true);
+          result.departure = std::move(departure);
+          return result;
+        }
+        ++result.events;
+        if (observes) monitor.event(before.data(), e, referee.world());
+        if (e.kind == EventKind::arrive) {
+          arrived[e.robot] = referee.event_arrival_port();
+          if (referee.event_arrival() == Arrival::bounce) {
+            // The bounce is part of the arrival: the robot is asked now and must go straight back.
+            const Port answer = ask(e.robot, referee.event_arrival_port());
+            if (answer != referee.event_arrival_port()) {
+              impl.check_unasked(true);
+              const Vertex v = L.vertex(referee.world(), e.robot);
+              result.departure = Departure{
+                  static_cast<std::uint32_t>(referee.events()), e.robot, v,
+                  describe_device(model, referee.world(), v), port_words(referee.event_arrival_port()) + " (straight back)",
+                  "a bounce goes straight back through the edge it came by (Algorithm 1 lines 2-3)",
+                  fmt::format("robot {} bounced in at vertex {} through port {} (not the edge it last left by) and "
+                              "must go straight back through it, but {}",
+                              e.robot, v, referee.event_arrival_port(),
+                              answer == kNoPort ? std::string("terminated") : "took port " + std::to_string(answer))};
+              return result;
+            }
+          }
+        }
+      }
+      impl.end_run(run);
+      impl.check_unasked(false);
+      tally(result, run, monitor.finish(referee.world(), true, referee.events()));
+    } catch (const ImplementationFailure& failure) {
+      result.failure = fmt::format("run {} on {} (k = {}): {}", run, instance, k, failure.what());
+      return result;
+    }
+    if (search == OrderSearch::sample) {
+      if (result.runs >= max_runs) break;
+      continue;
+    }
+    while (!trail.empty() && trail.back().first + 1 == trail.back().second) trail.pop_back();
+    if (trail.empty()) {
+      result.exhaustive = true;
+      break;
+    }
+    if (result.runs >= max_runs) {
+      result.capped = true;
+      break;
+    }
+    ++trail.back().first;
+  }
+  result.conforms = true;
+  return result;
+}
+
 }  // namespace
 
 LiveResult certify_live(const Model& model, const std::string& instance, Implementation& impl,
                         std::uint64_t max_runs, std::uint64_t first_run, OrderSearch search,
                         std::uint64_t seed, std::span<const checker::Property* const> properties) {
+  if (model.rules().async) return certify_events(model, instance, impl, max_runs, first_run, search, seed, properties);
   std::mt19937_64 rng(seed);
   const std::size_t k = model.robots();
   const std::uint64_t max_steps = 8 * model.graph().edge_count() + 16;
@@ -125,15 +262,7 @@ LiveResult certify_live(const Model& model, const std::string& instance, Impleme
       }
       impl.end_run(run);
       impl.check_unasked(false);
-      std::vector<checker::ExecutionVerdict> verdicts = monitor.finish(referee.world(), true, referee.steps());
-      for (std::size_t p = 0; p < verdicts.size(); ++p) {
-        ClaimTally& tally = result.claims[p];
-        if (verdicts[p].verdict != checker::Verdict::holds && verdicts[p].verdict != checker::Verdict::fails)
-          continue;
-        ++tally.runs;
-        if (verdicts[p].verdict == checker::Verdict::fails && tally.fails++ == 0)
-          tally.first_failure = fmt::format("run {}: {}", run, verdicts[p].explanation);
-      }
+      tally(result, run, monitor.finish(referee.world(), true, referee.steps()));
     } catch (const ImplementationFailure& failure) {
       result.failure = fmt::format("run {} on {} (k = {}): {}", run, instance, k, failure.what());
       return result;

@@ -198,6 +198,90 @@ std::optional<Departure> Referee::take(RobotId r, Port p) {
   return std::nullopt;
 }
 
+namespace {
+
+// The rule an event breaks when check_event refuses it (the choose case is
+// refereed as an announcement).
+std::string event_rule(const Model& m, const Event& e) {
+  switch (e.kind) {
+    case EventKind::choose:
+      return "a robot chooses only when it is ready at a vertex (SEMANTICS.md, \"async\": choose(i))";
+    case EventKind::arrive:
+      return "a robot arrives only while it is travelling (SEMANTICS.md, \"async\": arrive(i))";
+    case EventKind::crash:
+      return fmt::format("crash:{}: at most {} robots crash, each one that has neither terminated nor crashed "
+                         "(SEMANTICS.md, \"crash:f\")",
+                         m.rules().crash, m.rules().crash);
+    case EventKind::erase:
+      return "erase-finished:m: the adversary clears a set finished mark, at most m times in a run and once per "
+             "point, while some robot is left to act (SEMANTICS.md, \"erase-finished:m\")";
+  }
+  MRDFS_UNREACHABLE("unknown event kind");
+}
+
+}  // namespace
+
+std::optional<Departure> Referee::event(const Event& e) {
+  MRDFS_INVARIANT(model_.rules().async && !in_step_, "events are refereed under async only");
+  const WorldLayout& L = model_.layout();
+  const Graph& g = model_.graph();
+  std::uint8_t* w = world_.data();
+  const bool has_robot = e.kind != EventKind::erase && e.robot < model_.robots();
+  const Vertex v = e.kind == EventKind::erase ? e.vertex : has_robot ? L.vertex(w, e.robot) : g.root();
+  if (std::optional<std::string> refusal = check_event(model_, w, e)) {
+    if (e.kind == EventKind::choose && has_robot && L.status(w, e.robot) == RobotStatus::ready) {
+      Port allowed[256];
+      const std::size_t n = allowed_ports(model_, w, e.robot, allowed);
+      return Departure{static_cast<std::uint32_t>(events_), e.robot, v, describe_device(model_, w, v),
+                       allowed_words(model_, w, v, allowed, n), rule_broken(model_, w, e.robot, e.port, allowed),
+                       *refusal};
+    }
+    return Departure{static_cast<std::uint32_t>(events_), e.robot, v,
+                     e.kind == EventKind::erase && v < g.vertex_count() ? describe_device(model_, w, v) : "", "",
+                     event_rule(model_, e), *refusal};
+  }
+  event_arrival_ = Arrival::none;
+  event_arrival_port_ = kNoPort;
+  if (e.kind == EventKind::arrive) event_arrival_port_ = g.target(v, L.next_port(w, e.robot)).back;
+  apply_event(model_, w, e);
+  if (e.kind == EventKind::arrive)
+    event_arrival_ = L.status(w, e.robot) == RobotStatus::active ? Arrival::bounce : Arrival::first_visit;
+  ++events_;
+  return std::nullopt;
+}
+
+std::optional<Departure> Referee::fault(const Event& e) {
+  MRDFS_INVARIANT(!model_.rules().async && !in_step_, "faults between steps are for the synchronous readings");
+  MRDFS_INVARIANT(e.kind == EventKind::crash || e.kind == EventKind::erase, "a fault is a crash or an erasure");
+  const WorldLayout& L = model_.layout();
+  std::uint8_t* w = world_.data();
+  const Vertex v = e.kind == EventKind::erase ? e.vertex : e.robot < model_.robots() ? L.vertex(w, e.robot) : 0;
+  auto depart = [&](std::string message) {
+    return Departure{L.time(w), e.robot, v, "", "", event_rule(model_, e), std::move(message)};
+  };
+  const std::string what = e.kind == EventKind::crash ? fmt::format("robot {} cannot crash", e.robot)
+                                                      : std::string("no erasure is possible");
+  if (L.phase(w) != Phase::running)
+    return depart(what + " before time 0's announcements: faults come after a step's choices (time 0's included) "
+                         "and before the next step's move");
+  if (e.kind == EventKind::erase && erased_before_step_)
+    return depart("a second erasure before the same step: at most one erasure per point");
+  if (std::optional<std::string> refusal = check_event(model_, w, e)) return depart(*refusal);
+  sync_previous();
+  StepFaults faults;
+  if (e.kind == EventKind::crash) {
+    faults.crashed.push_back(e.robot);
+    crashed_before_step_.push_back(e.robot);
+  } else {
+    faults.erased_slot = static_cast<std::uint32_t>(model_.graph().first_slot(e.vertex) + e.port);
+    erased_before_step_ = true;
+  }
+  apply_faults(model_, w, faults);
+  previous_ = world_;  // the next step starts from the world after its faults
+  ++events_;
+  return std::nullopt;
+}
+
 void Referee::end_step() {
   MRDFS_INVARIANT(in_step_, "no step is in progress");
   const WorldLayout& L = model_.layout();
@@ -206,6 +290,8 @@ void Referee::end_step() {
     joint_move_[i] = L.status(world_.data(), i) == RobotStatus::active ? L.next_port(world_.data(), i) : kNoPort;
   }
   record_.time = L.time(world_.data());
+  crashed_before_step_.clear();
+  erased_before_step_ = false;
   pending_choices_ = record_.choices;
   previous_behind_ = true;
   copy_previous_ = false;

@@ -31,12 +31,16 @@ json choices_json(const StepChoices& choices) {
 
 }  // namespace
 
+int trace_version_for(const Rules& rules) {
+  return rules.async || rules.crash > 0 || rules.erase_finished > 0 ? 2 : 1;
+}
+
 void write_trace_header(std::ostream& out, const TraceHeader& h) {
   json edges = json::array();
   for (const Edge& e : h.graph.edges()) edges.push_back({e.u, e.v});
   json header = {
       {"format", "mrdfs-trace"},
-      {"version", kTraceVersion},
+      {"version", trace_version_for(h.rules)},
       {"graph", {{"vertices", h.graph.vertex_count()}, {"edges", edges}, {"root", h.graph.root()}}},
       {"robots", h.robots},
       {"rules",
@@ -58,6 +62,36 @@ void write_trace_end(std::ostream& out, std::uint32_t exploration_time,
                      const std::vector<std::uint32_t>& finish_times) {
   out << json{{"end", {{"exploration_time", exploration_time}, {"finish_times", finish_times}}}}.dump()
       << '\n';
+}
+
+void write_trace_event(std::ostream& out, const Event& e) {
+  json line = {{"kind", event_kind_name(e.kind)}};
+  switch (e.kind) {
+    case EventKind::choose:
+      line["robot"] = e.robot;
+      line["port"] = port_json(e.port);
+      break;
+    case EventKind::arrive:
+    case EventKind::crash: line["robot"] = e.robot; break;
+    case EventKind::erase:
+      line["vertex"] = e.vertex;
+      line["port"] = e.port;
+      break;
+  }
+  out << line.dump() << '\n';
+}
+
+Event erasure_of_slot(const Graph& g, std::uint32_t slot) {
+  MRDFS_INVARIANT(slot < g.slot_count(), "an erased slot is a port slot");
+  Vertex v = 0;
+  while (g.first_slot(v + 1) <= slot) ++v;
+  return Event{EventKind::erase, 0, static_cast<Port>(slot - g.first_slot(v)), v};
+}
+
+void write_trace_loop(std::ostream& out) { out << json{{"loop", true}}.dump() << '\n'; }
+
+void write_trace_work_end(std::ostream& out, const std::vector<std::uint64_t>& work) {
+  out << json{{"end", {{"work", work}}}}.dump() << '\n';
 }
 
 namespace {
@@ -130,9 +164,9 @@ Trace read_trace(std::istream& in, const std::string& source) {
       if (r.text(j, "format", "") != "mrdfs-trace")
         r.fail("the first line must be the header, with \"format\": \"mrdfs-trace\"");
       std::uint64_t version = r.natural(r.field(j, "version", "a version number"), "\"version\"");
-      if (version != kTraceVersion)
-        r.fail(fmt::format("trace version {} is not supported (this mrdfs reads version {})", version,
-                           kTraceVersion));
+      if (version != 1 && version != 2)
+        r.fail(fmt::format("trace version {} is not supported (this mrdfs reads versions 1 and 2)", version));
+      trace.version = static_cast<int>(version);
       const json& g = r.field(j, "graph", "{\"vertices\": N, \"edges\": [[u, v], ...], \"root\": R}");
       const std::uint64_t n = r.natural(r.field(g, "vertices", "the number of vertices"), "\"vertices\"");
       std::vector<Edge> edges;
@@ -162,31 +196,99 @@ Trace read_trace(std::istream& in, const std::string& source) {
         std::uint64_t algorithm = rules.contains("algorithm") ? r.natural(rules["algorithm"], "\"algorithm\"") : 1;
         if (algorithm != 1 && algorithm != 2) r.fail("\"algorithm\" must be 1 or 2");
         std::string variant = r.text(rules, "variant", "canonical");
-        auto parsed = parse_variant(variant, static_cast<Algorithm>(algorithm));
-        if (!parsed) r.fail(fmt::format("unknown rule variant \"{}\"", variant));
+        std::string why;
+        auto parsed = parse_variant(variant, static_cast<Algorithm>(algorithm), &why);
+        if (!parsed) r.fail(fmt::format("rule variant \"{}\": {}", variant, why.empty() ? "unknown" : why));
         trace.header.rules = *parsed;
         if (parsed->algorithm == Algorithm::tree && !trace.header.graph.is_tree())
           r.fail("\"algorithm\": 2 is for trees only, and this graph is not a tree");
       }
       trace.header.policy = r.text(j, "policy", "");
+      if (trace.version == 1 && trace.header.rules.async)
+        r.fail(fmt::format("under {} a run is a sequence of events, which needs \"version\": 2",
+                           trace.header.rules.variant_name()));
       have_header = true;
       continue;
     }
     const std::size_t k = trace.header.robots;
+    const Rules& rules = trace.header.rules;
     if (j.contains("end")) {
+      if (trace.loop)
+        r.fail(fmt::format("a lasso never ends: the loop marker of line {} and an end line exclude each other",
+                           trace.loop->line));
       const json& e = j["end"];
       TraceEnd end;
       end.line = r.line;
-      end.exploration_time = static_cast<std::uint32_t>(
-          r.natural(r.field(e, "exploration_time", "the exploration time t_c"), "\"exploration_time\"", UINT32_MAX));
-      const json& finish = r.list(r.field(e, "finish_times", "one finishing time per robot"), "\"finish_times\"");
-      if (finish.size() != k)
-        r.fail(fmt::format("\"finish_times\" must list exactly {} entries, one per robot", k));
-      for (const json& f : finish)
-        end.finish_times.push_back(static_cast<std::uint32_t>(r.natural(f, "a finishing time", UINT32_MAX)));
+      if (rules.timed()) {
+        end.exploration_time = static_cast<std::uint32_t>(r.natural(
+            r.field(e, "exploration_time", "the exploration time t_c"), "\"exploration_time\"", UINT32_MAX));
+        const json& finish = r.list(r.field(e, "finish_times", "one finishing time per robot"), "\"finish_times\"");
+        if (finish.size() != k)
+          r.fail(fmt::format("\"finish_times\" must list exactly {} entries, one per robot", k));
+        for (const json& f : finish)
+          end.finish_times.push_back(static_cast<std::uint32_t>(r.natural(f, "a finishing time", UINT32_MAX)));
+      } else {
+        // No clock: the end line gives each robot's work instead.
+        const std::string expected = "one number of edge traversals per robot (" + rules.variant_name() +
+                                     " has no clock)";
+        const json& work = r.list(r.field(e, "work", expected.c_str()), "\"work\"");
+        if (work.size() != k) r.fail(fmt::format("\"work\" must list exactly {} entries, one per robot", k));
+        for (const json& w : work) end.work.push_back(r.natural(w, "a robot's work"));
+      }
       trace.end = std::move(end);
       continue;
     }
+    if (j.contains("loop")) {
+      if (trace.version < 2) r.fail("a loop marker needs \"version\": 2");
+      if (!j["loop"].is_boolean() || !j["loop"].get<bool>())
+        r.fail(fmt::format("the loop marker is {{\"loop\": true}}, got \"loop\": {}", Reader::shown(j["loop"])));
+      if (trace.loop) r.fail(fmt::format("a second loop marker (the first is on line {})", trace.loop->line));
+      if (rules.timed())
+        r.fail(fmt::format("a lasso needs a reading without a clock (async or erase-finished): under {} time "
+                           "grows with every step, so no run returns to a world it was in",
+                           rules.variant_name()));
+      trace.loop = TraceLoop{trace.steps.size(), trace.events.size(), r.line};
+      continue;
+    }
+    if (j.contains("kind")) {
+      if (trace.version < 2) r.fail("event lines (\"kind\") need \"version\": 2");
+      const std::string kind = r.text(j, "kind", "");
+      TraceEvent te;
+      te.line = r.line;
+      te.steps_before = trace.steps.size();
+      Event& e = te.event;
+      if (kind == "choose") e.kind = EventKind::choose;
+      else if (kind == "arrive") e.kind = EventKind::arrive;
+      else if (kind == "crash") e.kind = EventKind::crash;
+      else if (kind == "erase") e.kind = EventKind::erase;
+      else r.fail(fmt::format("\"kind\" must be choose, arrive, crash or erase, got {}", Reader::shown(j["kind"])));
+      if (!rules.async && (e.kind == EventKind::choose || e.kind == EventKind::arrive))
+        r.fail(fmt::format("{} events are for the async reading; under {} a step is one line with \"t\" and "
+                           "\"moves\", and only crash and erase events come between steps",
+                           kind, rules.variant_name()));
+      if (e.kind == EventKind::erase) {
+        if (j.contains("robot")) r.fail("an erase event is the adversary's: it names no robot");
+        e.vertex = static_cast<Vertex>(r.natural(r.field(j, "vertex", "the vertex whose finished mark is cleared"),
+                                                 "\"vertex\"", trace.header.graph.vertex_count() - 1));
+        e.port = static_cast<Port>(
+            r.natural(r.field(j, "port", "the port whose finished mark is cleared"), "\"port\"", kMaxDegree - 1));
+      } else {
+        e.robot = static_cast<RobotId>(r.natural(r.field(j, "robot", "the robot that acts"), "\"robot\"", k - 1));
+        if (e.kind == EventKind::choose)
+          e.port = r.port(r.field(j, "port", "the port taken, or null to terminate"), "\"port\"");
+        else if (j.contains("port"))
+          r.fail(fmt::format("a{} {} event takes no port", kind == "arrive" ? "n" : "", kind));
+      }
+      trace.events.push_back(te);
+      continue;
+    }
+    if (!j.contains("t") && trace.version >= 2)
+      r.fail("expected a step line (\"t\"), an event line (\"kind\"), a loop marker ({\"loop\": true}) or "
+             "the end line (\"end\")");
+    if (rules.async)
+      r.fail(fmt::format("under {} every line after the header is an event ({{\"robot\": R, \"kind\": ...}}); "
+                         "step lines (\"t\") are for the synchronous readings",
+                         rules.variant_name()));
     TraceStep step;
     step.line = r.line;
     step.time = static_cast<std::uint32_t>(r.natural(r.field(j, "t", "the time step"), "\"t\"", UINT32_MAX));
@@ -218,6 +320,9 @@ Trace read_trace(std::istream& in, const std::string& source) {
   }
   if (in.bad()) throw InputError(source + ": cannot be read to the end");
   if (!have_header) throw InputError(source + ": empty trace (expected a header line)");
+  if (trace.loop && trace.loop->steps == trace.steps.size() && trace.loop->events == trace.events.size())
+    throw InputError(fmt::format("{}:{}: the loop after the marker is empty (a lasso's loop has at least one line)",
+                                 source, trace.loop->line));
   return trace;
 }
 

@@ -17,6 +17,7 @@
 #include "mrdfs/checker/trace_evaluator.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 
@@ -56,30 +57,41 @@ constexpr const char* kTerminatedRule = "a robot that has terminated never moves
 TraceEvaluator::TraceEvaluator(const Model& model, std::span<const checker::Property* const> properties)
     : model_(model), referee_(model), monitor_(model, properties, referee_.world()) {
   observes_steps_ = monitor_.observes_steps();
-  if (!order_only_counts(model.rules())) enumerator_.emplace(model);
+  if (!order_only_counts(model.rules()) && !model.rules().async) enumerator_.emplace(model);
+  work_.assign(model.robots(), 0);
 }
 
 std::optional<Departure> TraceEvaluator::step(const TraceStep& line) {
   MRDFS_INVARIANT(!spent_, "the evaluator is used after a departure");
   MRDFS_INVARIANT(line.moves.size() == model_.robots(), "a step line has one move per robot");
+  MRDFS_INVARIANT(!model_.rules().async, "the reader gives async traces no step lines");
   const WorldLayout& L = model_.layout();
   const std::uint8_t* w = referee_.world();
   spent_ = true;  // until the line conforms
+  const bool crashes = model_.rules().crash > 0;
   if (referee_.final())
     return Departure{line.time, 0, model_.graph().root(), "", "no further step", kTerminatedRule,
-                     fmt::format("every robot has terminated by t = {}, but the trace goes on with t = {}",
-                                 model_.exploration_time(w), line.time)};
-  const std::uint32_t now = L.phase(w) == Phase::genesis ? 0 : L.time(w) + 1;
+                     fmt::format("every robot has terminated{} by t = {}, but the trace goes on with t = {}",
+                                 crashes ? " or crashed" : "", model_.exploration_time(w), line.time)};
+  // The step lines count from t = 0 (without a clock, under erase-finished, too).
+  const std::uint32_t now = static_cast<std::uint32_t>(referee_.steps());
   if (line.time != now)
     return Departure{line.time, 0, model_.graph().root(), "", fmt::format("t = {}", now),
                      "a trace has one step line per time step, from t = 0 (docs/trace-format.md)",
                      fmt::format("the step line says t = {}, but the model is at t = {} here", line.time, now)};
   for (std::size_t i = 0; i < model_.robots(); ++i)
-    if (L.status(w, i) != RobotStatus::active && line.moves[i] != kNoPort)
+    if (L.status(w, i) != RobotStatus::active && line.moves[i] != kNoPort) {
+      if (L.status(w, i) == RobotStatus::crashed)
+        return Departure{now, static_cast<RobotId>(i), L.vertex(w, i), "", "no move (null)",
+                         "a robot that has crashed stops forever where it is (SEMANTICS.md, \"crash:f\")",
+                         fmt::format("robot {} crashed at vertex {}, but at t = {} the trace has it take port {}", i,
+                                     L.vertex(w, i), now, line.moves[i])};
       return Departure{now, static_cast<RobotId>(i), L.vertex(w, i), "", "no move (null)", kTerminatedRule,
                        fmt::format("robot {} terminated at vertex {} at t = {}, but at t = {} the trace has it "
                                    "take port {}",
                                    i, L.vertex(w, i), L.finish_time(w, i), now, line.moves[i])};
+    }
+  std::vector<RobotId> crashed(referee_.crashed_before_step().begin(), referee_.crashed_before_step().end());
   referee_.begin_step();
   if (std::optional<Departure> d = line.choices ? recorded_step(line) : free_step(line)) return d;
   // The joint move the announcements gave must be the one the line records.
@@ -95,9 +107,75 @@ std::optional<Departure> TraceEvaluator::step(const TraceStep& line) {
                                    now, moves_text(made), moves_text(line.moves), i, v, port_words(made[i]),
                                    port_words(line.moves[i]))};
     }
-  if (observes_steps_) monitor_.step(referee_.previous(), made, referee_.world());
+  for (std::size_t i = 0; i < made.size(); ++i)
+    if (referee_.record().moved[i] != kNoPort) ++work_[i];
+  if (observes_steps_) {
+    // As the search records it: a robot that crashed before the step is kCrashed in its joint move.
+    std::vector<Port> move(made.begin(), made.end());
+    for (RobotId r : crashed) move[r] = kCrashed;
+    monitor_.step(referee_.previous(), move, referee_.world());
+  }
   spent_ = false;
   return std::nullopt;
+}
+
+std::optional<Departure> TraceEvaluator::event(const TraceEvent& line) {
+  MRDFS_INVARIANT(!spent_, "the evaluator is used after a departure");
+  spent_ = true;  // until the line conforms
+  const Event& e = line.event;
+  const std::size_t bytes = model_.layout().bytes;
+  if (!model_.rules().async) {
+    MRDFS_INVARIANT(e.kind == EventKind::crash || e.kind == EventKind::erase, "the reader allows only faults here");
+    if (std::optional<Departure> d = referee_.fault(e)) return d;
+    spent_ = false;
+    return std::nullopt;
+  }
+  if (observes_steps_) before_.assign(referee_.world(), referee_.world() + bytes);
+  if (std::optional<Departure> d = referee_.event(e)) return d;
+  if (e.kind == EventKind::arrive) ++work_[e.robot];
+  if (observes_steps_) monitor_.event(before_.data(), e, referee_.world());
+  spent_ = false;
+  return std::nullopt;
+}
+
+void TraceEvaluator::mark_loop() {
+  loop_world_.assign(referee_.world(), referee_.world() + model_.layout().bytes);
+}
+
+std::optional<Departure> TraceEvaluator::close_loop(const TraceLoop& marker) {
+  MRDFS_INVARIANT(!spent_ && !loop_world_.empty(), "a loop closes after its marker");
+  const WorldLayout& L = model_.layout();
+  const std::uint8_t* w = referee_.world();
+  if (std::equal(loop_world_.begin(), loop_world_.end(), w)) return std::nullopt;
+  spent_ = true;
+  constexpr const char* rule =
+      "a lasso's loop returns to the world where it began, so that it repeats forever (docs/trace-format.md)";
+  for (std::size_t i = 0; i < model_.robots(); ++i) {
+    const std::uint8_t* then = loop_world_.data();
+    if (L.vertex(then, i) != L.vertex(w, i) || L.status(then, i) != L.status(w, i) ||
+        L.next_port(then, i) != L.next_port(w, i))
+      return Departure{0, static_cast<RobotId>(i), L.vertex(w, i), "", "", rule,
+                       fmt::format("the loop that begins at line {} does not return to the world where it began: "
+                                   "robot {} was at vertex {} there and is at vertex {} at its end",
+                                   marker.line, i, L.vertex(then, i), L.vertex(w, i))};
+  }
+  const Graph& g = model_.graph();
+  Vertex v = 0;
+  for (Vertex u = 0; u < g.vertex_count(); ++u)
+    for (Port p = 0; p < g.degree(u); ++p) {
+      const std::size_t slot = g.first_slot(u) + p;
+      if (L.flags(loop_world_.data(), slot) != L.flags(w, slot) ||
+          L.departures(loop_world_.data(), slot) != L.departures(w, slot)) {
+        v = u;
+        u = static_cast<Vertex>(g.vertex_count() - 1);
+        break;
+      }
+    }
+  return Departure{0, 0, v, describe_device(model_, w, v), "", rule,
+                   fmt::format("the loop that begins at line {} does not return to the world where it began: the "
+                               "robots stand where they stood, but the devices (first at vertex {}) or the fault "
+                               "budgets differ",
+                               marker.line, v)};
 }
 
 std::optional<Departure> TraceEvaluator::recorded_step(const TraceStep& line) {
@@ -269,11 +347,22 @@ std::optional<Departure> TraceEvaluator::end(const TraceEnd& line) {
   spent_ = true;
   constexpr const char* rule = "the end line records how the execution ended (docs/trace-format.md)";
   for (std::size_t i = 0; i < model_.robots(); ++i)
-    if (L.status(w, i) != RobotStatus::terminated)
+    if (model_.live(w, i))
       return Departure{L.time(w), static_cast<RobotId>(i), L.vertex(w, i), "", "", rule,
                        fmt::format("the end line says the execution is over, but robot {} has not terminated "
                                    "(it is at vertex {} at t = {})",
                                    i, L.vertex(w, i), L.time(w))};
+  if (!model_.rules().timed()) {
+    MRDFS_INVARIANT(line.work.size() == model_.robots(), "the reader checks work");
+    for (std::size_t i = 0; i < work_.size(); ++i)
+      if (line.work[i] != work_[i])
+        return Departure{0, static_cast<RobotId>(i), L.vertex(w, i), "",
+                         fmt::format("work [{}]", fmt::join(work_, ", ")), rule,
+                         fmt::format("the end line's work [{}] says robot {} traversed {} edges, but it traversed {}",
+                                     fmt::join(line.work, ", "), i, line.work[i], work_[i])};
+    spent_ = false;
+    return std::nullopt;
+  }
   MRDFS_INVARIANT(line.finish_times.size() == model_.robots(), "the reader checks finish_times");
   std::vector<std::uint32_t> finish(model_.robots());
   for (std::size_t i = 0; i < finish.size(); ++i) finish[i] = L.finish_time(w, i);
@@ -305,10 +394,38 @@ std::vector<checker::ExecutionVerdict> TraceEvaluator::claims() {
 }
 
 TraceCertificate evaluate_trace(const Model& model, const Trace& trace,
-                                std::span<const checker::Property* const> properties, const StepObserver& observe) {
+                                std::span<const checker::Property* const> properties, const StepObserver& observe,
+                                const EventObserver& observe_event) {
   TraceCertificate c;
   TraceEvaluator evaluator(model, properties);
+  World before;
+  // The lines in the order they were read: before step s, the events whose steps_before is s.
+  std::size_t next_event = 0;
+  bool marked = false;
+  auto at_loop = [&] {
+    if (trace.loop && !marked && trace.loop->steps == c.steps_checked && trace.loop->events == c.events_checked) {
+      evaluator.mark_loop();
+      marked = true;
+    }
+  };
+  auto events_until = [&](std::size_t steps_before) -> bool {
+    for (; next_event < trace.events.size() && trace.events[next_event].steps_before <= steps_before; ++next_event) {
+      at_loop();
+      const TraceEvent& line = trace.events[next_event];
+      if (observe_event) before.assign(evaluator.referee().world(), evaluator.referee().world() + model.layout().bytes);
+      if (std::optional<Departure> d = evaluator.event(line)) {
+        c.departure = std::move(d);
+        c.departure_line = line.line;
+        return false;
+      }
+      ++c.events_checked;
+      if (observe_event) observe_event(line.event, before.data(), evaluator.referee().world());
+    }
+    return true;
+  };
   for (const TraceStep& step : trace.steps) {
+    if (!events_until(c.steps_checked)) return c;
+    at_loop();
     if (std::optional<Departure> d = evaluator.step(step)) {
       c.departure = std::move(d);
       c.departure_line = step.line;
@@ -316,6 +433,16 @@ TraceCertificate evaluate_trace(const Model& model, const Trace& trace,
     }
     ++c.steps_checked;
     if (observe) observe(evaluator.referee().record(), evaluator.referee().world());
+  }
+  if (!events_until(trace.steps.size())) return c;
+  if (trace.loop) {
+    MRDFS_INVARIANT(marked, "the reader puts a loop marker before a line");
+    if (std::optional<Departure> d = evaluator.close_loop(*trace.loop)) {
+      c.departure = std::move(d);
+      c.departure_line = trace.loop->line;
+      return c;
+    }
+    c.lasso = true;
   }
   if (trace.end)
     if (std::optional<Departure> d = evaluator.end(*trace.end)) {
@@ -335,14 +462,17 @@ TraceCertificate certify_trace(const Model& model, const Trace& trace,
   return evaluate_trace(model, trace, properties);
 }
 
-Replay replay_trace(const Model& model, const Trace& trace, const std::string& source, const StepObserver& observe) {
+Replay replay_trace(const Model& model, const Trace& trace, const std::string& source, const StepObserver& observe,
+                    const EventObserver& observe_event) {
   Replay replay;
-  TraceCertificate c = evaluate_trace(model, trace, {}, observe);
+  TraceCertificate c = evaluate_trace(model, trace, {}, observe, observe_event);
   if (c.departure)
     throw InputError(fmt::format("{}:{}: {} ({})", source, c.departure_line, c.departure->message,
                                  c.departure->rule));
   replay.complete = c.complete;
+  replay.lasso = c.lasso;
   replay.steps = c.steps_checked;
+  replay.events = c.events_checked;
   replay.last = std::move(c.last);
   return replay;
 }

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "mrdfs/checker/property.hpp"
+#include "mrdfs/model/events.hpp"
 #include "mrdfs/model/world.hpp"
 
 namespace mrdfs::checker {
@@ -45,6 +46,9 @@ class ExecutionMonitor {
   // Evaluates one step: `before` and `after` are worlds of the model's layout,
   // joint_move[i] the port robot i announced (kNoPort: terminated).
   void step(const std::uint8_t* before, std::span<const Port> joint_move, const std::uint8_t* after);
+
+  // The same for one event of an asynchronous execution.
+  void event(const std::uint8_t* before, const Event& event, const std::uint8_t* after);
 
   // Ends the execution at `last` after `steps` steps and returns the verdicts,
   // in the order of the properties given. If `complete` (every robot has

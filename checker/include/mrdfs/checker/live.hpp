@@ -86,13 +86,15 @@ struct LiveResult {
   bool exhaustive = false;    // every announcement order was tried (not cut by max_runs)
   bool capped = false;        // runs stopped at max_runs with announcement orders left (OrderSearch::all)
   std::uint64_t runs = 0, steps = 0, decisions = 0;
+  std::uint64_t events = 0;            // async: the events refereed (steps stays 0)
   std::uint64_t run = 0;               // the run that departed or failed
   std::optional<Departure> departure;  // the first wrong move
   std::string failure;                 // a crash, time-out, protocol error, or no termination
   std::vector<ClaimTally> claims;      // each property given, over the conforming runs
 };
 
-// How the world picks announcement orders across runs.
+// How the world picks announcement orders (under async: event orders, the
+// interleavings) across runs.
 enum class OrderSearch : std::uint8_t {
   all,     // every combination of orders, depth first, until max_runs runs
   sample,  // the first run in increasing robot id, then seeded random orders
@@ -100,7 +102,13 @@ enum class OrderSearch : std::uint8_t {
 
 // Certifies `implementation` on one instance: runs it under announcement
 // orders chosen by `search` (at most max_runs runs), refereeing every
-// decision (referee.hpp: the same checks, culprit and device as a trace), and
+// decision. Under async the suite chooses the interleaving instead: at each
+// point which robot's event comes next (and, under crash:f, which robot
+// crashes), and asks a robot to decide only when its choose event is
+// scheduled, or when it bounces in on an arrive event (it must answer the
+// way back); `search` then ranges over event orders (erase-finished is not
+// certified live: its runs need not end). Every decision is refereed
+// (referee.hpp: the same checks, culprit and device as a trace), and it
 // evaluates `properties` on every run that conforms (checker::ExecutionMonitor,
 // as for a trace), storing no world of the run but the current one and the
 // one before. `first_run` numbers the runs. Throws nothing for a misbehaving

@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "mrdfs/model/events.hpp"
 #include "mrdfs/model/policy.hpp"
 #include "mrdfs/model/step.hpp"
 #include "mrdfs/model/world.hpp"
@@ -107,6 +108,29 @@ class Referee {
   // found by other means (the successor enumerator), instead of decisions.
   void adopt(std::span<const std::uint8_t> successor);
 
+  // Async (SEMANTICS.md, "async"): applies one event in place if the model
+  // allows it now (the model's check_event and apply_event), else returns the
+  // departure, naming the robot and the rule, and leaves the world as it was.
+  // A choose is refereed as take() referees an announcement (the device, what
+  // was allowed, the paper's line). Requires an async model.
+  std::optional<Departure> event(const Event& event);
+  // After event(): the arrival port and kind of the last arrive event (a
+  // bounce leaves the robot travelling back through that port).
+  Port event_arrival_port() const { return event_arrival_port_; }
+  Arrival event_arrival() const { return event_arrival_; }
+  // Returns the number of events applied.
+  std::uint64_t events() const { return events_; }
+
+  // The synchronous readings with faults: a crash or an erasure made between
+  // two steps, after the last step's choices (time 0's included) and before
+  // the next step's move (SEMANTICS.md, "crash:f", "erase-finished:m"); at
+  // most one erasure per point. Same contract as event(). Requires a
+  // synchronous model and no step in progress.
+  std::optional<Departure> fault(const Event& event);
+  // The robots that crashed since the last step (they are kCrashed in the
+  // next step's joint move as the search records it).
+  std::span<const RobotId> crashed_before_step() const { return crashed_before_step_; }
+
   // The last finished step: its joint move (kNoPort: terminated) and its record
   // (choices in the order the robots decided; none after adopt()).
   std::span<const Port> joint_move() const { return joint_move_; }
@@ -132,6 +156,11 @@ class Referee {
   StepRecord record_;
   std::vector<Port> joint_move_;
   std::vector<Port> arrival_scratch_;
+  std::uint64_t events_ = 0;
+  Port event_arrival_port_ = kNoPort;
+  Arrival event_arrival_ = Arrival::none;
+  std::vector<RobotId> crashed_before_step_;
+  bool erased_before_step_ = false;
 };
 
 }  // namespace mrdfs

@@ -2,7 +2,11 @@
 // execution (SEMANTICS.md, "trace"). The format is JSON Lines, versioned and
 // documented in docs/trace-format.md: a header line (graph with ports, root,
 // k, rules) and one line per time step with the joint move and, optionally,
-// the announcement order and tie choices behind it.
+// the announcement order and tie choices behind it. Version 2 adds events:
+// under `async` one line per event (choose, arrive, crash, erase); under the
+// synchronous readings with faults, crash and erase lines between two step
+// lines (the faults made before the later step's move); and a loop marker for
+// a lasso (a run that repeats its lines after the marker forever).
 #pragma once
 
 #include <cstdint>
@@ -18,7 +22,8 @@
 
 namespace mrdfs {
 
-inline constexpr int kTraceVersion = 1;
+// The version written; versions 1 and 2 are read (version 1 has no events).
+inline constexpr int kTraceVersion = 2;
 
 struct TraceHeader {
   Graph graph = Graph::from_edges(1, {});
@@ -37,26 +42,61 @@ struct TraceStep {
   std::size_t line = 0;  // where it was read (0: not read from a file)
 };
 
-// The closing line: what the trace says the execution ended with.
+// The closing line: what the trace says the execution ended with. Timed
+// readings give the exploration time and finishing times; the untimed ones
+// (async, erase-finished), which have no clock, give each robot's work.
 struct TraceEnd {
   std::uint32_t exploration_time = 0;
-  std::vector<std::uint32_t> finish_times;  // by robot
+  std::vector<std::uint32_t> finish_times;  // by robot (timed readings)
+  std::vector<std::uint64_t> work;          // by robot: edge traversals (untimed readings)
+  std::size_t line = 0;
+};
+
+// One event line (version 2): under async any event, under the synchronous
+// readings a crash or an erasure made before steps[steps_before]'s move (or
+// after the last step line if steps_before == steps.size()).
+struct TraceEvent {
+  Event event;
+  std::size_t steps_before = 0;
+  std::size_t line = 0;
+};
+
+// Where a lasso's loop begins: after `steps` step lines and `events` event
+// lines. The lines after it repeat forever; replay checks that they lead back
+// to the world reached at the marker.
+struct TraceLoop {
+  std::size_t steps = 0, events = 0;
   std::size_t line = 0;
 };
 
 struct Trace {
   TraceHeader header;
+  int version = kTraceVersion;
   std::vector<TraceStep> steps;
+  std::vector<TraceEvent> events;
+  std::optional<TraceLoop> loop;
   std::optional<TraceEnd> end;
 };
 
-// Writes the header line.
+// Returns the version a trace of these rules is written in: 2 for the
+// readings beyond the synchronous model (their runs need events), else 1.
+int trace_version_for(const Rules& rules);
+
+// Writes the header line, with the version trace_version_for(header.rules).
 void write_trace_header(std::ostream& out, const TraceHeader& header);
 // Writes one step line.
 void write_trace_step(std::ostream& out, const TraceStep& step);
 // Writes the closing line with the exploration time and finishing times.
 void write_trace_end(std::ostream& out, std::uint32_t exploration_time,
                      const std::vector<std::uint32_t>& finish_times);
+// Writes one event line (version 2).
+void write_trace_event(std::ostream& out, const Event& event);
+// Returns the erase event that clears the finished mark of port slot `slot`.
+Event erasure_of_slot(const Graph& graph, std::uint32_t slot);
+// Writes the loop marker of a lasso (version 2).
+void write_trace_loop(std::ostream& out);
+// Writes the closing line of an untimed reading: each robot's work.
+void write_trace_work_end(std::ostream& out, const std::vector<std::uint64_t>& work);
 
 // Reads a whole trace; throws InputError naming `source`, the line and what
 // was expected for anything malformed. Reads only what the format says: a
@@ -67,9 +107,11 @@ Trace read_trace(std::istream& in, const std::string& source);
 
 // The result of replaying a trace through the model.
 struct Replay {
-  bool complete = false;   // every robot terminated at the end
-  std::uint64_t steps = 0; // step lines replayed
-  World last;              // the world after the last step
+  bool complete = false;    // every robot terminated (or crashed) at the end
+  bool lasso = false;       // the trace is a lasso whose loop returns to where it began
+  std::uint64_t steps = 0;  // step lines replayed
+  std::uint64_t events = 0; // event lines replayed
+  World last;               // the world after the last line
 };
 
 // Replays a trace through the model with the same evaluator as certification
@@ -77,7 +119,9 @@ struct Replay {
 // and the world after it; stores no world but the current one. Throws
 // InputError naming the source, the line, the step, the robot and the rule
 // at the first line that does not replay.
+// `observe_event` is called after each event line with the event and the
+// worlds before and after it.
 Replay replay_trace(const Model& model, const Trace& trace, const std::string& source,
-                    const StepObserver& observe = {});
+                    const StepObserver& observe = {}, const EventObserver& observe_event = {});
 
 }  // namespace mrdfs

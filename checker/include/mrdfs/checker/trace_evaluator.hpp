@@ -15,11 +15,12 @@
 //
 // Each kind of line is one method that brings the one Referee (referee.hpp)
 // forward; the checks of a robot's decision (Referee::take: the rule broken,
-// the culprit, the device it saw) live there, not here. Trace format v2 (one
-// event per line, for asynchronous robots; issue 12) adds an event() method
-// beside step(): a choose event is one Referee::take, and an arrive event
-// needs the referee to move and arrive one robot (the model's move and
-// arrive for one robot) where begin_step() moves them all.
+// the culprit, the device it saw) live there, not here. Trace format v2 adds
+// event lines: under async every line is one Referee::event (the model's
+// check_event and apply_event), under the synchronous readings with faults a
+// crash or erasure line between steps is one Referee::fault. A lasso's loop
+// marker makes the evaluator remember the world there; at the last line the
+// world must be that one again (the loop repeats forever).
 #pragma once
 
 #include <cstdint>
@@ -44,13 +45,23 @@ class TraceEvaluator {
   // Evaluates one step line: returns nullopt and moves the world on if it
   // conforms, else the departure (and the evaluator must not be used again).
   std::optional<Departure> step(const TraceStep& line);
+  // Evaluates one event line (version 2): any event under async, a crash or
+  // an erasure between steps under the synchronous readings; same contract.
+  std::optional<Departure> event(const TraceEvent& line);
   // Evaluates the end line against the world reached; same contract.
   std::optional<Departure> end(const TraceEnd& line);
+  // Remembers the world at a lasso's loop marker.
+  void mark_loop();
+  // At the last line of a lasso: returns nullopt iff the world is again the
+  // one at the marker (same contract as step()).
+  std::optional<Departure> close_loop(const TraceLoop& marker);
 
   // The world, the last step's record and the number of steps evaluated.
   const Referee& referee() const { return referee_; }
-  // Returns true iff every robot has terminated.
+  // Returns true iff every robot has terminated (or crashed).
   bool complete() const { return referee_.final(); }
+  // Returns each robot's work so far: its edge traversals.
+  const std::vector<std::uint64_t>& work() const { return work_; }
 
   // Returns each property's verdict on the execution so far (unknown where it
   // needs the end and the execution is not complete). Call once, after the
@@ -72,13 +83,17 @@ class TraceEvaluator {
   bool observes_steps_ = false;
   bool spent_ = false;
   std::optional<SuccessorEnumerator> enumerator_;  // only for rules where greedy is not complete
+  std::vector<std::uint64_t> work_;
+  World before_, loop_world_;  // the world before an event (for monitors), at the loop marker
 };
 
 // What evaluating a whole trace found.
 struct TraceCertificate {
   bool conforms = false;      // every line evaluated is consistent with the model
   bool complete = false;      // the trace ends with every robot terminated
+  bool lasso = false;         // the trace is a lasso and its loop returns to where it began
   std::size_t steps_checked = 0;
+  std::size_t events_checked = 0;
   std::optional<Departure> departure;
   std::size_t departure_line = 0;  // the trace line that departed (0: not from a file)
   std::vector<checker::ExecutionVerdict> claims;  // if it conforms: each property on the execution
@@ -86,10 +101,11 @@ struct TraceCertificate {
 };
 
 // Evaluates every line of `trace` in order with one TraceEvaluator, calling
-// `observe` after each conforming step. Never throws for a trace that departs:
-// the departure is the result.
+// `observe` after each conforming step and `observe_event` after each
+// conforming event. Never throws for a trace that departs: the departure is
+// the result.
 TraceCertificate evaluate_trace(const Model& model, const Trace& trace,
                                 std::span<const checker::Property* const> properties = {},
-                                const StepObserver& observe = {});
+                                const StepObserver& observe = {}, const EventObserver& observe_event = {});
 
 }  // namespace mrdfs

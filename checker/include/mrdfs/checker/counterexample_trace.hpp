@@ -1,0 +1,27 @@
+// A counterexample of the search (search.hpp) written as a trace that
+// `mrdfs replay` accepts (docs/trace-format.md): version 1 step lines for the
+// synchronous readings; version 2 for the others, with a crash line before
+// the step whose joint move marks the robot kCrashed, an erase line before the
+// step the search's erasures name, one line per event under async, and the
+// loop marker where a lasso's loop begins.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+#include "mrdfs/checker/search.hpp"
+#include "mrdfs/model/world.hpp"
+
+namespace mrdfs {
+
+// Returns the world the counterexample ends in, replayed through the model's
+// enumerators. Requires a counterexample the search found for `model`.
+World counterexample_world(const Model& model, const checker::Counterexample& counterexample);
+
+// Writes the counterexample as a whole trace (header, lines, and the end line
+// if it ends in a final world) and returns the world it ends in. `policy` goes
+// into the header (informative).
+World write_counterexample_trace(std::ostream& out, const Model& model, const checker::Counterexample& counterexample,
+                                 const std::string& policy);
+
+}  // namespace mrdfs
