@@ -107,7 +107,14 @@ int run_replay(const ReplayOptions& o) {
         moves += usage.add(record);
         ++steps;
         last_time = record.time;
-        if (table) print_step_table_row(std::cout, model, record, world);
+        if (table && !model.rules().timed()) {
+          // No clock (erase-finished): the rows are numbered by their step lines.
+          StepRecord numbered = record;
+          numbered.time = static_cast<std::uint32_t>(steps - 1);
+          print_step_table_row(std::cout, model, numbered, world);
+        } else if (table) {
+          print_step_table_row(std::cout, model, record, world);
+        }
         if (!o.dot_dir.empty())
           write_file_atomically(fmt::format("{}/step-{:05}.dot", o.dot_dir, steps - 1), [&](std::ostream& out) {
             write_world_dot(out, model, world, fmt::format("t = {}", steps - 1));

@@ -209,10 +209,16 @@ std::string event_rule(const Model& m, const Event& e) {
     case EventKind::arrive:
       return "a robot arrives only while it is travelling (SEMANTICS.md, \"async\": arrive(i))";
     case EventKind::crash:
+      if (m.rules().crash == 0)
+        return "only a crash:f reading lets robots crash, and this trace's rules have none (SEMANTICS.md, "
+               "\"crash:f\")";
       return fmt::format("crash:{}: at most {} robots crash, each one that has neither terminated nor crashed "
                          "(SEMANTICS.md, \"crash:f\")",
                          m.rules().crash, m.rules().crash);
     case EventKind::erase:
+      if (m.rules().erase_finished == 0)
+        return "only an erase-finished:m reading lets the adversary clear finished marks, and this trace's rules "
+               "have none (SEMANTICS.md, \"erase-finished:m\")";
       return "erase-finished:m: the adversary clears a set finished mark, at most m times in a run and once per "
              "point, while some robot is left to act (SEMANTICS.md, \"erase-finished:m\")";
   }

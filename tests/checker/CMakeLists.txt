@@ -28,3 +28,6 @@ mrdfs_test(checker_certify_tests LABEL unit
 mrdfs_test(checker_certify_memory_tests LABEL unit
   SOURCES certify_memory_test.cpp
   LIBS mrdfs::checker mrdfs::model)
+mrdfs_test(checker_trace_v2_tests LABEL unit
+  SOURCES trace_v2_test.cpp
+  LIBS mrdfs::checker mrdfs::properties mrdfs::model)
