@@ -308,7 +308,7 @@ TraceVerdict certify_one(const std::string& path, std::span<const checker::Prope
       v.failure = d.message;
       return v;
     }
-    if (!c.complete) {
+    if (!c.complete && !c.lasso) {
       std::cout << fmt::format("{}: incomplete: {} conform, but the trace ends before every robot has "
                                "terminated\n",
                                path, counted(c.steps_checked + c.events_checked, "line"));

@@ -137,6 +137,7 @@ TraceVerdict certify_trace(const std::string& text, const std::string& source) {
   v.complete = c.complete;
   v.robots = model.robots();
   v.steps_checked = c.steps_checked;
+  v.events_checked = c.events_checked;
   if (c.departure) v.departure = departure_of(*c.departure, source, model.robots(), 0);
   for (const checker::ExecutionVerdict& r : c.claims) {
     v.claims[r.id] = std::string(checker::verdict_name(r.verdict));

@@ -54,6 +54,7 @@ struct TraceVerdict {
   std::string verdict;  // conforms | departs | incomplete
   bool conforms = false, complete = false;
   std::size_t robots = 0, steps_checked = 0;
+  std::size_t events_checked = 0;  // trace format v2: event lines (async events, faults between steps)
   std::optional<DepartureRecord> departure;
   std::map<std::string, std::string> claims;        // on a conforming trace: claim id -> holds | fails | ...
   std::map<std::string, std::string> explanations;  // claim id -> why it fails

@@ -134,6 +134,7 @@ PYBIND11_MODULE(mrdfs, m) {
       .def_readonly("complete", &TraceVerdict::complete, "The trace ends with every robot terminated")
       .def_readonly("robots", &TraceVerdict::robots)
       .def_readonly("steps_checked", &TraceVerdict::steps_checked)
+      .def_readonly("events_checked", &TraceVerdict::events_checked)
       .def_readonly("departure", &TraceVerdict::departure, "The first departing move, or None")
       .def_readonly("claims", &TraceVerdict::claims,
                     "On a trace whose steps conform: claim id -> 'holds', 'fails', 'not applicable' or 'unknown'")

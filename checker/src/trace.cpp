@@ -198,7 +198,7 @@ Trace read_trace(std::istream& in, const std::string& source) {
         std::string variant = r.text(rules, "variant", "canonical");
         std::string why;
         auto parsed = parse_variant(variant, static_cast<Algorithm>(algorithm), &why);
-        if (!parsed) r.fail(fmt::format("rule variant \"{}\": {}", variant, why.empty() ? "unknown" : why));
+        if (!parsed) r.fail(fmt::format("unknown rule variant \"{}\"{}", variant, why.empty() ? "" : " (" + why + ")"));
         trace.header.rules = *parsed;
         if (parsed->algorithm == Algorithm::tree && !trace.header.graph.is_tree())
           r.fail("\"algorithm\": 2 is for trees only, and this graph is not a tree");

@@ -10,6 +10,8 @@ user found by certifying an implementation nobody on this project wrote.
   MalformedTraces          5: every malformed trace is bad input naming its line, never a crash
   Protocol                 6: an answer nobody asked for is a protocol error, not a departure
   LiveClaims               8: every claim in scope is evaluated on each conforming live run
+  Asynchronous             issue 12 item 4: trace format v2 and live certification under async
+  CounterexampleReplay     issue 12 item 5: verify's counterexamples of the new readings replay
 
 Item 7 (linear time) is tests/checker/certify_memory_test.cpp and bench/certify_bench.cpp.
 The misbehaving implementations are tests/cli/implementations/misbehaving.py.
@@ -367,7 +369,25 @@ MALFORMED = [
      ":2: not valid JSON ([json.exception.out_of_range.406] number overflow parsing '1e400')"),
     ('{"version": 1}\n', ':1: the first line must be the header, with "format": "mrdfs-trace"'),
     (with_header(format=1), ':1: "format" must be a string, got 1'),
-    (with_header(version=2), ":1: trace version 2 is not supported (this mrdfs reads version 1)"),
+    (with_header(version=3), ":1: trace version 3 is not supported (this mrdfs reads versions 1 and 2)"),
+    (with_header() + '{"robot": 0, "kind": "crash"}\n', ':2: event lines ("kind") need "version": 2'),
+    (with_header(rules={"variant": "async"}), ':1: under async a run is a sequence of events, which needs "version": 2'),
+    (with_header(version=2, rules={"variant": "async"}) + STEP, ':2: under async every line after the header is an event'),
+    (with_header(version=2, rules={"variant": "async"}) + '{"robot": 0, "kind": "jump"}\n',
+     ':2: "kind" must be choose, arrive, crash or erase, got "jump"'),
+    (with_header(version=2, rules={"variant": "async"}) + '{"robot": 2, "kind": "arrive"}\n',
+     ':2: "robot" must be at most 1, got 2'),
+    (with_header(version=2, rules={"variant": "async"}) + '{"robot": 0, "kind": "choose"}\n', ':2: missing "port"'),
+    (with_header(version=2, rules={"variant": "async"}) + '{"kind": "erase", "vertex": 3, "port": 0}\n',
+     ':2: "vertex" must be at most 2, got 3'),
+    (with_header(version=2, rules={"variant": "crash:1"}) + '{"robot": 0, "kind": "choose", "port": 0}\n',
+     ':2: choose events are for the async reading'),
+    (with_header(version=2, rules={"variant": "crash:1"}) + STEP + '{"loop": true}\n',
+     ':3: a lasso needs a reading without a clock'),
+    (with_header(version=2, rules={"variant": "erase-finished:1"}) + STEP + '{"loop": true}\n',
+     ':3: the loop after the marker is empty'),
+    (with_header(version=2, rules={"variant": "async"}) + '{"robot": 0, "kind": "choose", "port": 0}\n' + END,
+     ':3: missing "work"'),
     (with_header(version=-1), ':1: "version" must be a non-negative integer, got -1'),
     (with_header(graph=None), ':1: missing "graph"'),
     (with_header(graph=[1]), ':1: expected an object with "vertices" (the number of vertices), got a list of 1'),
@@ -485,3 +505,138 @@ class LiveClaims(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class Asynchronous(unittest.TestCase):
+    def test_the_example_is_certified_under_async_over_every_event_order(self):
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "c.json")
+            r = run("certify", "--exec", REFERENCE, "trees:e=1..3", "graphs:n=3", "--robots", "1..2",
+                    "--variant", "async", "--max-runs", "60", "--json", out)
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            with open(out) as f:
+                c = json.load(f)
+            self.assertEqual((c["verdict"], c["variant"], c["checks"]), ("conforms", "async", 20))
+            self.assertGreater(c["events_checked"], c["decisions_checked"])
+            self.assertEqual(c["steps_checked"], 0)
+            # Small instances are tried over every event order; the larger ones stop at --max-runs.
+            self.assertLess(c["checks_capped"], c["checks"])
+            self.assertIn("every event order tried on", summary(r.stdout))
+
+    def test_the_faulty_copy_is_rejected_under_async_naming_the_culprit_and_rule(self):
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "c.json")
+            r = run("certify", "--exec", FAULTY, "star:n=3", "--robots", "2", "--variant", "async", "--json", out)
+            self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+            with open(out) as f:
+                c = json.load(f)
+            d = c["departure"]
+            self.assertEqual(c["verdict"], "departs")
+            # The highest eligible port where a less-used one is eligible: robot 1 at the root.
+            self.assertEqual((d["robot"], d["vertex"]), (1, 0))
+            self.assertEqual(d["rule"], "least-used rule, Algorithm 1 line 13")
+            self.assertIn("took port 1 with 1 departure while port 0 (0 departures) was eligible", d["message"])
+
+    def test_sampled_event_orders_are_seeded(self):
+        results = []
+        for _ in range(2):
+            r = run("certify", "--exec", REFERENCE, "graphs:n=4", "--robots", "2", "--variant", "async+crash:1",
+                    "--orders", "sample", "--seed", "9", "--max-runs", "5")
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            results.append(summary(r.stdout))
+        self.assertEqual(results[0], results[1])
+        self.assertIn("event orders sampled (5 runs per instance and k)", results[0])
+
+    def test_erase_finished_is_not_certified_live(self):
+        r = run("certify", "--exec", REFERENCE, "path:n=2", "--variant", "async+erase-finished:1")
+        self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+        self.assertIn("live certification does not take erase-finished", r.stderr)
+
+    def test_a_simulated_async_trace_is_certified_and_a_changed_event_departs(self):
+        with tempfile.TemporaryDirectory() as d:
+            lines = simulate(d, "cycle:n=4", 2, "--variant", "async+crash:1", "--policy", "random", "--seed", "4")
+            self.assertEqual(lines[0]["version"], 2)
+            self.assertEqual(list(lines[-1]), ["end"])
+            path = os.path.join(d, "t.jsonl")
+            r = run("certify", path)
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            self.assertIn(f"conforms ({len(lines) - 2} events, k = 2, async+crash:1)", r.stdout)
+            r = run("replay", path)
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            # The second robot's first event is made an arrival: it is still ready at the root.
+            first = next(i for i, line in enumerate(lines) if line.get("robot") == 1)
+            lines[first] = {"robot": 1, "kind": "arrive"}
+            write_trace(path, lines)
+            for command in ("replay", "certify"):
+                r = run(command, path)
+                self.assertIn(f"t.jsonl:{first + 1}: ", r.stdout + r.stderr, command)
+                self.assertIn("robot 1 cannot arrive now: it is ready at vertex 0", r.stdout + r.stderr, command)
+                self.assertIn("a robot arrives only while it is travelling", r.stdout + r.stderr, command)
+            self.assertEqual(run("replay", path).returncode, 2)
+            self.assertEqual(run("certify", path).returncode, 1)
+
+    def test_synchronous_faults_come_between_step_lines(self):
+        with tempfile.TemporaryDirectory() as d:
+            for seed in range(1, 30):
+                lines = simulate(d, "cycle:n=4", 2, "--variant", "crash:1", "--policy", "random", "--seed", str(seed))
+                if any(line.get("kind") == "crash" for line in lines):
+                    break
+            crash = next(i for i, line in enumerate(lines) if line.get("kind") == "crash")
+            self.assertIn("t", lines[crash - 1])
+            r = run("replay", os.path.join(d, "t.jsonl"))
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            self.assertIn(f"(before t = {lines[crash - 1]['t'] + 1}: robot {lines[crash]['robot']} crashes)", r.stdout)
+
+
+class CounterexampleReplay(unittest.TestCase):
+    def verify(self, directory, *args):
+        r = run("verify", *args, "--counterexamples", directory)
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        return r
+
+    def test_an_async_counterexample_replays_and_is_drawn(self):
+        with tempfile.TemporaryDirectory() as d:
+            self.verify(d, "trees:e=1..3", "--robots", "2", "--variant", "async", "--claims", "lemma3-statement")
+            trace = os.path.join(d, "lemma3-statement.trace.jsonl")
+            with open(trace) as f:
+                lines = [json.loads(line) for line in f]
+            self.assertEqual((lines[0]["version"], lines[0]["rules"]["variant"]), (2, "async"))
+            self.assertTrue(all("kind" in line for line in lines[1:] if "end" not in line))
+            with open(os.path.join(d, "lemma3-statement.dot")) as f:
+                self.assertIn("lemma3-statement fails on", f.read())
+            r = run("replay", trace)
+            self.assertIn(r.returncode, (0, 3), r.stdout + r.stderr)
+            self.assertEqual(run("certify", trace).returncode, r.returncode)
+
+    def test_erasure_lassos_replay_and_their_loop_closes(self):
+        for variant, family in (("async+erase-finished:inf", "path:n=2"), ("erase-finished:inf", "star:n=2")):
+            with tempfile.TemporaryDirectory() as d:
+                self.verify(d, family, "--robots", "1", "--variant", variant, "--claims", "termination")
+                trace = os.path.join(d, "termination.trace.jsonl")
+                with open(trace) as f:
+                    lines = [json.loads(line) for line in f]
+                self.assertEqual(sum(1 for line in lines if line == {"loop": True}), 1, variant)
+                self.assertFalse(any("end" in line for line in lines), variant)
+                self.assertTrue(os.path.exists(os.path.join(d, "termination.dot")), variant)
+                r = run("replay", trace)
+                self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+                self.assertIn("returns to the world where it began: this run never terminates", r.stdout)
+                r = run("certify", trace)
+                self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+                self.assertIn("a lasso", r.stdout)
+                # Without the loop's last line the loop does not close.
+                write_trace(trace, lines[:-1])
+                r = run("replay", trace)
+                self.assertEqual(r.returncode, 2, variant)
+                self.assertIn("does not return to the world where it began", r.stderr)
+
+    def test_crash_counterexamples_replay(self):
+        with tempfile.TemporaryDirectory() as d:
+            r = run("verify", "trees:e=1..3", "--robots", "2", "--variant", "crash:1,async+crash:1",
+                    "--counterexamples", d)
+            self.assertIn(r.returncode, (0, 1), r.stdout + r.stderr)
+            for name in os.listdir(d):
+                self.assertFalse(name.endswith(".txt"), name)
+                if name.endswith(".trace.jsonl"):
+                    r = run("replay", os.path.join(d, name))
+                    self.assertIn(r.returncode, (0, 3), name + r.stdout + r.stderr)

@@ -3,8 +3,8 @@
 // certified (every claim of the paper evaluated if it conforms) and replayed
 // with the one trace evaluator, which must not crash on any line the reader
 // lets through, and certification and replay must agree on it. The reader
-// reads format version 1; a version 2 header is read as unsupported (trace
-// format v2 is issue 12's).
+// reads format versions 1 and 2 (events, faults between steps, lassos); the
+// corpus has seeds of each reading (async, crash:f, erase-finished:m, lassos).
 #include <sstream>
 
 #include "fuzz.hpp"

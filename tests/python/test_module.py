@@ -84,6 +84,25 @@ class TestReplayAndCertifyTrace:
         with pytest.raises(mrdfs.InputError, match="t = 1"):
             mrdfs.replay(trace_of([0], [0], [None]))
 
+    def test_a_version_2_trace_of_asynchronous_events_is_certified(self):
+        # One robot on the path: out to 1, on to 2, back to 1, back to the root, terminate.
+        header = PATH_TRACE_HEADER.replace('"version": 1', '"version": 2')[:-1] + ', "rules": {"variant": "async"}}'
+        events = [{"robot": 0, "kind": "choose", "port": 0}, {"robot": 0, "kind": "arrive"},
+                  {"robot": 0, "kind": "choose", "port": 1}, {"robot": 0, "kind": "arrive"},
+                  {"robot": 0, "kind": "choose", "port": 0}, {"robot": 0, "kind": "arrive"},
+                  {"robot": 0, "kind": "choose", "port": 0}, {"robot": 0, "kind": "arrive"},
+                  {"robot": 0, "kind": "choose", "port": None}]
+        text = "\n".join([header] + [json.dumps(e) for e in events] + ['{"end": {"work": [4]}}']) + "\n"
+        c = mrdfs.certify_trace(text)
+        assert (c.verdict, c.conforms, c.steps_checked, c.events_checked) == ("conforms", True, 0, 9)
+        # Choosing again while travelling is refused at that line, naming the robot and the rule.
+        events[1] = {"robot": 0, "kind": "choose", "port": 0}
+        bad = "\n".join([header] + [json.dumps(e) for e in events]) + "\n"
+        c = mrdfs.certify_trace(bad)
+        assert c.verdict == "departs" and c.departure.robot == 0
+        with pytest.raises(mrdfs.InputError, match=r"<trace>:3: robot 0 cannot choose now: it is travelling"):
+            mrdfs.replay(bad)
+
     def test_a_trace_that_stops_early_is_incomplete(self):
         c = mrdfs.certify_trace(trace_of([0], [1]))
         assert (c.verdict, c.conforms, c.complete, c.steps_checked) == ("incomplete", False, False, 2)
