@@ -397,7 +397,10 @@ void register_certify(CLI::App& app) {
       "rule broken are printed; so is a wrong end line. Every trace gets its verdict. Exit status\n"
       "(the first that applies): 1 a trace departs from the model, 2 a trace cannot be read, 3 a\n"
       "trace conforms but ends early (incomplete), 0 every trace conforms and ends with every\n"
-      "robot terminated.\n"
+      "robot terminated. Trace format v2 (the header's rules async, crash:f, erase-finished:m): one\n"
+      "event per line (choose, arrive, crash, erase), each checked against the rules; crash and erase\n"
+      "lines between the steps of the synchronous readings; a lasso ({\"loop\": true}) conforms if its\n"
+      "loop returns to the world where it began.\n"
       "\n"
       "mrdfs certify --exec CMD SPEC... [--robots A..B]: the implementation runs as a subprocess\n"
       "speaking JSON Lines on stdin/stdout (docs/certify-protocol.md). The suite plays the world and\n"
@@ -405,7 +408,10 @@ void register_certify(CLI::App& app) {
       "order the world can choose (up to --max-runs runs per instance and k). Time-outs, malformed\n"
       "answers, lines nobody asked for and crashes are reported; the implementation's whole process\n"
       "group is killed at the end. Every claim of the paper in scope is evaluated on each run that\n"
-      "conforms. Exit status: 0 conforms, 1 departs or fails, 2 bad usage or input.");
+      "conforms. Under --variant async the suite chooses the interleaving (which robot's event comes\n"
+      "next, and under async+crash:f which robot crashes) and asks a robot only when its choose event\n"
+      "is scheduled (or it bounces in); --orders all tries every event order, sample seeded ones.\n"
+      "Exit status: 0 conforms, 1 departs or fails, 2 bad usage or input.");
   cmd->add_option("inputs", o->traces, "Trace files, or instance SPECs with --exec")
       ->required()
       ->type_name("TRACE...|SPEC...");
@@ -417,8 +423,8 @@ void register_certify(CLI::App& app) {
   cmd->add_option("--max-runs", o->max_runs, "With --exec: at most this many runs per instance and k")
       ->capture_default_str();
   cmd->add_option("--orders", o->orders,
-                  "With --exec: all = every announcement order, depth first (up to --max-runs);\n"
-                  "sample = increasing robot id first, then seeded random orders")
+                  "With --exec: all = every announcement order (async: event order), depth first (up to\n"
+                  "--max-runs); sample = increasing robot id first, then seeded random orders")
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "With --exec --orders sample: the seed")->capture_default_str();
   cmd->add_option("--timeout", o->timeout_text, "With --exec: seconds to wait for each answer (a positive number)")

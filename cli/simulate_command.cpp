@@ -185,7 +185,8 @@ void register_simulate(CLI::App& app) {
   cmd->add_option("--variant", o->variant, variant_help())->capture_default_str()->type_name("NAME");
   cmd->add_option("--algorithm", o->algorithm, "1 = Algorithm 1 (graphs), 2 = Algorithm 2 (trees only)")
       ->capture_default_str();
-  cmd->add_option("--trace", o->trace, "Write the execution as a JSON Lines trace (docs/trace-format.md)")
+  cmd->add_option("--trace", o->trace, "Write the execution as a JSON Lines trace (docs/trace-format.md; version 2,\n"
+                  "with event lines, under async, crash:f and erase-finished:m)")
       ->type_name("OUT.jsonl");
   cmd->add_option("--dot-dir", o->dot_dir, "Write one Graphviz DOT drawing per time step into DIR")
       ->type_name("DIR");

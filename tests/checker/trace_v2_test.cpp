@@ -9,6 +9,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <functional>
 #include <random>
 #include <sstream>
 
@@ -20,6 +22,7 @@
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/events.hpp"
 #include "mrdfs/model/simulate.hpp"
+#include "mrdfs/model/successors.hpp"
 #include "mrdfs/properties/registry.hpp"
 
 namespace mrdfs {
@@ -299,6 +302,50 @@ TEST(TraceV2, TheSearchsLassosCloseAndALoopCutShortDoesNot) {
     EXPECT_EQ(c.departure_line, trace.loop->line) << name;
     EXPECT_THAT(c.departure->message, HasSubstr("does not return to the world where it began")) << name;
   }
+}
+
+// A counterexample as the search records a synchronous run with faults
+// (kCrashed in the joint move of the step a robot crashes before; the erased
+// slot per joint move), written by write_counterexample_trace, replays to the
+// run's world.
+TEST(TraceV2, CounterexamplesWithFaultsAreWrittenAsReplayableTraces) {
+  std::size_t crashes = 0, erasures = 0;
+  for (const Graph& g : instances())
+    for (std::size_t k = 2; k <= 3; ++k)
+      for (const char* name : {"crash:1", "crash:2", "erase-finished:1", "crash:1+erase-finished:2"}) {
+        const Rules rules = reading(name);
+        if (rules.crash >= k) continue;
+        const Model model(g, k, rules);
+        for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+          auto policy = make_policy("random", seed);
+          std::mt19937_64 rng(seed * 31);
+          checker::Counterexample cx;
+          World last;
+          run_policy(model, *policy, 1000, last, [&](const StepRecord& record, const std::uint8_t* w) {
+            std::vector<Port> move(k);
+            for (std::size_t i = 0; i < k; ++i)
+              move[i] = model.layout().status(w, i) == RobotStatus::active ? model.layout().next_port(w, i) : kNoPort;
+            for (RobotId r : record.crashed) move[r] = kCrashed;
+            cx.joint_moves.push_back(move);
+            if (rules.erase_finished) cx.erasures.push_back(record.erased_slot);
+            crashes += record.crashed.size();
+            erasures += record.erased_slot != kNoSlot;
+          }, &rng);
+          std::ostringstream out;
+          const World written = write_counterexample_trace(out, model, cx, "test");
+          const std::string at = test::describe(g, k, rules) + " seed " + std::to_string(seed);
+          EXPECT_EQ(written, last) << at;
+          Trace trace = read_text(out.str());
+          TraceCertificate c = certify_trace(model, trace);
+          ASSERT_TRUE(c.conforms) << at << ": " << (c.departure ? c.departure->message : "") << "\n" << out.str();
+          EXPECT_TRUE(c.complete) << at;
+          ASSERT_TRUE(trace.end) << at;
+          EXPECT_EQ(trace.steps.size(), cx.joint_moves.size()) << at;
+          EXPECT_EQ(c.last, last) << at;
+        }
+      }
+  EXPECT_GT(crashes, 50u);
+  EXPECT_GT(erasures, 50u);
 }
 
 // The number of event orders of the reference robots (ties to the lowest

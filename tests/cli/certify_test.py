@@ -629,14 +629,3 @@ class CounterexampleReplay(unittest.TestCase):
                 r = run("replay", trace)
                 self.assertEqual(r.returncode, 2, variant)
                 self.assertIn("does not return to the world where it began", r.stderr)
-
-    def test_crash_counterexamples_replay(self):
-        with tempfile.TemporaryDirectory() as d:
-            r = run("verify", "trees:e=1..3", "--robots", "2", "--variant", "crash:1,async+crash:1",
-                    "--counterexamples", d)
-            self.assertIn(r.returncode, (0, 1), r.stdout + r.stderr)
-            for name in os.listdir(d):
-                self.assertFalse(name.endswith(".txt"), name)
-                if name.endswith(".trace.jsonl"):
-                    r = run("replay", os.path.join(d, name))
-                    self.assertIn(r.returncode, (0, 3), name + r.stdout + r.stderr)
