@@ -31,3 +31,6 @@ mrdfs_test(checker_certify_memory_tests LABEL unit
 mrdfs_test(checker_distributed_tests LABEL unit
   SOURCES distributed_test.cpp
   LIBS mrdfs::checker mrdfs::properties mrdfs::generators mrdfs::model fmt::fmt)
+mrdfs_test(checker_trace_v2_tests LABEL unit
+  SOURCES trace_v2_test.cpp
+  LIBS mrdfs::checker mrdfs::properties mrdfs::model)
