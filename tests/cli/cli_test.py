@@ -294,7 +294,9 @@ class CertifyLive(unittest.TestCase):
     def test_crash_timeout_and_garbage_are_reported(self):
         cases = [
             ("sleep 30", "no answer within 1 s"),
-            ("echo 1", "the first answer must be"),
+            # Stays alive after its bad answer, so that the answer is read before
+            # any request could find its input closed.
+            ("sh -c 'echo 1; sleep 30'", "the first answer must be"),
             # Says hello and exits: the next request finds its input closed, or its
             # answer finds its output closed, whichever comes first.
             (PYTHON + " -c 'print(\"{\\\"type\\\": \\\"hello\\\"}\", flush=True)'",
