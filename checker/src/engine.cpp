@@ -15,7 +15,10 @@ Engine::Engine(const Model& model, std::span<const Property* const> properties, 
       layout_(model, properties, options.exact_monitors) {
   for (std::size_t p = 0; p < properties.size(); ++p)
     if (layout_.slots[p].applies && properties[p]->observes_steps()) step_properties_.push_back(p);
-  por_ = model.rules().async && options.reductions.partial_order && model.rules().erase_finished == 0;
+  // The independence argument of local_robot() is made for the rules of
+  // SEMANTICS.md; a seeded fault (mutation analysis) is searched in full.
+  por_ = model.rules().async && options.reductions.partial_order && model.rules().erase_finished == 0 &&
+         model.rules().mutation == Mutation::none;
   horizon_ = options.limits.max_time != 0 ? options.limits.max_time
                                           : 16 * std::uint64_t{model.graph().edge_count()} + 64;
   const std::size_t workers = options.pool ? options.pool->workers() : std::max<std::size_t>(1, options.threads);

@@ -50,8 +50,14 @@ Arrival arrive_event(const Model& model, std::uint8_t* w, RobotId i) {
   MRDFS_INVARIANT(L.status(w, i) == RobotStatus::active && L.next_port(w, i) != kNoPort,
                   "arrive_event: the robot is not travelling");
   Arrival kind = arrive(model, w, i, move_robot(model, w, i));
-  // A bounce has set the way back as the next port: the robot travels on.
-  if (kind != Arrival::bounce) L.set_status(w, i, RobotStatus::ready);
+  // A bounce has set the way back as the next port: the robot travels on
+  // (under the seeded fault bounce-chooses it stands and chooses instead).
+  if (kind != Arrival::bounce) {
+    L.set_status(w, i, RobotStatus::ready);
+  } else if (model.rules().mutation == Mutation::bounce_chooses) {
+    L.set_next_port(w, i, kNoPort);
+    L.set_status(w, i, RobotStatus::ready);
+  }
   return kind;
 }
 
@@ -60,6 +66,10 @@ void crash_robot(const Model& model, std::uint8_t* w, RobotId i) {
   MRDFS_INVARIANT(model.live(w, i) && crash_budget(model, w) > 0, "crash of a robot that cannot crash");
   // A robot crashing on an edge keeps next_port: it stopped inside that edge.
   if (L.status(w, i) == RobotStatus::ready) L.set_next_port(w, i, kNoPort);
+  // The seeded fault crash-marks-finished: the edge it set out on is left
+  // marked finished at its vertex, as if it had come back through it.
+  if (model.rules().mutation == Mutation::crash_marks_finished && L.next_port(w, i) != kNoPort)
+    L.flags(w, model.graph().first_slot(L.vertex(w, i)) + L.next_port(w, i)) |= kFinished;
   L.set_status(w, i, RobotStatus::crashed);
   L.set_crashes(w, static_cast<std::uint8_t>(L.crashes(w) + 1));
 }
@@ -68,7 +78,7 @@ void erase_mark(const Model& model, std::uint8_t* w, Vertex v, Port p) {
   const WorldLayout& L = model.layout();
   std::uint8_t& flags = L.flags(w, model.graph().first_slot(v) + p);
   MRDFS_INVARIANT((flags & kFinished) != 0, "erasure of a mark that is not set");
-  flags = static_cast<std::uint8_t>(flags & ~kFinished);
+  if (model.rules().mutation != Mutation::erasure_ignored) flags = static_cast<std::uint8_t>(flags & ~kFinished);
   if (model.rules().erase_finished != Rules::kUnboundedErasures)
     L.set_erasures(w, static_cast<std::uint8_t>(L.erasures(w) + 1));
 }

@@ -54,6 +54,25 @@ constexpr std::array kMutations{
                  "robots prefer the eligible edge with the most departures (Algorithm 1 line 13 reversed)"},
     MutationInfo{Mutation::terminate_anywhere, "terminate-anywhere",
                  "a robot with no eligible edge terminates even away from the root (Algorithm 1 line 15)"},
+    MutationInfo{Mutation::never_terminate, "never-terminate",
+                 "a robot at the root with no eligible edge leaves again by port 0 instead of terminating "
+                 "(Algorithm 1 line 16 dropped)",
+                 "async"},
+    MutationInfo{Mutation::bounce_chooses, "bounce-chooses",
+                 "under async a bounce leaves the robot ready to choose at the vertex instead of travelling straight "
+                 "back (Algorithm 1 line 3's \"go back\" dropped)",
+                 "async"},
+    MutationInfo{Mutation::crash_marks_finished, "crash-marks-finished",
+                 "a robot that crashes with its next edge chosen leaves that edge marked finished at its vertex, as "
+                 "if it had explored it",
+                 "crash:1"},
+    MutationInfo{Mutation::erasure_ignored, "erasure-ignored",
+                 "the adversary's erasure uses up its budget but clears no mark",
+                 "erase-finished:inf"},
+    MutationInfo{Mutation::retreat_forgets, "retreat-forgets",
+                 "a robot that retreats from v after returning there clears its record of v (it forgets it was "
+                 "there); a dead end left straight after its first visit stays recorded",
+                 "async"},
 };
 
 }  // namespace

@@ -100,7 +100,9 @@ void move_and_arrive(const Model& model, std::uint8_t* w, Port* arrival_ports, A
 Port retreat_port(const Model& model, const std::uint8_t* w, RobotId i) {
   const WorldLayout& L = model.layout();
   Vertex v = L.vertex(w, i);
-  if (v == model.graph().root() || model.rules().mutation == Mutation::terminate_anywhere) return kNoPort;
+  const Mutation mutation = model.rules().mutation;
+  if (v == model.graph().root() && mutation == Mutation::never_terminate && model.graph().degree(v) > 0) return 0;
+  if (v == model.graph().root() || mutation == Mutation::terminate_anywhere) return kNoPort;
   if (model.rules().algorithm == Algorithm::tree) return vertex_entrance(model, w, v);
   return L.entrance(w, i, v);
 }
@@ -196,6 +198,15 @@ void announce(const Model& model, std::uint8_t* w, RobotId i, Port p) {
       break;
     }
     case Choice::retreat:
+      // The seeded fault retreat-forgets: having come back to v (it left v
+      // before), the robot clears its record of v as it retreats for good.
+      if (model.rules().mutation == Mutation::retreat_forgets && model.rules().algorithm == Algorithm::graph &&
+          v != g.root() && L.last_left(w, i, v) != kNoPort) {
+        L.entrance(w, i, v) = kNotVisited;
+        L.last_left(w, i, v) = kNoPort;
+        L.set_next_port(w, i, p);
+        return;
+      }
       break;
   }
   if (model.rules().algorithm == Algorithm::graph) L.last_left(w, i, v) = p;

@@ -28,12 +28,23 @@ enum class Mutation : unsigned char {
   others_entrances_eligible,  // other robots' original entrance edges count as eligible
   most_used,                  // prefer the edge with the most departures
   terminate_anywhere,         // with no eligible edge, terminate even away from the root
+  // Faults that show only under the readings beyond the synchronous model
+  // (issue 12), each for the claim it is meant to break there:
+  never_terminate,        // termination: at the root with no eligible edge, leave again by port 0
+  bounce_chooses,         // sync-in-async: an async bounce leaves the robot ready to choose
+  crash_marks_finished,   // crash-tolerance: a robot crashing on edge x leaves x finished behind it
+  erasure_ignored,        // erasure-nontermination: an erasure uses up the budget, clears nothing
+  retreat_forgets,        // lemma3-subtree: a retreat after a return forgets the visit there
 };
 
 struct MutationInfo {
   Mutation mutation;
   std::string_view name;
   std::string_view summary;
+  // The reading under which the fault shows (a --variant name; "canonical"
+  // for the synchronous fault-free rules): outside it some faults change
+  // nothing (a crash fault without crashes).
+  std::string_view reading = "canonical";
 };
 
 // The table of seeded faults (none excluded).
