@@ -6,6 +6,14 @@
 // (claims the paper states wrongly, such as lemma2 on graphs, fail there too
 // and must not count), when its search does not terminate within the state limit, or
 // when certification rejects one of its executions; a survivor is reported.
+//
+// Each mutant is checked under each reading of --variants (canonical, async,
+// crash:F, erase-finished:M, combinations): the mutant is the reading's rules
+// with the fault added, and it is killed under that reading when a claim fails
+// on it that holds under the reading's canonical rules on the same instance
+// and k. Some faults show only under some readings (a crash fault needs
+// crashes); a mutant survives only if no reading kills it. Certification is of
+// synchronous traces, so it is a column of the synchronous readings only.
 #include <fmt/format.h>
 
 #include <iostream>
@@ -28,8 +36,9 @@ namespace mrdfs::cli {
 namespace {
 
 struct MutantsOptions {
-  std::vector<std::string> specs{"trees:e=1..5", "graphs:n=2..4"};
+  std::vector<std::string> specs{"trees:e=1..4", "graphs:n=2..4"};
   std::string robots = "1..3";
+  std::string variants = "canonical,async,crash:1,async+crash:1,erase-finished:1,async+erase-finished:inf";
   std::uint64_t max_states = 200000;
   std::string json_out;
 };
@@ -56,124 +65,192 @@ struct Kill {
   std::string first;  // the first instance and the explanation
 };
 
+// A mutant: a seeded fault (or the literal reading of Algorithm 1 line 2,
+// which the issue lists among the faults to kill), added to each reading.
+struct Mutant {
+  std::string name, summary, reading;  // reading: where the fault is meant to show
+  Mutation mutation = Mutation::none;
+  bool literal_bounce = false;
+
+  Rules under(Rules reading_rules) const {
+    reading_rules.mutation = mutation;
+    reading_rules.literal_bounce = reading_rules.literal_bounce || literal_bounce;
+    return reading_rules;
+  }
+};
+
+// The reference verdicts of one search of the canonical rules of a reading:
+// the claims that apply there, and whether the search could be made at all.
+struct Reference {
+  std::vector<const checker::Property*> chosen;
+  std::vector<std::string_view> ids;
+  checker::SearchResult result;
+  bool usable = false;  // complete, and no model limit hit
+};
+
+// Per mutant and reading: the columns that killed it.
+using KillMap = std::map<std::string, Kill>;
+
 int run_mutants(const MutantsOptions& o) {
   auto [k_min, k_max] = parse_robot_range(o.robots);
+  const std::vector<Rules> readings = parse_variants(o.variants, "--variants");
+  // crash:f needs f + 1 robots: a reading no robot count of the sweep can run is bad usage.
+  for (const Rules& r : readings)
+    if (r.crash >= k_max)
+      throw InputError(fmt::format("--variants {} with --robots {}: {} needs at least {} robots (at least one "
+                                   "survives)",
+                                   o.variants, o.robots, r.variant_name(), r.crash + 1));
   auto claims = properties::parse_claims("all");
   std::vector<std::string> columns;
   for (const auto* c : claims) columns.emplace_back(c->id);
   columns.emplace_back("no-termination");
   columns.emplace_back("certify");
 
-  // The seeded faults, and the literal reading of Algorithm 1 line 2, which
-  // the issue lists among the faults to kill.
-  struct Mutant {
-    std::string name, summary;
-    Rules rules;
-  };
   std::vector<Mutant> mutants;
-  for (const MutationInfo& m : mutations()) {
-    Rules rules;
-    rules.mutation = m.mutation;
-    mutants.push_back({std::string(m.name), std::string(m.summary), rules});
-  }
-  Rules literal;
-  literal.literal_bounce = true;
+  for (const MutationInfo& m : mutations())
+    mutants.push_back({std::string(m.name), std::string(m.summary), std::string(m.reading), m.mutation, false});
   mutants.push_back({"literal-bounce", "the rule variant: a bounce sets \"last left\" (Algorithm 1 line 2, literally)",
-                     literal});
+                     "canonical", Mutation::none, true});
 
-  nlohmann::json report = nlohmann::json::array();
-  std::size_t survivors = 0;
-  for (const Mutant& info : mutants) {
-    const Rules& mutant = info.rules;
-    std::map<std::string, Kill> kills;
+  // kills[mutant][reading][column]
+  std::vector<std::vector<KillMap>> kills(mutants.size(), std::vector<KillMap>(readings.size()));
+  std::vector<std::uint64_t> searches(readings.size(), 0);
+  checker::SearchOptions options;
+  options.limits.max_states = o.max_states;
+  for (std::size_t ri = 0; ri < readings.size(); ++ri) {
+    const Rules& reading = readings[ri];
     generators::InstanceSource source = generators::InstanceSource::parse(o.specs);
     generators::Instance instance;
     while (source.next(instance)) {
       for (std::size_t k = k_min; k <= k_max; ++k) {
-        Model model(instance.graph, k, mutant);
-        std::vector<const checker::Property*> chosen;
-        std::vector<std::string_view> ids;
+        if (reading.crash >= k) continue;  // crash:f needs a survivor
+        Reference ref;
+        Model canonical(instance.graph, k, reading);
         for (const auto* c : claims) {
           const checker::Property& p = c->property();
-          if (!p.applies(model)) continue;
-          chosen.push_back(&p);
-          ids.push_back(c->id);
+          if (!p.applies(canonical)) continue;
+          ref.chosen.push_back(&p);
+          ref.ids.push_back(c->id);
         }
-        checker::SearchOptions options;
-        options.limits.max_states = o.max_states;
-        auto record = [&](const std::string& column, const std::string& why) {
-          Kill& kill = kills[column];
-          if (kill.instances++ == 0) kill.first = fmt::format("{} k={}: {}", instance.name, k, why);
-        };
-        checker::SearchResult r;
         try {
-          r = checker::search(model, chosen, options);
-        } catch (const ModelLimit& limit) {  // e.g. a departure counter past 255: it never ends
-          record("no-termination", limit.what());
-          r.complete = true;
-          r.properties.assign(chosen.size(), {});
+          ref.result = checker::search(canonical, ref.chosen, options);
+          ref.usable = ref.result.complete;
+        } catch (const ModelLimit&) {
+          ref.usable = false;
         }
-        Model canonical(instance.graph, k);
-        checker::SearchResult reference = checker::search(canonical, chosen, options);
-        for (std::size_t p = 0; p < chosen.size(); ++p)
-          if (r.properties[p].verdict == checker::Verdict::fails &&
-              reference.properties[p].verdict == checker::Verdict::holds)
-            record(std::string(ids[p]), r.properties[p].counterexample ? r.properties[p].counterexample->explanation
-                                                                       : "fails");
-        if (!r.complete) record("no-termination", fmt::format("no end within {} states", o.max_states));
-        // Certification: the mutant's own executions, checked against the canonical model.
-        for (std::uint64_t seed = 0; seed < 3; ++seed) {
-          auto policy = make_policy(seed == 0 ? "first" : "random", seed);
-          Trace trace;
+        if (!ref.usable) continue;  // no reference: the instance says nothing about the mutants
+        ++searches[ri];
+        for (std::size_t mi = 0; mi < mutants.size(); ++mi) {
+          Model model(instance.graph, k, mutants[mi].under(reading));
+          auto record = [&](const std::string& column, const std::string& why) {
+            Kill& kill = kills[mi][ri][column];
+            if (kill.instances++ == 0) kill.first = fmt::format("{} k={}: {}", instance.name, k, why);
+          };
+          checker::SearchResult r;
           try {
-            trace = policy_trace(model, *policy);
-          } catch (const ModelLimit& limit) {
+            r = checker::search(model, ref.chosen, options);
+          } catch (const ModelLimit& limit) {  // e.g. a departure counter past 255: it never ends
             record("no-termination", limit.what());
-            break;
+            r.complete = true;
+            r.properties.assign(ref.chosen.size(), {});
           }
-          TraceCertificate c = certify_trace(canonical, trace);
-          if (c.departure) {
-            record("certify", c.departure->message);
-            break;
+          for (std::size_t p = 0; p < ref.chosen.size(); ++p)
+            if (r.properties[p].verdict == checker::Verdict::fails &&
+                ref.result.properties[p].verdict == checker::Verdict::holds)
+              record(std::string(ref.ids[p]), r.properties[p].counterexample
+                                                  ? r.properties[p].counterexample->explanation
+                                                  : fmt::format("{} fails: no witness exists", ref.ids[p]));
+          if (!r.complete) record("no-termination", fmt::format("no end within {} states", o.max_states));
+          // Certification (synchronous traces): the mutant's own executions,
+          // checked against the canonical rules of the reading.
+          if (reading.async) continue;
+          for (std::uint64_t seed = 0; seed < 3; ++seed) {
+            auto policy = make_policy(seed == 0 ? "first" : "random", seed);
+            Trace trace;
+            try {
+              trace = policy_trace(model, *policy);
+            } catch (const ModelLimit& limit) {
+              record("no-termination", limit.what());
+              break;
+            }
+            TraceCertificate c = certify_trace(canonical, trace);
+            if (c.departure) {
+              record("certify", c.departure->message);
+              break;
+            }
           }
         }
       }
     }
-    nlohmann::json row = {{"mutant", info.name}, {"summary", info.summary}, {"variant", mutant.variant_name()}};
-    for (const std::string& column : columns)
-      row["killed_by"][column] = kills.count(column) ? kills[column].instances : 0;
-    if (kills.empty()) ++survivors;
-    row["survives"] = kills.empty();
-    if (!kills.empty()) {
-      // The clearest explanation: certification's, else the first claim's.
-      const Kill& best = kills.count("certify") ? kills["certify"] : kills.begin()->second;
-      row["example"] = best.first;
+  }
+
+  // The kill matrix per reading: mutants x (claims, no-termination, certify).
+  nlohmann::json report = nlohmann::json::array();
+  std::size_t survivors = 0;
+  for (std::size_t mi = 0; mi < mutants.size(); ++mi) {
+    const Mutant& m = mutants[mi];
+    nlohmann::json row = {{"mutant", m.name}, {"summary", m.summary}, {"meant_for", m.reading}};
+    nlohmann::json total = nlohmann::json::object();
+    for (const std::string& column : columns) total[column] = 0;
+    std::vector<std::string> killed_under;
+    for (std::size_t ri = 0; ri < readings.size(); ++ri) {
+      KillMap& km = kills[mi][ri];
+      nlohmann::json cell = {{"variant", m.under(readings[ri]).variant_name()}, {"killed", !km.empty()}};
+      for (const std::string& column : columns) {
+        const std::uint64_t n = km.count(column) ? km[column].instances : 0;
+        cell["killed_by"][column] = n;
+        total[column] = total[column].get<std::uint64_t>() + n;
+      }
+      if (!km.empty()) {
+        // The clearest explanation: certification's, else the first claim's.
+        cell["example"] = km.count("certify") ? km["certify"].first : km.begin()->second.first;
+        killed_under.push_back(readings[ri].variant_name());
+      }
+      row["readings"][readings[ri].variant_name()] = cell;
     }
+    row["killed_by"] = total;
+    row["killed_under"] = killed_under;
+    row["survives"] = killed_under.empty();
+    if (killed_under.empty()) ++survivors;
     report.push_back(row);
   }
 
-  // The kill matrix: mutants x (claims, no-termination, certify).
-  std::cout << fmt::format("{:<26}", "mutant");
-  for (std::size_t c = 0; c < columns.size(); ++c) std::cout << fmt::format(" {:>3}", c + 1);
-  std::cout << "  verdict\n";
-  for (const auto& row : report) {
-    std::cout << fmt::format("{:<26}", row["mutant"].get<std::string>());
-    for (const std::string& column : columns) {
-      std::uint64_t n = row["killed_by"][column].get<std::uint64_t>();
-      std::cout << fmt::format(" {:>3}", n ? "x" : ".");
+  for (std::size_t ri = 0; ri < readings.size(); ++ri) {
+    const std::string name = readings[ri].variant_name();
+    std::size_t killed = 0;
+    std::cout << fmt::format("under {} ({} searches of the canonical rules as reference)\n", name, searches[ri]);
+    std::cout << fmt::format("{:<26}", "mutant");
+    for (std::size_t c = 0; c < columns.size(); ++c) std::cout << fmt::format(" {:>3}", c + 1);
+    std::cout << "  verdict\n";
+    for (const auto& row : report) {
+      const nlohmann::json& cell = row["readings"][name];
+      std::cout << fmt::format("{:<26}", row["mutant"].get<std::string>());
+      for (const std::string& column : columns)
+        std::cout << fmt::format(" {:>3}", cell["killed_by"][column].get<std::uint64_t>() ? "x" : ".");
+      const bool k = cell["killed"].get<bool>();
+      killed += k;
+      std::cout << (k ? "  killed" : "  survives") << "\n";
     }
-    std::cout << (row["survives"].get<bool>() ? "  SURVIVES" : "  killed") << "\n";
+    std::cout << fmt::format("under {}: {} of {} killed\n\n", name, killed, report.size());
   }
   std::cout << "columns:";
   for (std::size_t c = 0; c < columns.size(); ++c) std::cout << fmt::format(" {}={}", c + 1, columns[c]);
-  std::cout << "\n(x: the mutant fails there on at least one instance of the sweep)\n";
+  std::cout << "\n(x: the mutant fails there on at least one instance of the sweep where the canonical rules of the "
+               "reading pass)\n";
   for (const auto& row : report)
-    if (row.contains("example"))
-      std::cout << fmt::format("{}: e.g. {}\n", row["mutant"].get<std::string>(), row["example"].get<std::string>());
+    for (const auto& [name, cell] : row["readings"].items())
+      if (cell.contains("example"))
+        std::cout << fmt::format("{} under {}: e.g. {}\n", row["mutant"].get<std::string>(), name,
+                                 cell["example"].get<std::string>());
+  for (const auto& row : report)
+    if (row["survives"].get<bool>())
+      std::cout << fmt::format("{}: SURVIVES under every reading\n", row["mutant"].get<std::string>());
   if (!o.json_out.empty())
     write_file_atomically(o.json_out, [&](std::ostream& out) {
-      out << nlohmann::json{{"format", "mrdfs-mutants"}, {"version", 1}, {"specs", o.specs}, {"robots", o.robots},
-                            {"mutants", report}}
+      std::vector<std::string> names;
+      for (const Rules& r : readings) names.push_back(r.variant_name());
+      out << nlohmann::json{{"format", "mrdfs-mutants"}, {"version", 2},     {"specs", o.specs},
+                            {"robots", o.robots},        {"variants", names}, {"mutants", report}}
                  .dump(2)
           << '\n';
     });
@@ -191,8 +268,15 @@ void register_mutants(CLI::App& app) {
       "purpose) over a small sweep, against every claim and against certification, and print\n"
       "the kill matrix. A mutant is killed when a claim fails on it, when it does not terminate\n"
       "within --max-states states, or when one of its executions fails certification against the\n"
-      "canonical model. Exit status: 0 every mutant is killed, 1 some mutant survives.");
-  cmd->add_option("specs", o->specs, "Instance specs (default: trees:e=1..5 graphs:n=2..4)")->type_name("SPEC...");
+      "canonical model (synchronous readings). Each mutant is checked under each reading of\n"
+      "--variants. Exit status: 0 every mutant is killed under some reading, 1 some mutant survives\n"
+      "every reading, 2 bad usage.");
+  cmd->add_option("specs", o->specs, "Instance specs (default: trees:e=1..4 graphs:n=2..4)")->type_name("SPEC...");
+  cmd->add_option("--variants", o->variants,
+                  "Readings to check each mutant under (comma-separated; canonical, async, crash:F, erase-finished:M "
+                  "and '+'-combinations): a mutant is killed under a reading when a claim fails on it that holds "
+                  "under the canonical rules of that reading")
+      ->capture_default_str();
   cmd->add_option("--robots,-k", o->robots, "Numbers of robots, K or A..B")->capture_default_str();
   cmd->add_option("--max-states", o->max_states, "States per search before calling it non-terminating")
       ->capture_default_str();

@@ -118,7 +118,7 @@ nlohmann::json read_json_file(const std::string& option, const std::string& path
   }
 }
 
-std::vector<Rules> parse_variants(const std::string& text) {
+std::vector<Rules> parse_variants(const std::string& text, const std::string& option) {
   std::vector<Rules> out;
   std::string_view rest = text;
   while (true) {
@@ -130,9 +130,9 @@ std::vector<Rules> parse_variants(const std::string& text) {
       std::string names;
       for (const RuleVariant& v : rule_variants())
         names += (names.empty() ? "" : ", ") + std::string(v.example.empty() ? v.name : v.example);
-      throw InputError(fmt::format("--variant {}: {} (expected a comma-separated list of {}, or several joined "
+      throw InputError(fmt::format("{} {}: {} (expected a comma-separated list of {}, or several joined "
                                    "by '+')",
-                                   text, why, names));
+                                   option, text, why, names));
     }
     out.push_back(*rules);
     if (comma == std::string_view::npos) break;

@@ -52,8 +52,9 @@ checker::InstanceFeed instance_feed(const std::vector<std::string>& specs);
 // the file, and whether it is unreadable or not JSON.
 nlohmann::json read_json_file(const std::string& option, const std::string& path);
 
-// Parses --variant: a comma-separated list of rule variants ('+' joins flags);
-// throws InputError naming the unknown one and listing the known ones.
-std::vector<Rules> parse_variants(const std::string& text);
+// Parses --variant (or the option named `option`): a comma-separated list of
+// rule variants ('+' joins flags); throws InputError naming the option, the
+// unknown one and listing the known ones.
+std::vector<Rules> parse_variants(const std::string& text, const std::string& option = "--variant");
 
 }  // namespace mrdfs::cli

@@ -91,6 +91,27 @@ class BadInput(unittest.TestCase):
                        "--variant crash:2 with --robots 2", "needs at least 3 robots")
         self.assertBad(run("simulate", "--family", "path:n=3", "--robots", "2", "--variant", "crash:2"), "crash")
 
+    def test_unknown_reading(self):
+        # Issue 12: an unknown reading is named, with the known ones listed.
+        self.assertBad(run("verify", "trees:e=2", "--variant", "asynch"), "--variant asynch", "'asynch'", "async")
+        self.assertBad(run("verify", "trees:e=2", "--variant", "async+lost:1"), "'lost:1'", "crash:1")
+        self.assertBad(run("mutants", "trees:e=1", "--variants", "canonical,bogus"), "--variants canonical,bogus",
+                       "'bogus'")
+
+    def test_negative_counts(self):
+        # m < 0 and f < 0: the count is named, with what it takes.
+        for command in (("verify", "trees:e=2"), ("simulate", "--family", "path:n=3", "--robots", "2")):
+            self.assertBad(run(*command, "--variant", "erase-finished:-1"), "'erase-finished:-1'",
+                           "erase-finished takes a count", "0 to 254, or inf")
+            self.assertBad(run(*command, "--variant", "async+crash:-1"), "'crash:-1'", "crash takes a count")
+        self.assertBad(run("verify", "trees:e=2", "--variant", "erase-finished:"), "'erase-finished:'")
+        self.assertBad(run("verify", "trees:e=2", "--variant", "crash:255"), "'crash:255'", "0 to 254")
+
+    def test_crashes_that_leave_no_survivor_in_mutants(self):
+        # f >= k for every k of the sweep: bad usage, naming the reading and the robots.
+        self.assertBad(run("mutants", "trees:e=1", "--robots", "1..2", "--variants", "canonical,async+crash:2"),
+                       "--variants canonical,async+crash:2 with --robots 1..2", "async+crash:2 needs at least 3 robots")
+
     def test_async_with_interleaved(self):
         self.assertBad(run("verify", "trees:e=2", "--variant", "async+interleaved"), "async", "interleaved")
 
@@ -314,21 +335,38 @@ class Mutants(unittest.TestCase):
     def test_every_mutant_is_killed(self):
         with tempfile.TemporaryDirectory() as d:
             out = os.path.join(d, "mutants.json")
-            r = run("mutants", "trees:e=1..4", "graphs:n=2..3", "--robots", "1..2", "--json", out)
+            r = run("mutants", "trees:e=1..3", "graphs:n=2..3", "--robots", "1..2", "--variants",
+                    "canonical,async,crash:1,async+erase-finished:inf", "--json", out)
             self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
-            self.assertIn("mutants: 7 of 7 killed", r.stdout)
+            self.assertIn("mutants: 12 of 12 killed", r.stdout)
             with open(out) as f:
-                rows = json.load(f)["mutants"]
-            by_name = {row["mutant"]: row for row in rows}
-            self.assertEqual(len(by_name), 7)
-            for row in rows:
+                report = json.load(f)
+            self.assertEqual(report["version"], 2)
+            self.assertEqual(report["variants"], ["canonical", "async", "crash:1", "async+erase-finished:inf"])
+            by_name = {row["mutant"]: row for row in report["mutants"]}
+            self.assertEqual(len(by_name), 12)
+            for row in report["mutants"]:
                 self.assertFalse(row["survives"], row["mutant"])
             # Each is caught where the issue expects it, with the rule named.
             self.assertGreater(by_name["no-least-used"]["killed_by"]["certify"], 0)
-            self.assertIn("least-used rule, Algorithm 1 line 13", by_name["most-used"]["example"])
+            self.assertIn("least-used rule, Algorithm 1 line 13", by_name["most-used"]["readings"]["canonical"]["example"])
             self.assertGreater(by_name["return-not-finished"]["killed_by"]["no-termination"], 0)
             self.assertGreater(by_name["terminate-anywhere"]["killed_by"]["theorem1"], 0)
             self.assertGreater(by_name["literal-bounce"]["killed_by"]["lemma1"], 0)
+
+            # The faults of the new readings, each under its reading and by its claim.
+            def kills(mutant, reading, claim):
+                return by_name[mutant]["readings"][reading]["killed_by"][claim]
+            self.assertGreater(kills("never-terminate", "async", "termination"), 0)
+            self.assertGreater(kills("bounce-chooses", "canonical", "sync-in-async"), 0)
+            self.assertGreater(kills("crash-marks-finished", "crash:1", "crash-tolerance"), 0)
+            self.assertGreater(kills("erasure-ignored", "async+erase-finished:inf", "erasure-nontermination"), 0)
+            self.assertGreater(kills("retreat-forgets", "async", "lemma3-subtree"), 0)
+            self.assertGreater(kills("most-used", "async", "theorem3-work"), 0)
+            self.assertGreater(kills("bounce-not-finished", "async", "remark1-work"), 0)
+            # A fault that needs crashes (or erasures) is no fault without them.
+            self.assertEqual(by_name["crash-marks-finished"]["killed_under"], ["crash:1"])
+            self.assertEqual(by_name["erasure-ignored"]["killed_under"], ["async+erase-finished:inf"])
 
 
 class Verify(unittest.TestCase):
