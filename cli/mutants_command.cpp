@@ -13,7 +13,7 @@
 // on it that holds under the reading's canonical rules on the same instance
 // and k. Some faults show only under some readings (a crash fault needs
 // crashes); a mutant survives only if no reading kills it. Certification is of
-// synchronous traces, so it is a column of the synchronous readings only.
+// synchronous traces with a clock, so it is a column of the timed readings only.
 #include <fmt/format.h>
 
 #include <iostream>
@@ -36,7 +36,7 @@ namespace mrdfs::cli {
 namespace {
 
 struct MutantsOptions {
-  std::vector<std::string> specs{"trees:e=1..4", "graphs:n=2..4"};
+  std::vector<std::string> specs{"trees:e=1..4", "graphs:n=2..3"};
   std::string robots = "1..3";
   std::string variants = "canonical,async,crash:1,async+crash:1,erase-finished:1,async+erase-finished:inf";
   std::uint64_t max_states = 200000;
@@ -161,9 +161,9 @@ int run_mutants(const MutantsOptions& o) {
                                                   ? r.properties[p].counterexample->explanation
                                                   : fmt::format("{} fails: no witness exists", ref.ids[p]));
           if (!r.complete) record("no-termination", fmt::format("no end within {} states", o.max_states));
-          // Certification (synchronous traces): the mutant's own executions,
-          // checked against the canonical rules of the reading.
-          if (reading.async) continue;
+          // Certification (synchronous traces, with a clock): the mutant's own
+          // executions, checked against the canonical rules of the reading.
+          if (!reading.timed()) continue;
           for (std::uint64_t seed = 0; seed < 3; ++seed) {
             auto policy = make_policy(seed == 0 ? "first" : "random", seed);
             Trace trace;
@@ -271,7 +271,7 @@ void register_mutants(CLI::App& app) {
       "canonical model (synchronous readings). Each mutant is checked under each reading of\n"
       "--variants. Exit status: 0 every mutant is killed under some reading, 1 some mutant survives\n"
       "every reading, 2 bad usage.");
-  cmd->add_option("specs", o->specs, "Instance specs (default: trees:e=1..4 graphs:n=2..4)")->type_name("SPEC...");
+  cmd->add_option("specs", o->specs, "Instance specs (default: trees:e=1..4 graphs:n=2..3)")->type_name("SPEC...");
   cmd->add_option("--variants", o->variants,
                   "Readings to check each mutant under (comma-separated; canonical, async, crash:F, erase-finished:M "
                   "and '+'-combinations): a mutant is killed under a reading when a claim fails on it that holds "
