@@ -9,4 +9,4 @@ add_library(mrdfs_findings
 add_library(mrdfs::findings ALIAS mrdfs_findings)
 target_include_directories(mrdfs_findings PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mrdfs_findings PUBLIC mrdfs::checker mrdfs::model nlohmann_json::nlohmann_json
-                      PRIVATE mrdfs::generators fmt::fmt)
+                      PRIVATE mrdfs::properties mrdfs::generators fmt::fmt)

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <map>
 #include <set>
 #include <sstream>
@@ -90,23 +91,50 @@ void write_variants(std::ostream& out, const Report& r) {
   std::set<std::size_t> robots;
   for (const nlohmann::json& row : field(r.json, "rows", r.file)) robots.insert(row.at("robots").get<std::size_t>());
   out << "## Under the rule variants\n\n"
-      << fmt::format("The sweep {}, k = {}, under each named variant of SEMANTICS.md (`mrdfs help variants`): per "
-                     "claim, \"holds\" or the number of searches on which it fails ({}).\n\n| claim |",
+      << fmt::format("The sweep {}, k = {}, under each named variant of SEMANTICS.md and each reading beyond the "
+                     "synchronous model (`mrdfs help variants`): per claim, \"holds\" or the number of searches on "
+                     "which it fails, \"n/a\" where it does not apply (the reason in the notes below) ({}).\n\n"
+                     "| claim |",
                      specs_text(r), ranges(robots),
-                     field(r.json, "complete", r.file).get<bool>() ? "complete" : "**incomplete**: a limit was hit");
+                     field(r.json, "complete", r.file).get<bool>()
+                         ? std::string("complete")
+                         : fmt::format("**incomplete**: {}",
+                                       r.json.value("max_states", std::uint64_t{0}) != 0
+                                           ? fmt::format("each search stops after {} states, and the last row counts "
+                                                         "the searches stopped there",
+                                                         r.json["max_states"].get<std::uint64_t>())
+                                           : std::string("a limit was hit")));
   for (const std::string& v : matrix.variants) out << " " << v << " |";
   out << "\n|---|";
   for (std::size_t i = 0; i < matrix.variants.size(); ++i) out << "---|";
   out << "\n";
+  std::vector<std::string> reasons;  // the notes, numbered in order of first use
   for (const std::string& id : matrix.claims) {
     out << "| `" << id << "` |";
     for (const std::string& v : matrix.variants) {
-      auto [decided, fails] = matrix.cell(id, v);
-      out << " " << (decided == 0 ? std::string("—") : fails == 0 ? std::string("holds") : fmt::format("**fails** ({})", fails))
-          << " |";
+      const VariantCell cell = matrix.cell(id, v);
+      if (cell.decided == 0) {
+        auto it = std::find(reasons.begin(), reasons.end(), cell.not_applicable);
+        if (it == reasons.end()) it = reasons.insert(reasons.end(), cell.not_applicable);
+        out << fmt::format(" n/a [{}] |", it - reasons.begin() + 1);
+        continue;
+      }
+      out << " " << (cell.fails == 0 ? std::string("holds") : fmt::format("**fails** ({})", cell.fails)) << " |";
     }
     out << "\n";
   }
+  std::size_t stopped = 0;
+  for (const auto& [v, n] : matrix.incomplete) stopped += n;
+  if (stopped > 0) {
+    out << "| searches stopped by the state limit (claims undecided there) |";
+    for (const std::string& v : matrix.variants)
+      out << " " << (matrix.incomplete.count(v) ? matrix.incomplete.at(v) : 0) << " |";
+    out << "\n";
+  }
+  out << "\n";
+  if (reasons.empty()) return;
+  out << "Not applicable:\n\n";
+  for (std::size_t i = 0; i < reasons.size(); ++i) out << fmt::format("- [{}] {}\n", i + 1, reasons[i]);
   out << "\n";
 }
 

@@ -7,6 +7,7 @@
 
 #include "mrdfs/checker/report.hpp"
 #include "mrdfs/model/errors.hpp"
+#include "mrdfs/properties/registry.hpp"
 
 namespace mrdfs::findings {
 
@@ -80,15 +81,32 @@ VariantCell VariantMatrix::cell(const std::string& claim, const std::string& var
 
 VariantMatrix variant_matrix(const Report& report) {
   VariantMatrix m;
+  // The order of --variant where the report lists it (rows come in the order the jobs finished them).
+  if (report.json.contains("variants") && report.json["variants"].is_array())
+    for (const nlohmann::json& v : report.json["variants"]) m.variants.push_back(v.get<std::string>());
   for (const nlohmann::json& row : field(report.json, "rows", report.file)) {
     const std::string v = row.at("variant").get<std::string>();
     if (std::find(m.variants.begin(), m.variants.end(), v) == m.variants.end()) m.variants.push_back(v);
+    if (row.contains("incomplete")) m.incomplete[v] += row["incomplete"].get<std::size_t>();
     if (row.contains("decided"))
       for (const auto& [claim, n] : row["decided"].items()) m.cells[claim][v].decided += n.get<std::size_t>();
     for (const auto& [claim, n] : row.at("violations").items()) m.cells[claim][v].fails += n.get<std::size_t>();
   }
   for (const nlohmann::json& c : field(report.json, "claims", report.file)) m.claims.push_back(c.at("id").get<std::string>());
+  for (const std::string& claim : m.claims)
+    for (const std::string& v : m.variants)
+      if (m.cells[claim][v].decided == 0) m.cells[claim][v].not_applicable = not_applicable_reason(claim, v);
   return m;
+}
+
+std::string not_applicable_reason(const std::string& claim, const std::string& variant) {
+  const std::string nowhere = "no instance of the sweep is in the claim's scope";
+  const properties::Claim* c = properties::find_claim(claim);
+  const std::optional<Rules> rules = parse_variant(variant);
+  if (c == nullptr || !rules) return nowhere;
+  const Model probe(Graph::from_edges(2, {{0, 1}}), std::max<std::size_t>(2, rules->crash + 1), *rules);
+  const checker::Property& property = c->property();
+  return property.applies(probe) ? nowhere : property.not_applicable_reason(probe);
 }
 
 bool shown_tightness_row(const nlohmann::json& row) {

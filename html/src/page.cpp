@@ -108,8 +108,8 @@ void write_matrix(std::ostream& out, const findings::Report& r) {
   const findings::VariantMatrix m = findings::variant_matrix(r);
   out << "<section id=\"variants\">\n<h2>Claims under the rule variants</h2>\n"
       << fmt::format("<p>From <code>{}</code>: per claim and rule variant (<code>mrdfs help variants</code>), "
-                     "\u201cholds\u201d or the number of searches on which it fails; \u2014 where it was not "
-                     "decided.</p>\n",
+                     "\u201cholds\u201d or the number of searches on which it fails; n/a where the claim does not "
+                     "apply (the reason as the cell\u2019s tooltip).</p>\n",
                      escape(shown_name(r.file)))
       << "<table class=\"matrix\">\n<thead><tr><th>claim</th>";
   for (const std::string& v : m.variants) out << "<th>" << escape(v) << "</th>";
@@ -119,7 +119,7 @@ void write_matrix(std::ostream& out, const findings::Report& r) {
     for (const std::string& v : m.variants) {
       const findings::VariantCell cell = m.cell(id, v);
       if (cell.decided == 0)
-        out << "<td class=\"other\">\u2014</td>";
+        out << fmt::format("<td class=\"other\" title=\"{}\">n/a</td>", escape(cell.not_applicable));
       else if (cell.fails == 0)
         out << "<td class=\"holds\">holds</td>";
       else

@@ -33,6 +33,20 @@ TEST(Reports, VariantMatrixCountsDecidedAndFailingSearches) {
   EXPECT_EQ(m.cell("lemma3-statement", "canonical").fails, 1u);
   EXPECT_EQ(m.cell("lemma3-statement", "no-preference").decided, 0u);
   EXPECT_EQ(m.cell("theorem1", "canonical").decided, 0u);
+  // Cells nobody decided say why: here no instance of the sweep was in scope.
+  EXPECT_EQ(m.cell("lemma3-statement", "no-preference").not_applicable, "no instance of the sweep is in the claim's scope");
+  EXPECT_EQ(m.cell("lemma1", "canonical").not_applicable, "");
+}
+
+TEST(Reports, NotApplicableNamesTheReadingThatExcludesTheClaim) {
+  EXPECT_NE(not_applicable_reason("lemma2", "async").find("needs a clock, and async has none"), std::string::npos);
+  EXPECT_NE(not_applicable_reason("theorem1", "erase-finished:1").find("erase-finished has none"), std::string::npos);
+  EXPECT_NE(not_applicable_reason("lemma3-proof", "async+crash:1").find("under crash:f robots stop"),
+            std::string::npos);
+  EXPECT_NE(not_applicable_reason("crash-tolerance", "canonical").find("has no crash:f"), std::string::npos);
+  EXPECT_NE(not_applicable_reason("sync-in-async", "async").find("is async itself"), std::string::npos);
+  EXPECT_EQ(not_applicable_reason("lemma1", "canonical"), "no instance of the sweep is in the claim's scope");
+  EXPECT_EQ(not_applicable_reason("lemma1", "mutant:no-such"), "no instance of the sweep is in the claim's scope");
 }
 
 TEST(Reports, MovesAndReplayCommandAreWrittenOut) {

@@ -50,20 +50,32 @@ std::string replay_command(const nlohmann::json& counterexample, const std::stri
 struct VariantCell {
   std::size_t decided = 0;  // searches on which the claim applied and was decided
   std::size_t fails = 0;    // searches on which it failed
+  // decided == 0: why the claim does not apply there (the reading's reason, as
+  // the claim gives it, or that no instance of the sweep is in its scope).
+  std::string not_applicable;
 };
 
 // The variant x claim matrix of a report: its variants in the order of its
-// rows, its claims in the order of its claims list, and per pair the cell.
+// "variants" list (else of its rows), its claims in the order of its claims
+// list, and per pair the cell.
 struct VariantMatrix {
   std::vector<std::string> variants;
   std::vector<std::string> claims;
   std::map<std::string, std::map<std::string, VariantCell>> cells;  // claim -> variant -> cell
+  // Per variant: the searches a limit stopped (--max-states), whose claims are undecided.
+  std::map<std::string, std::size_t> incomplete;
 
   VariantCell cell(const std::string& claim, const std::string& variant) const;
 };
 
 // Returns the variant x claim matrix of the report's rows and claims.
 VariantMatrix variant_matrix(const Report& report);
+
+// Returns why `claim` is decided on no search under `variant`: the reason
+// the claim gives on a probe instance of that reading (the single edge, with
+// 2 robots, or f + 1 under crash:f), which names the reading where the
+// reading is what excludes it; else that no instance is in its scope.
+std::string not_applicable_reason(const std::string& claim, const std::string& variant);
 
 // The worst t_c / OPT_k of the tightness table for one k: what Remark 3's
 // 2 - 1/k is compared with.
