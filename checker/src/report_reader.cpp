@@ -26,8 +26,6 @@ std::vector<ClaimLabel> ReadReport::labels() const {
 
 namespace {
 
-constexpr Uint128 kUint128Max = ~Uint128{0};
-
 // Returns the JSON pointer of key `key` under `path` (RFC 6901: '~' and '/'
 // escaped).
 std::string child(const std::string& path, std::string_view key) {
