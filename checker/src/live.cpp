@@ -67,6 +67,28 @@ void tally(LiveResult& result, std::uint64_t run, const std::vector<checker::Exe
   }
 }
 
+// The choices made so far in a run (position: the option taken, and how many
+// there were), for trying every run depth first.
+using Trail = std::vector<std::pair<std::uint64_t, std::uint64_t>>;
+
+// After a conforming run: moves `trail` to the next run to try, or returns
+// true when there is none (every run tried: exhaustive) or max_runs is reached.
+bool last_run(Trail& trail, LiveResult& result, OrderSearch search, std::uint64_t max_runs) {
+  if (search == OrderSearch::sample) return result.runs >= max_runs;
+  // The last choice point that has an option left.
+  while (!trail.empty() && trail.back().first + 1 == trail.back().second) trail.pop_back();
+  if (trail.empty()) {
+    result.exhaustive = true;
+    return true;
+  }
+  if (result.runs >= max_runs) {
+    result.capped = true;
+    return true;
+  }
+  ++trail.back().first;
+  return false;
+}
+
 // The events the world may schedule next in an asynchronous run: each robot
 // that can act (ready: its choose, whose port the implementation decides;
 // travelling: its arrival), in id order, then each live robot's crash while
@@ -98,7 +120,7 @@ LiveResult certify_events(const Model& model, const std::string& instance, Imple
   result.robots = k;
   for (const checker::Property* property : properties) result.claims.push_back({std::string(property->id()), 0, 0, {}});
   // The events chosen so far: (index, number of schedulable events) per choice point.
-  std::vector<std::pair<std::uint64_t, std::uint64_t>> trail;
+  Trail trail;
   World before;
   while (true) {
     const std::uint64_t run = first_run + result.runs;
@@ -173,20 +195,7 @@ LiveResult certify_events(const Model& model, const std::string& instance, Imple
       result.failure = fmt::format("run {} on {} (k = {}): {}", run, instance, k, failure.what());
       return result;
     }
-    if (search == OrderSearch::sample) {
-      if (result.runs >= max_runs) break;
-      continue;
-    }
-    while (!trail.empty() && trail.back().first + 1 == trail.back().second) trail.pop_back();
-    if (trail.empty()) {
-      result.exhaustive = true;
-      break;
-    }
-    if (result.runs >= max_runs) {
-      result.capped = true;
-      break;
-    }
-    ++trail.back().first;
+    if (last_run(trail, result, search, max_runs)) break;
   }
   result.conforms = true;
   return result;
@@ -206,7 +215,7 @@ LiveResult certify_live(const Model& model, const std::string& instance, Impleme
   result.robots = k;
   for (const checker::Property* property : properties) result.claims.push_back({std::string(property->id()), 0, 0, {}});
   // The announcement orders chosen so far: (index, number of orders) per choice point.
-  std::vector<std::pair<std::uint64_t, std::uint64_t>> trail;
+  Trail trail;
   while (true) {
     const std::uint64_t run = first_run + result.runs;
     ++result.runs;
@@ -267,21 +276,7 @@ LiveResult certify_live(const Model& model, const std::string& instance, Impleme
       result.failure = fmt::format("run {} on {} (k = {}): {}", run, instance, k, failure.what());
       return result;
     }
-    if (search == OrderSearch::sample) {
-      if (result.runs >= max_runs) break;
-      continue;
-    }
-    // Next announcement order: the last choice point that has one left.
-    while (!trail.empty() && trail.back().first + 1 == trail.back().second) trail.pop_back();
-    if (trail.empty()) {
-      result.exhaustive = true;
-      break;
-    }
-    if (result.runs >= max_runs) {
-      result.capped = true;
-      break;
-    }
-    ++trail.back().first;
+    if (last_run(trail, result, search, max_runs)) break;
   }
   result.conforms = true;
   return result;
