@@ -1,103 +1,128 @@
-// Counterexamples as traces (see counterexample_trace.hpp). The model's
-// enumerators replay each joint move (with its faults) or event; nothing of
-// the rules is repeated here.
+// Counterexamples as traces (see counterexample_trace.hpp). Each line is
+// made from the counterexample and handed to one TraceEvaluator, the
+// evaluator `mrdfs replay` and certification use, before it is written: the
+// trace is checked line by line as it is made (a counterexample read from a
+// report may be wrong; the departure names the rule it breaks), the world it
+// reaches decides where crashes leave no step to write, and the end line is
+// the evaluator's world and work. Nothing of the rules is repeated here.
 #include "mrdfs/checker/counterexample_trace.hpp"
+
+#include <fmt/format.h>
 
 #include <ostream>
 
 #include "mrdfs/checker/trace.hpp"
+#include "mrdfs/checker/trace_evaluator.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/events.hpp"
-#include "mrdfs/model/successors.hpp"
 
 namespace mrdfs {
 
 namespace {
 
-// Replays the counterexample, writing its lines to `out` (if given).
-World replay_counterexample(const Model& model, const checker::Counterexample& cx, std::ostream* out) {
-  World world = model.genesis();
-  World next(model.layout().bytes);
-  if (model.rules().async) {
-    EventEnumerator enumerator(model);
-    for (std::size_t e = 0; e < cx.events.size(); ++e) {
-      if (out && cx.loop_start == e) write_trace_loop(*out);
-      MRDFS_INVARIANT(enumerator.find(world.data(), cx.events[e], next.data()),
-                      "a counterexample's event is not possible");
-      world.swap(next);
-      if (out) write_trace_event(*out, cx.events[e]);
-    }
-    return world;
+// The lines of one counterexample, evaluated and then written to `out` (if given).
+class LineWriter {
+ public:
+  LineWriter(const Model& model, std::ostream* out) : out_(out), evaluator_(model) {}
+
+  void event(const Event& e) {
+    ++line_;
+    check(evaluator_.event(TraceEvent{e, 0, line_}));
+    if (out_) write_trace_event(*out_, e);
   }
-  SuccessorEnumerator enumerator(model);
-  World faulted;
-  std::size_t steps = 0;
-  for (std::size_t t = 0; t < cx.joint_moves.size(); ++t) {
-    const std::vector<Port>& move = cx.joint_moves[t];
-    const std::uint32_t erased = cx.erasures.empty() ? kNoSlot : cx.erasures[t];
-    MRDFS_INVARIANT(enumerator.find(world.data(), move, next.data(), erased),
-                    "a counterexample's joint move is not a successor");
-    if (out) {
-      if (cx.loop_start == t) write_trace_loop(*out);
-      StepFaults faults;
+  void step(const std::vector<Port>& move) {
+    ++line_;
+    TraceStep step{static_cast<std::uint32_t>(steps_++), move, std::nullopt, line_};
+    check(evaluator_.step(step));
+    if (out_) write_trace_step(*out_, step);
+  }
+  void loop() {
+    ++line_;
+    loop_line_ = line_;
+    evaluator_.mark_loop();
+    if (out_) write_trace_loop(*out_);
+  }
+  // Checks that the lasso's loop returns to the world at its marker.
+  void close_loop() { check(evaluator_.close_loop(TraceLoop{0, 0, loop_line_})); }
+
+  const TraceEvaluator& evaluator() const { return evaluator_; }
+
+ private:
+  void check(const std::optional<Departure>& d) const {
+    if (d) throw InputError(fmt::format("line {} of its trace: {} ({})", line_, d->message, d->rule));
+  }
+
+  std::ostream* out_;
+  TraceEvaluator evaluator_;
+  std::size_t line_ = 1;  // the header
+  std::size_t steps_ = 0;
+  std::size_t loop_line_ = 0;
+};
+
+// Hands the counterexample's lines to `writer`, in trace order.
+void write_lines(LineWriter& writer, const Model& model, const checker::Counterexample& cx) {
+  if (model.rules().async) {
+    for (std::size_t e = 0; e < cx.events.size(); ++e) {
+      if (cx.loop_start == e) writer.loop();
+      writer.event(cx.events[e]);
+    }
+  } else {
+    const Graph& g = model.graph();
+    for (std::size_t t = 0; t < cx.joint_moves.size(); ++t) {
+      if (cx.loop_start == t) writer.loop();
+      // The faults made before the step come first (trace format v2): the
+      // robots marked kCrashed in its joint move, then the erasure.
+      std::vector<Port> move = cx.joint_moves[t];
+      bool faults = false;
       for (std::size_t i = 0; i < move.size(); ++i)
         if (move[i] == kCrashed) {
-          faults.crashed.push_back(static_cast<RobotId>(i));
-          write_trace_event(*out, Event{EventKind::crash, static_cast<RobotId>(i), kNoPort, 0});
+          writer.event(Event{EventKind::crash, static_cast<RobotId>(i), kNoPort, 0});
+          move[i] = kNoPort;
+          faults = true;
         }
+      const std::uint32_t erased = cx.erasures.empty() ? kNoSlot : cx.erasures[t];
       if (erased != kNoSlot) {
-        faults.erased_slot = erased;
-        write_trace_event(*out, erasure_of_slot(model.graph(), erased));
+        if (erased >= g.slot_count())
+          throw InputError(fmt::format("joint move {} erases port slot {}, but the graph has {}", t, erased,
+                                       g.slot_count()));
+        writer.event(erasure_of_slot(g, erased));
+        faults = true;
       }
       // Crashes that stop the last robots leave a step that moves nobody:
       // the trace ends with the crash lines instead.
-      faulted = world;
-      apply_faults(model, faulted.data(), faults);
-      const bool nobody_moves = !faults.empty() && model.is_final(faulted.data());
-      if (!nobody_moves) {
-        TraceStep step;
-        step.time = static_cast<std::uint32_t>(steps++);
-        for (Port p : move) step.moves.push_back(p == kCrashed ? kNoPort : p);
-        write_trace_step(*out, step);
-      }
+      if (faults && writer.evaluator().complete()) continue;
+      writer.step(move);
     }
-    world.swap(next);
   }
-  return world;
+  if (cx.loop_start) writer.close_loop();
 }
 
 }  // namespace
 
 World counterexample_world(const Model& model, const checker::Counterexample& cx) {
-  return replay_counterexample(model, cx, nullptr);
+  LineWriter writer(model, nullptr);
+  write_lines(writer, model, cx);
+  const std::uint8_t* w = writer.evaluator().referee().world();
+  return World(w, w + model.layout().bytes);
 }
 
 World write_counterexample_trace(std::ostream& out, const Model& model, const checker::Counterexample& cx,
                                  const std::string& policy) {
   write_trace_header(out, TraceHeader{model.graph(), model.robots(), model.rules(), policy});
-  World world = replay_counterexample(model, cx, &out);
-  if (!cx.loop_start && model.is_final(world.data())) {
+  LineWriter writer(model, &out);
+  write_lines(writer, model, cx);
+  const std::uint8_t* w = writer.evaluator().referee().world();
+  if (!cx.loop_start && model.is_final(w)) {
     if (model.rules().timed()) {
       std::vector<std::uint32_t> finish;
-      for (std::size_t i = 0; i < model.robots(); ++i) finish.push_back(model.layout().finish_time(world.data(), i));
-      write_trace_end(out, model.exploration_time(world.data()), finish);
+      for (std::size_t i = 0; i < model.robots(); ++i) finish.push_back(model.layout().finish_time(w, i));
+      write_trace_end(out, model.exploration_time(w), finish);
     } else {
       // Untimed: the end line gives each robot's work (its edge traversals).
-      std::vector<std::uint64_t> work(model.robots(), 0);
-      if (model.rules().async) {
-        for (const Event& e : cx.events)
-          if (e.kind == EventKind::arrive) ++work[e.robot];
-      } else {
-        // A port announced at t is traversed in step t + 1, unless the robot crashes before it.
-        const auto& moves = cx.joint_moves;
-        for (std::size_t t = 0; t + 1 < moves.size(); ++t)
-          for (std::size_t i = 0; i < moves[t].size(); ++i)
-            if (moves[t][i] != kNoPort && moves[t][i] != kCrashed && moves[t + 1][i] != kCrashed) ++work[i];
-      }
-      write_trace_work_end(out, work);
+      write_trace_work_end(out, writer.evaluator().work());
     }
   }
-  return world;
+  return World(w, w + model.layout().bytes);
 }
 
 }  // namespace mrdfs

@@ -14,13 +14,17 @@
 
 namespace mrdfs {
 
-// Returns the world the counterexample ends in, replayed through the model's
-// enumerators. Requires a counterexample the search found for `model`.
+// Returns the world the counterexample ends in, its lines replayed by the
+// trace evaluator (trace_evaluator.hpp) as they are made. Throws InputError
+// naming the line of the trace, the robot and the rule where the model does
+// not allow it, or a lasso whose loop does not close (a counterexample read
+// from a report may be wrong; one the search found for `model` never is).
 World counterexample_world(const Model& model, const checker::Counterexample& counterexample);
 
 // Writes the counterexample as a whole trace (header, lines, and the end line
 // if it ends in a final world) and returns the world it ends in. `policy` goes
-// into the header (informative).
+// into the header (informative). Throws InputError as counterexample_world
+// does, having written part of the trace: write into a buffer or an atomic file.
 World write_counterexample_trace(std::ostream& out, const Model& model, const checker::Counterexample& counterexample,
                                  const std::string& policy);
 
