@@ -1,6 +1,7 @@
-// Replaying a report's counterexample (findings/counterexample.hpp): the
-// worlds it goes through, the graph it records or its spec names, and a
-// counterexample that does not replay.
+// A report's counterexample as a trace, replayed (findings/counterexample.hpp):
+// the worlds it goes through, the graph it records or its spec names, the
+// faults, events and loops of the readings beyond the synchronous model, and
+// counterexamples that do not replay.
 #include <gtest/gtest.h>
 
 #include "mrdfs/findings/counterexample.hpp"
@@ -10,41 +11,105 @@
 namespace mrdfs::findings {
 namespace {
 
+// Returns the vertex of each robot after each step line of the counterexample's trace, replayed.
+std::vector<std::vector<Vertex>> positions(const CounterexampleTrace& t) {
+  std::vector<std::vector<Vertex>> out;
+  replay_counterexample(t, [&](const StepRecord&, const std::uint8_t* w) {
+    std::vector<Vertex>& at = out.emplace_back();
+    for (std::size_t i = 0; i < t.model.robots(); ++i) at.push_back(t.model.layout().vertex(w, i));
+  });
+  return out;
+}
+
 TEST(Counterexample, TheStarIsExploredOutAndBackTwice) {
-  const ReplayedCounterexample r = replay_counterexample(test::star_counterexample(), "lemma3-statement");
-  ASSERT_EQ(r.worlds.size(), 5u);
-  const WorldLayout& L = r.model.layout();
-  const std::vector<Vertex> at = {0, 1, 0, 2, 0};  // port 0 leads to 1, port 1 to 2
-  for (std::size_t t = 0; t < at.size(); ++t) EXPECT_EQ(L.vertex(r.worlds[t].data(), 0), at[t]) << "t = " << t;
-  EXPECT_TRUE(r.replay.complete);
-  EXPECT_EQ(r.model.exploration_time(r.worlds.back().data()), 4u);
-  EXPECT_EQ(edges_text(r.model.graph()), "3 vertices, root 0, edges 0-1, 0-2");
+  const CounterexampleTrace t = counterexample_trace(test::star_counterexample(), "lemma3-statement");
+  // port 0 leads to 1, port 1 to 2
+  EXPECT_EQ(positions(t), (std::vector<std::vector<Vertex>>{{0}, {1}, {0}, {2}, {0}}));
+  const Replay replay = replay_counterexample(t);
+  EXPECT_TRUE(replay.complete);
+  EXPECT_EQ(t.model.exploration_time(replay.last.data()), 4u);
+  EXPECT_EQ(edges_text(t.model.graph()), "3 vertices, root 0, edges 0-1, 0-2");
+  // The trace is the one --counterexamples writes: five step lines and the end line.
+  EXPECT_EQ(t.trace.steps.size(), 5u);
+  ASSERT_TRUE(t.trace.end.has_value());
+  EXPECT_EQ(t.trace.end->finish_times, std::vector<std::uint32_t>{4});
+  EXPECT_NE(t.text.find("{\"moves\":[1],\"t\":2}\n"), std::string::npos) << t.text;
 }
 
 TEST(Counterexample, TheRecordedGraphIsUsedBeforeTheSpec) {
   nlohmann::json cx = test::star_counterexample();
   // The same star with its edges listed the other way round: port 0 of the root now leads to 2.
   cx["graph"] = nlohmann::json::parse(R"({"vertices": 3, "edges": [[0, 2], [0, 1]], "root": 0})");
-  const ReplayedCounterexample r = replay_counterexample(cx, "lemma3-statement");
-  EXPECT_EQ(r.model.layout().vertex(r.worlds[1].data(), 0), 2u);
+  EXPECT_EQ(positions(counterexample_trace(cx, "lemma3-statement"))[1], std::vector<Vertex>{2});
   cx["graph"]["edges"] = nlohmann::json::parse("[[0, 2], [0]]");
   EXPECT_THROW(counterexample_graph(cx, "report.json"), InputError);
 }
 
-TEST(Counterexample, AJointMoveTheModelForbidsNamesTheStep) {
+TEST(Counterexample, AJointMoveTheModelForbidsNamesTheStepAndTheRule) {
   nlohmann::json cx = test::star_counterexample();
   cx["joint_moves"][2] = nlohmann::json::array({0});  // back to 1, whose edge is finished now
   try {
-    replay_counterexample(cx, "lemma3-statement");
+    counterexample_trace(cx, "lemma3-statement");
     FAIL() << "a forbidden joint move replayed";
   } catch (const InputError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("counterexample of lemma3-statement on trees:e=2,index=1"), std::string::npos) << what;
+    EXPECT_NE(what.find("counterexample of lemma3-statement on trees:e=2,index=1: line 4 of its trace"),
+              std::string::npos) << what;
     EXPECT_NE(what.find("robot 0 at vertex 0 at t = 2 took port 0, which is not eligible"), std::string::npos) << what;
   }
-  cx = test::star_counterexample();
-  cx["variant"] = "bogus";
-  EXPECT_THROW(replay_counterexample(cx, "lemma3-statement"), InputError);
+  for (const char* bad : {R"({"variant": "bogus"})", R"({"joint_moves": [[0], [0, 1]]})", R"({"joint_moves": [["x"]]})",
+                          R"({"erasures": [null]})", R"({"loop_start": 9})", R"({"time": -1})"}) {
+    cx = test::star_counterexample();
+    cx.update(nlohmann::json::parse(bad));
+    EXPECT_THROW(counterexample_trace(cx, "lemma3-statement"), InputError) << bad;
+  }
+}
+
+// The counterexamples of the readings beyond the synchronous model, as a
+// report of `mrdfs verify` holds them: an erasure lasso (the README's) and
+// an async run with a crash.
+TEST(Counterexample, ErasuresAndALoopBecomeTheTracesLinesAndTheLoopCloses) {
+  const nlohmann::json cx = nlohmann::json::parse(R"({"instance": "star:n=2", "robots": 1,
+    "variant": "erase-finished:inf", "time": 9, "explanation": "never terminates",
+    "graph": {"vertices": 3, "edges": [[0, 1], [0, 2]], "root": 0},
+    "joint_moves": [[0], [0], [1], [0], [0], [0], [1], [0], [0]],
+    "erasures": [null, null, null, null, 0, 1, 2, 0, 3], "loop_start": 5})");
+  const CounterexampleTrace t = counterexample_trace(cx, "termination");
+  EXPECT_EQ(t.trace.version, 2);
+  EXPECT_EQ(t.trace.steps.size(), 9u);
+  EXPECT_EQ(t.trace.events.size(), 5u);
+  ASSERT_TRUE(t.trace.loop.has_value());
+  EXPECT_EQ(t.trace.loop->steps, 5u);
+  EXPECT_EQ(t.trace.loop->events, 1u);
+  EXPECT_FALSE(t.trace.end.has_value()) << "a lasso never ends";
+  EXPECT_TRUE(replay_counterexample(t).lasso);
+  // The loop must close: without its last erasure the world differs at its end.
+  nlohmann::json open = cx;
+  open["erasures"][8] = nullptr;
+  EXPECT_THROW(counterexample_trace(open, "termination"), InputError);
+}
+
+TEST(Counterexample, AsyncEventsBecomeEventLinesWithTheirWork) {
+  const nlohmann::json cx = nlohmann::json::parse(R"({"instance": "path:n=1", "robots": 2,
+    "variant": "async+crash:1", "time": 5, "explanation": "e",
+    "graph": {"vertices": 2, "edges": [[0, 1]], "root": 0}, "joint_moves": [],
+    "events": [{"kind": "choose", "robot": 0, "port": 0}, {"kind": "crash", "robot": 1},
+               {"kind": "arrive", "robot": 0}, {"kind": "choose", "robot": 0, "port": 0},
+               {"kind": "arrive", "robot": 0}, {"kind": "choose", "robot": 0, "port": null}]})");
+  const CounterexampleTrace t = counterexample_trace(cx, "x");
+  EXPECT_EQ(t.trace.events.size(), 6u);
+  ASSERT_TRUE(t.trace.end.has_value());
+  EXPECT_EQ(t.trace.end->work, (std::vector<std::uint64_t>{2, 0}));
+  EXPECT_TRUE(replay_counterexample(t).complete);
+  nlohmann::json bad = cx;
+  bad["events"][2]["robot"] = 1;  // the crashed robot cannot arrive
+  try {
+    counterexample_trace(bad, "x");
+    FAIL() << "an impossible event replayed";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("line 4 of its trace: robot 1 cannot arrive now: it has crashed"),
+              std::string::npos) << e.what();
+  }
 }
 
 TEST(Counterexample, EveryCommittedFindingReplaysToItsTime) {
@@ -53,13 +118,14 @@ TEST(Counterexample, EveryCommittedFindingReplaysToItsTime) {
   for (const nlohmann::json& c : r.json["claims"]) {
     const nlohmann::json& cx = c["smallest_counterexample"];
     if (cx.is_null()) continue;
-    const ReplayedCounterexample x = replay_counterexample(cx, c["id"]);
-    EXPECT_EQ(x.model.layout().time(x.worlds.back().data()), cx["time"].get<std::uint32_t>()) << c["id"];
+    const CounterexampleTrace t = counterexample_trace(cx, c["id"]);
+    const Replay x = replay_counterexample(t);
+    EXPECT_EQ(t.model.layout().time(x.last.data()), cx["time"].get<std::uint32_t>()) << c["id"];
     ++replayed;
     if (c["id"] == "lemma2") {
       // "the robots finish at different times: robot 0 at 10, robot 1 at 12"
-      EXPECT_EQ(x.model.layout().finish_time(x.worlds.back().data(), 0), 10u);
-      EXPECT_EQ(x.model.layout().finish_time(x.worlds.back().data(), 1), 12u);
+      EXPECT_EQ(t.model.layout().finish_time(x.last.data(), 0), 10u);
+      EXPECT_EQ(t.model.layout().finish_time(x.last.data(), 1), 12u);
     }
   }
   EXPECT_EQ(replayed, 3u);  // lemma2, lemma3-statement, nary-symmetry
