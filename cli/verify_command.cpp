@@ -166,8 +166,6 @@ void run_verify(const VerifyOptions& o) {
     write_file_atomically(o.json_out, [&](std::ostream& out) { out << j.dump(2) << '\n'; });
   if (!o.junit_out.empty())
     write_file_atomically(o.junit_out, [&](std::ostream& out) { checker::write_junit(out, report, labels); });
-  if (!o.html_out.empty())
-    write_file_atomically(o.html_out, [&](std::ostream& out) { out << html::report_page({{j, "mrdfs verify"}, {}, "mrdfs verify"}); });
   if (!o.long_run.write_baseline.empty()) write_baseline(o.long_run.write_baseline, report, j);
   bool baseline_differs = false;
   if (baseline) {
@@ -185,6 +183,12 @@ void run_verify(const VerifyOptions& o) {
     if (!o.counterexamples_dir.empty())
       write_counterexample(o.counterexamples_dir, t.id, *t.smallest);
   }
+  // After the traces, and never failing for a counterexample it cannot draw
+  // (keep_going: the page names it instead).
+  if (!o.html_out.empty())
+    write_file_atomically(o.html_out, [&](std::ostream& out) {
+      out << html::report_page({{j, "mrdfs verify"}, {}, "mrdfs verify", true});
+    });
   // With a baseline, its findings are known: only a difference fails the run.
   if (baseline ? baseline_differs : any_fails) throw CommandResult{1};
   if (!report.complete) {

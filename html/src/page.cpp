@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -14,6 +15,7 @@
 #include "mrdfs/findings/counterexample.hpp"
 #include "mrdfs/html/assets.hpp"
 #include "mrdfs/html/frames.hpp"
+#include "mrdfs/model/errors.hpp"
 
 namespace mrdfs::html {
 
@@ -45,10 +47,26 @@ std::string script_json(const nlohmann::json& j) {
   return out;
 }
 
-std::string verdict_cell(const std::string& verdict) {
+// A confirmed existential claim (a witness found) holds in the report's
+// terms; the page says "confirmed".
+std::string verdict_cell(const std::string& verdict, bool existential) {
   const std::string css = verdict == "fails" ? "fails" : verdict == "holds" ? "holds" : "other";
-  return fmt::format("<td class=\"verdict {}\">{}</td>", css,
-                     escape(verdict == "fails" ? "refuted" : verdict));
+  const std::string shown = verdict == "fails" ? "refuted" : existential && verdict == "holds" ? "confirmed" : verdict;
+  return fmt::format("<td class=\"verdict {}\">{}</td>", css, escape(shown));
+}
+
+bool existential(const nlohmann::json& claim) { return claim.value("quantifier", "universal") == "existential"; }
+
+// Returns where a counterexample breaks, in the report's own terms: "t = 12"
+// under a clock, "22 events" under async, "a lasso looping from step 5".
+std::string where_text(const nlohmann::json& cx) {
+  const std::optional<Rules> rules = parse_variant(cx.at("variant").get<std::string>());
+  const bool async = rules && rules->async;
+  if (cx.contains("loop_start"))
+    return fmt::format("a lasso looping from {} {}", async ? "event" : "step", cx["loop_start"].dump());
+  if (async && cx.contains("events")) return fmt::format("{} events", cx["events"].size());
+  if (rules && !rules->timed()) return fmt::format("{} steps", cx.at("joint_moves").size());
+  return fmt::format("t = {}", cx.at("time").dump());
 }
 
 void write_summary(std::ostream& out, const findings::Report& r) {
@@ -82,7 +100,8 @@ void write_claims(std::ostream& out, const findings::Report& r, const std::set<s
          "<p>\u201cHolds\u201d means: holds up to the sizes checked, true in every execution of every instance "
          "listed, and nothing more.</p>\n"
          "<table class=\"claims\">\n<thead><tr><th>claim</th><th>scope</th><th>verdict</th><th>searches</th>"
-         "<th>executions</th><th>checked on (where it applies)</th><th>smallest counterexample</th></tr></thead>\n"
+         "<th>executions</th><th>checked on (where it applies)</th><th>smallest counterexample or witness</th></tr>"
+         "</thead>\n"
          "<tbody>\n";
   for (const nlohmann::json& c : field(r.json, "claims", r.file)) {
     const std::string id = c.at("id").get<std::string>();
@@ -90,14 +109,15 @@ void write_claims(std::ostream& out, const findings::Report& r, const std::set<s
     const std::string variant = cx.is_null() ? "canonical" : cx.at("variant").get<std::string>();
     std::string smallest = "\u2014";
     if (!cx.is_null()) {
-      smallest = fmt::format("<code>{}</code>, k = {}, t = {}", escape(cx.at("instance").get<std::string>()),
-                             cx.at("robots").dump(), cx.at("time").dump());
+      smallest = fmt::format("{}<code>{}</code>, k = {}, {}", existential(c) ? "witness: " : "",
+                             escape(cx.at("instance").get<std::string>()), cx.at("robots").dump(),
+                             escape(where_text(cx)));
       if (animated.count(id)) smallest += fmt::format(" <a href=\"#cx-{}\">animated</a>", escape(id));
     }
     out << fmt::format("<tr data-claim=\"{0}\"><td title=\"{1}\"><code>{0}</code></td><td>{2}</td>{3}<td class=\"number\">{4}"
                        "</td><td class=\"number\">{5}</td><td>{6}</td><td>{7}</td></tr>\n",
                        escape(id), escape(c.at("statement").get<std::string>()), escape(c.at("scope").get<std::string>()),
-                       verdict_cell(c.at("verdict").get<std::string>()), c.at("instances").dump(),
+                       verdict_cell(c.at("verdict").get<std::string>(), existential(c)), c.at("instances").dump(),
                        escape(c.at("executions").get<std::string>()), escape(findings::checked_on(rows, id, variant)),
                        smallest);
   }
@@ -172,37 +192,15 @@ void write_tightness(std::ostream& out, const findings::Report& r) {
   out << "</section>\n";
 }
 
-// Writes the static part of a player: the description, the controls and the
-// drawing of the instance; the script adds the robots and runs it.
-void write_player(std::ostream& out, const Animation& a, const nlohmann::json& cx, const std::string& file) {
-  const std::string id = escape(a.claim);
-  const Graph graph = findings::counterexample_graph(cx, file);
-  // Small instances are drawn larger than Graphviz's points, up to twice.
-  const double scale = std::clamp(440.0 / a.layout.width, 1.25, 2.0);
-  out << fmt::format("<article class=\"counterexample\" id=\"cx-{0}\" data-claim=\"{0}\">\n<h3><code>{0}</code></h3>\n"
-                     "<blockquote>{1}</blockquote>\n"
-                     "<p>Smallest counterexample: <code>{2}</code> ({3}), k = {4}, {5} rules. At t = {6}: {7}.</p>\n",
-                     id, escape(a.statement), escape(a.instance), escape(findings::edges_text(graph)), a.robots,
-                     escape(a.variant), cx.at("time").dump(), escape(a.explanation));
-  out << fmt::format("<p class=\"replay\">Replay it: <code>{}</code> writes <code>DIR/{}.trace.jsonl</code> for "
-                     "<code>mrdfs replay</code>.</p>\n",
-                     escape(a.replay_command), id);
-  out << "<div class=\"player\">\n<div class=\"controls\">"
-         "<button type=\"button\" data-action=\"first\" title=\"first frame\">\u00ab first</button>"
-         "<button type=\"button\" data-action=\"back\" title=\"one step back\">\u25c0 step</button>"
-         "<button type=\"button\" data-action=\"play\" title=\"play / pause\">\u25b6 play</button>"
-         "<button type=\"button\" data-action=\"step\" title=\"one step on\">step \u25b6</button>"
-         "<button type=\"button\" data-action=\"last\" title=\"last frame\">last \u00bb</button>"
-      << fmt::format("<input type=\"range\" class=\"slider\" min=\"0\" max=\"{}\" value=\"0\" step=\"1\" "
-                     "aria-label=\"frame\">",
-                     a.frames.size() - 1)
-      << "<span class=\"frame-label\"></span></div>\n<div class=\"timeline\"></div>\n";
-  out << fmt::format("<div class=\"break-banner\" hidden><strong><code>{}</code> breaks here</strong>: {}</div>\n", id,
-                     escape(a.explanation))
-      << "<p class=\"event\"></p>\n<div class=\"stage\">\n"
-      << fmt::format("<svg class=\"instance\" viewBox=\"0 0 {:.0f} {:.0f}\" width=\"{:.0f}\" height=\"{:.0f}\" "
+// Writes one drawing of the instance: the edges and vertices; the script adds
+// the port labels and the robots. The view box scales with the page.
+void write_drawing(std::ostream& out, const Animation& a, const Graph& graph, const std::string& caption,
+                   std::size_t stage) {
+  out << fmt::format("<figure class=\"drawing\" data-stage=\"{}\">", stage);
+  if (a.compare) out << fmt::format("<figcaption>{}</figcaption>", escape(caption));
+  out << fmt::format("<svg class=\"instance\" viewBox=\"0 0 {:.0f} {:.0f}\" preserveAspectRatio=\"xMidYMid meet\" "
                      "xmlns=\"http://www.w3.org/2000/svg\" role=\"img\" aria-label=\"the instance {}\">\n",
-                     a.layout.width, a.layout.height, a.layout.width * scale, a.layout.height * scale, escape(a.instance));
+                     a.layout.width, a.layout.height, escape(a.instance));
   out << "<g class=\"edges\">";
   for (std::size_t e = 0; e < a.layout.edges.size(); ++e)
     out << fmt::format("<path class=\"edge\" data-edge=\"{}\" d=\"{}\"/>", e, a.layout.edges[e].path);
@@ -210,14 +208,80 @@ void write_player(std::ostream& out, const Animation& a, const nlohmann::json& c
   for (std::size_t v = 0; v < a.layout.vertices.size(); ++v) {
     const Point& p = a.layout.vertices[v];
     const bool root = v == graph.root();
-    out << fmt::format("<g class=\"vertex{}\" data-vertex=\"{}\" tabindex=\"0\">", root ? " root" : "", v);
-    if (root) out << fmt::format("<circle class=\"ring\" cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"{:.1f}\"/>", p.x, p.y, a.layout.vertex_radius + 3);
+    out << fmt::format("<g class=\"vertex{}\" data-vertex=\"{}\" tabindex=\"-1\">", root ? " root" : "", v);
+    if (root)
+      out << fmt::format("<circle class=\"ring\" cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"{:.1f}\"/>", p.x, p.y,
+                         a.layout.vertex_radius + 3);
     out << fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"{:.1f}\"/><text x=\"{:.1f}\" y=\"{:.1f}\">{}</text></g>",
                        p.x, p.y, a.layout.vertex_radius, p.x, p.y, v);
   }
-  out << "</g>\n<g class=\"robots\"></g>\n</svg>\n"
-         "<aside class=\"device\"><p class=\"hint\">Hover over or click a vertex to see its device.</p></aside>\n"
-         "</div>\n</div>\n</article>\n";
+  out << "</g>\n<g class=\"robots\"></g>\n</svg></figure>\n";
+}
+
+// Writes the legend of the drawings, with one swatch per robot.
+void write_legend(std::ostream& out, const Animation& a) {
+  out << "<ul class=\"legend\">";
+  out << "<li><span class=\"swatch robots\">";
+  for (std::size_t i = 0; i < a.robots && i < 10; ++i) out << fmt::format("<i data-robot=\"{}\"></i>", i);
+  out << "</span>robots r0, r1, \u2026 beside the vertex they stand at, on the middle of an edge while "
+         "travelling; faded: terminated; grey: crashed</li>"
+         "<li><span class=\"swatch root\"></span>the root</li>"
+         "<li><span class=\"swatch port\">0</span>port number at each edge end; <span class=\"finished\">red"
+         "</span>: the edge is finished at that vertex</li>"
+         "<li><span class=\"swatch moved\"></span>the edges traversed into this frame</li>"
+         "<li>keys: \u2190 \u2192 step, Home / End first / last, space play / pause</li></ul>\n";
+}
+
+// Writes the static part of a player: the description, the controls and the
+// drawings of the instance; the script adds the robots and runs it.
+void write_player(std::ostream& out, const Animation& a, const nlohmann::json& cx, const std::string& file) {
+  const std::string id = escape(a.claim);
+  const Graph graph = findings::counterexample_graph(cx, file);
+  const ExecutionFrames& run = a.execution;
+  out << fmt::format("<article class=\"counterexample{}\" id=\"cx-{}\" data-claim=\"{}\">\n<h3><code>{}</code> "
+                     "<span class=\"badge\">{}</span></h3>\n<blockquote>{}</blockquote>\n",
+                     a.witness ? " witness" : "", id, id, id, a.witness ? "confirmed prediction" : "refuted",
+                     escape(a.statement));
+  out << fmt::format("<p>{}: <code>{}</code> ({}), k = {}, {} rules, {}: {}.</p>\n",
+                     a.witness ? "Smallest witness" : "Smallest counterexample", escape(a.instance),
+                     escape(findings::edges_text(graph)), a.robots, escape(a.variant), escape(where_text(cx)),
+                     escape(a.explanation));
+  const std::size_t frames = std::max(run.frames.size(), a.compare ? a.compare->frames.size() : 0);
+  out << "<div class=\"player\" tabindex=\"0\">\n<div class=\"controls\">"
+         "<button type=\"button\" data-action=\"first\" title=\"first frame (Home)\">\u00ab first</button>"
+         "<button type=\"button\" data-action=\"back\" title=\"one frame back (\u2190)\">\u25c0 step</button>"
+         "<button type=\"button\" data-action=\"play\" title=\"play / pause (space)\">\u25b6 play</button>"
+         "<button type=\"button\" data-action=\"step\" title=\"one frame on (\u2192)\">step \u25b6</button>"
+         "<button type=\"button\" data-action=\"last\" title=\"last frame (End)\">last \u00bb</button>"
+      << fmt::format("<input type=\"range\" class=\"slider\" min=\"0\" max=\"{}\" value=\"0\" step=\"1\" "
+                     "aria-label=\"frame\">",
+                     frames - 1)
+      << "<label class=\"speed\">speed <select aria-label=\"speed\"><option value=\"0.25\">\u00bc\u00d7</option>"
+         "<option value=\"0.5\">\u00bd\u00d7</option><option value=\"1\" selected>1\u00d7</option>"
+         "<option value=\"2\">2\u00d7</option><option value=\"4\">4\u00d7</option></select></label>"
+         "<button type=\"button\" data-action=\"export\" title=\"save the current frame as an SVG file\">"
+         "export SVG</button>"
+         "<span class=\"frame-label\"></span></div>\n<div class=\"timeline\"></div>\n";
+  out << fmt::format("<div class=\"break-banner\" hidden><strong><code>{}</code> {} here</strong>: {}</div>\n", id,
+                     a.witness ? "is confirmed" : "breaks", escape(a.explanation));
+  if (run.loop_from)
+    out << fmt::format("<div class=\"loop-banner\" hidden><strong>\u21bb repeats for ever from here</strong>: after "
+                       "its last frame the run goes on with frame {} again, its world being that of frame {}. "
+                       "{}{}.</div>\n",
+                       *run.loop_from, *run.loop_from - 1,
+                       a.witness ? "This lasso confirms the prediction: " : "This lasso refutes the claim: ",
+                       escape(a.explanation));
+  out << "<p class=\"event\"></p>\n<div class=\"stage\">\n<div class=\"drawings\">\n";
+  write_drawing(out, a, graph, run.caption, 0);
+  if (a.compare) write_drawing(out, a, graph, a.compare->caption, 1);
+  out << "</div>\n<aside class=\"device\"><p class=\"hint\">Hover over or click a vertex to see its device.</p>"
+         "</aside>\n</div>\n";
+  write_legend(out, a);
+  out << "</div>\n";
+  out << fmt::format("<p class=\"replay\">Replay it: <code>{}</code> writes <code>DIR/{}.trace.jsonl</code> for "
+                     "<code>mrdfs replay</code>; the frames above are that trace as <code>mrdfs replay</code> "
+                     "replays it.</p>\n</article>\n",
+                     escape(a.replay_command), id);
 }
 
 }  // namespace
@@ -227,19 +291,31 @@ std::string report_page(const PageInput& input) {
   const findings::Report& r = input.report;
   // Every animation is computed (and every counterexample replayed) first.
   std::vector<std::pair<Animation, const nlohmann::json*>> animations;
-  std::vector<std::string> too_large;
+  std::vector<std::string> not_animated;
   std::set<std::string> animated;
   for (const nlohmann::json& c : field(r.json, "claims", r.file)) {
     if (c.at("smallest_counterexample").is_null()) continue;
-    Animation a = animate_counterexample(c);
-    if (animation_size(a) > kMaxAnimationValues) {
-      too_large.push_back(fmt::format("<li><code>{}</code>: {} frames on <code>{}</code>; replay it with "
-                                      "<code>{}</code></li>",
-                                      escape(a.claim), a.frames.size(), escape(a.instance), escape(a.replay_command)));
+    const nlohmann::json& cx = c.at("smallest_counterexample");
+    std::optional<Animation> a;
+    try {
+      a = animate_counterexample(c);
+    } catch (const InputError& e) {
+      if (!input.keep_going) throw;
+      not_animated.push_back(fmt::format("<li><code>{}</code>: it could not be animated ({}); replay its trace with "
+                                         "<code>{}</code></li>",
+                                         escape(c.at("id").get<std::string>()), escape(e.what()),
+                                         escape(findings::replay_command(cx, c.at("id").get<std::string>()))));
       continue;
     }
-    animated.insert(a.claim);
-    animations.emplace_back(std::move(a), &c.at("smallest_counterexample"));
+    if (animation_size(*a) > kMaxAnimationValues) {
+      not_animated.push_back(fmt::format("<li><code>{}</code>: too large to animate here ({} frames on <code>{}</code>); "
+                                         "replay it with <code>{}</code></li>",
+                                         escape(a->claim), a->execution.frames.size(), escape(a->instance),
+                                         escape(a->replay_command)));
+      continue;
+    }
+    animated.insert(a->claim);
+    animations.emplace_back(std::move(*a), &cx);
   }
 
   std::ostringstream out;
@@ -248,26 +324,31 @@ std::string report_page(const PageInput& input) {
       << fmt::format("<title>mrdfs report: {}</title>\n", escape(shown_name(r.file))) << "<style>\n"
       << kReportCss << "</style>\n</head>\n<body>\n<header>\n<h1>mrdfs-verify report</h1>\n";
   write_summary(out, r);
-  out << "<nav><a href=\"#claims\">claims</a> \u00b7 <a href=\"#variants\">rule variants</a>";
+  out << "<nav><a href=\"#counterexamples\">counterexamples</a>";
+  for (const auto& [a, cx] : animations) out << fmt::format(" (<a href=\"#cx-{0}\">{0}</a>)", escape(a.claim));
+  out << " \u00b7 <a href=\"#claims\">claims</a> \u00b7 <a href=\"#variants\">rule variants</a>";
   if (r.json.contains("tightness")) out << " \u00b7 <a href=\"#tightness\">tightness</a>";
-  for (const auto& [a, cx] : animations)
-    out << fmt::format(" \u00b7 <a href=\"#cx-{0}\">{0} animated</a>", escape(a.claim));
   out << "</nav>\n</header>\n<main>\n";
+  // The counterexamples first: they are what a reader comes for; the tables after.
+  out << "<section id=\"counterexamples\">\n<h2>Counterexamples and witnesses, animated</h2>\n";
+  if (animations.empty() && not_animated.empty())
+    out << "<p>None: every claim holds on every execution checked, and no prediction has a witness.</p>\n";
+  else
+    out << "<p>Each refuted claim\u2019s smallest counterexample, and each confirmed prediction\u2019s smallest "
+           "witness, replayed through the reference model from the trace <code>--counterexamples</code> writes. "
+           "One frame per step of time (synchronous readings, with one more for each crash or erasure between two "
+           "steps) or per event (<code>async</code>); a lasso repeats its loop for ever.</p>\n";
+  for (const auto& [a, cx] : animations) write_player(out, a, *cx, r.file);
+  if (!not_animated.empty()) {
+    out << "<p>Not animated here:</p>\n<ul class=\"not-animated\">\n";
+    for (const std::string& line : not_animated) out << line << "\n";
+    out << "</ul>\n";
+  }
+  out << "</section>\n";
   write_claims(out, r, animated);
   write_matrix(out, input.variants ? *input.variants : r);
   write_tightness(out, r);
-  out << "<section id=\"counterexamples\">\n<h2>Counterexamples, animated</h2>\n";
-  if (animations.empty() && too_large.empty()) out << "<p>None: every claim holds on every execution checked.</p>\n";
-  out << "<p>Each refuted claim\u2019s smallest counterexample, replayed through the reference model. Robots move "
-         "one step per frame; the marked frame is where the claim breaks. At each edge end its port number, red "
-         "where the edge is finished at that vertex.</p>\n";
-  for (const auto& [a, cx] : animations) write_player(out, a, *cx, r.file);
-  if (!too_large.empty()) {
-    out << "<p>Too large to animate here:</p>\n<ul>\n";
-    for (const std::string& line : too_large) out << line << "\n";
-    out << "</ul>\n";
-  }
-  out << "</section>\n</main>\n"
+  out << "</main>\n"
       << fmt::format("<footer>Written by <code>{}</code> from <code>{}</code> (mrdfs-verify; docs/html-report.md)."
                      "</footer>\n",
                      escape(input.generator), escape(shown_name(r.file)));

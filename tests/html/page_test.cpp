@@ -34,7 +34,7 @@ TEST(Page, IsOneFileThatLoadsNothing) {
     EXPECT_EQ(page.compare(at, 26, "http://www.w3.org/2000/svg"), 0) << page.substr(at, 40);
     ++http;
   }
-  EXPECT_EQ(http, 3u + 1u) << "one svg per refuted claim, and the script";
+  EXPECT_EQ(http, 4u + 1u) << "one svg per refuted claim (nary-symmetry: two), and the script";
   EXPECT_NE(page.find("<style>\n/* The style of mrdfs's HTML report"), std::string::npos);
   EXPECT_NE(page.find("<script>\n// The player of mrdfs's HTML report"), std::string::npos);
 }
@@ -84,10 +84,67 @@ TEST(Page, TextFromTheReportIsEscaped) {
 TEST(Page, AReportWithoutCounterexamplesSaysSo) {
   findings::Report r = findings::test::two_variant_report();
   const std::string page = report_page(PageInput{r, {}, "test"});
-  EXPECT_NE(page.find("None: every claim holds on every execution checked."), std::string::npos);
+  EXPECT_NE(page.find("None: every claim holds on every execution checked, and no prediction has a witness."),
+            std::string::npos);
   EXPECT_EQ(page_data(page)["animations"].size(), 0u);
   r.json.erase("rows");
   EXPECT_THROW(report_page(PageInput{r, {}, "test"}), InputError);
+}
+
+TEST(Page, CounterexamplesComeFirstAndTheTablesAfter) {
+  const std::string page = committed_page();
+  const std::size_t counterexamples = page.find("<section id=\"counterexamples\">");
+  ASSERT_NE(counterexamples, std::string::npos);
+  EXPECT_LT(counterexamples, page.find("<section id=\"claims\">"));
+  EXPECT_LT(counterexamples, page.find("<section id=\"variants\">"));
+  // Each player has the speed control, the export button and a legend; the drawing scales (a view box, no size).
+  EXPECT_NE(page.find("<label class=\"speed\">speed <select"), std::string::npos);
+  EXPECT_NE(page.find("data-action=\"export\""), std::string::npos);
+  EXPECT_NE(page.find("<ul class=\"legend\">"), std::string::npos);
+  const std::size_t svg = page.find("<svg class=\"instance\"");
+  const std::string tag = page.substr(svg, page.find('>', svg) - svg);
+  EXPECT_NE(tag.find("viewBox=\""), std::string::npos) << tag;
+  EXPECT_EQ(tag.find("width="), std::string::npos) << tag;
+}
+
+// A report with a confirmed prediction (erasure-nontermination's lasso, an
+// existential claim) and a counterexample that does not replay.
+findings::Report witness_report() {
+  findings::Report r = findings::test::two_variant_report();
+  r.json["claims"].push_back(nlohmann::json::parse(R"({"id": "erasure-nontermination", "scope": "graphs",
+    "statement": "erasure can keep it from terminating", "verdict": "holds", "quantifier": "existential",
+    "instances": 1, "executions": "0", "smallest_counterexample": {"instance": "star:n=2", "robots": 1,
+    "variant": "erase-finished:inf", "time": 9, "explanation": "it repeats its loop forever",
+    "graph": {"vertices": 3, "edges": [[0, 1], [0, 2]], "root": 0},
+    "joint_moves": [[0], [0], [1], [0], [0], [0], [1], [0], [0]],
+    "erasures": [null, null, null, null, 0, 1, 2, 0, 3], "loop_start": 5}})"));
+  return r;
+}
+
+TEST(Page, AConfirmedPredictionIsAWitnessWithItsLoopNotABreak) {
+  const std::string page = report_page(PageInput{witness_report(), {}, "test"});
+  EXPECT_NE(page.find("<article class=\"counterexample witness\" id=\"cx-erasure-nontermination\""), std::string::npos);
+  EXPECT_NE(page.find("<span class=\"badge\">confirmed prediction</span>"), std::string::npos);
+  EXPECT_NE(page.find("<td class=\"verdict holds\">confirmed</td>"), std::string::npos);
+  EXPECT_NE(page.find("witness: <code>star:n=2</code>, k = 1, a lasso looping from step 5"), std::string::npos);
+  EXPECT_NE(page.find("<strong>\u21bb repeats for ever from here</strong>"), std::string::npos);
+  EXPECT_NE(page.find("This lasso confirms the prediction"), std::string::npos);
+  const nlohmann::json a = page_data(page)["animations"][0];
+  EXPECT_EQ(a["loop_from"], 6);
+  EXPECT_TRUE(a["break_frame"].is_null());
+}
+
+TEST(Page, ACounterexampleThatCannotBeDrawnIsNamedOrRefused) {
+  findings::Report r = witness_report();
+  r.json["claims"].back()["smallest_counterexample"]["erasures"][8] = nullptr;  // the loop no longer closes
+  EXPECT_THROW(report_page(PageInput{r, {}, "test"}), InputError) << "mrdfs report: bad input, nothing written";
+  const std::string page = report_page(PageInput{r, {}, "test", true});
+  EXPECT_NE(page.find("<code>erasure-nontermination</code>: it could not be animated (counterexample of "
+                      "erasure-nontermination on star:n=2: line 15 of its trace: the loop that begins at line 8 "
+                      "does not return to the world where it began"),
+            std::string::npos)
+      << page.substr(page.find("Not animated"), 600);
+  EXPECT_EQ(page_data(page)["animations"].size(), 0u);
 }
 
 }  // namespace
