@@ -198,9 +198,11 @@ void write_drawing(std::ostream& out, const Animation& a, const Graph& graph, co
                    std::size_t stage) {
   out << fmt::format("<figure class=\"drawing\" data-stage=\"{}\">", stage);
   if (a.compare) out << fmt::format("<figcaption>{}</figcaption>", escape(caption));
-  out << fmt::format("<svg class=\"instance\" viewBox=\"0 0 {:.0f} {:.0f}\" preserveAspectRatio=\"xMidYMid meet\" "
-                     "xmlns=\"http://www.w3.org/2000/svg\" role=\"img\" aria-label=\"the instance {}\">\n",
-                     a.layout.width, a.layout.height, escape(a.instance));
+  // It fills its column, but a small instance at most twice as large as its layout's points.
+  out << fmt::format("<svg class=\"instance\" viewBox=\"0 0 {0:.0f} {1:.0f}\" preserveAspectRatio=\"xMidYMid meet\" "
+                     "style=\"max-width: {2:.0f}px\" xmlns=\"http://www.w3.org/2000/svg\" role=\"img\" "
+                     "aria-label=\"the instance {3}\">\n",
+                     a.layout.width, a.layout.height, 2 * a.layout.width, escape(a.instance));
   out << "<g class=\"edges\">";
   for (std::size_t e = 0; e < a.layout.edges.size(); ++e)
     out << fmt::format("<path class=\"edge\" data-edge=\"{}\" d=\"{}\"/>", e, a.layout.edges[e].path);
@@ -271,7 +273,8 @@ void write_player(std::ostream& out, const Animation& a, const nlohmann::json& c
                        *run.loop_from, *run.loop_from - 1,
                        a.witness ? "This lasso confirms the prediction: " : "This lasso refutes the claim: ",
                        escape(a.explanation));
-  out << "<p class=\"event\"></p>\n<div class=\"stage\">\n<div class=\"drawings\">\n";
+  out << fmt::format("<p class=\"event\"></p>\n<div class=\"stage{}\">\n<div class=\"drawings\">\n",
+                     a.compare ? " compare" : "");
   write_drawing(out, a, graph, run.caption, 0);
   if (a.compare) write_drawing(out, a, graph, a.compare->caption, 1);
   out << "</div>\n<aside class=\"device\"><p class=\"hint\">Hover over or click a vertex to see its device.</p>"

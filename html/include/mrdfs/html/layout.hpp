@@ -1,7 +1,10 @@
-// Where an instance is drawn: a Graphviz layout (through libgvc, in process)
-// computed when the page is written. A tree is laid out by `dot` with the
-// root at the top and every edge running from the endpoint nearer the root,
-// as the paper draws trees; a graph with cycles by `neato` (straight edges).
+// Where an instance is drawn, computed when the page is written. A tree is
+// laid out by Graphviz's `dot` (through libgvc, in process) with the root at
+// the top and every edge running from the endpoint nearer the root, as the
+// paper draws trees; a planar graph with cycles is drawn crossing-free with
+// straight edges (Boost.Graph: Boyer-Myrvold's planarity test and Chrobak and
+// Payne's straight-line drawing), the root at the top; any other graph by
+// Graphviz's `neato` (straight edges).
 #pragma once
 
 #include <string>
@@ -22,6 +25,7 @@ struct EdgeDrawing {
 };
 
 struct GraphLayout {
+  std::string engine;                 // "dot", "chrobak-payne" or "neato"
   double width = 0, height = 0;       // the SVG's view box, margins included
   double vertex_radius = 0;
   std::vector<Point> vertices;        // by vertex
@@ -32,7 +36,7 @@ struct GraphLayout {
 // it out (no `dot` layout plugin installed).
 GraphLayout layout_graph(const Graph& graph);
 
-// Returns the DOT text the layout is computed from (for tests and docs).
+// Returns the DOT text a Graphviz layout is computed from (for tests and docs).
 std::string layout_dot(const Graph& graph);
 
 }  // namespace mrdfs::html
