@@ -164,6 +164,38 @@ Replay replay_counterexample(const CounterexampleTrace& t, const StepObserver& o
   return replay_trace(t.model, t.trace, t.source, observe, observe_event);
 }
 
+std::string execution_text(const Trace& trace) {
+  std::string out;
+  auto add = [&](const std::string& s) { out += (out.empty() ? "" : " ") + s; };
+  std::size_t event = 0;
+  auto loop_here = [&](std::size_t steps) {
+    if (trace.loop && trace.loop->steps == steps && trace.loop->events == event) add("loop:");
+  };
+  auto events_until = [&](std::size_t steps) {
+    for (; event < trace.events.size() && trace.events[event].steps_before <= steps; ++event) {
+      loop_here(steps);
+      const Event& e = trace.events[event].event;
+      switch (e.kind) {
+        case EventKind::choose:
+          add(e.port == kNoPort ? fmt::format("r{} terminates", e.robot) : fmt::format("r{} takes {}", e.robot, e.port));
+          break;
+        case EventKind::arrive: add(fmt::format("r{} arrives", e.robot)); break;
+        case EventKind::crash: add(fmt::format("r{} crashes", e.robot)); break;
+        case EventKind::erase: add(fmt::format("erase port {} at {}", e.port, e.vertex)); break;
+      }
+    }
+  };
+  for (std::size_t s = 0; s < trace.steps.size(); ++s) {
+    events_until(s);
+    loop_here(s);
+    std::string ports;
+    for (Port p : trace.steps[s].moves) ports += (ports.empty() ? "" : ",") + (p == kNoPort ? std::string("-") : std::to_string(p));
+    add(fmt::format("{}:({})", trace.steps[s].time, ports));
+  }
+  events_until(trace.steps.size());
+  return out;
+}
+
 std::string counterexample_dot(const nlohmann::json& cx, const std::string& claim) {
   const CounterexampleTrace t = counterexample_trace(cx, claim);
   const Replay replay = replay_counterexample(t);

@@ -38,6 +38,8 @@ void write_settings(std::ostream& out, const Report& r) {
                                                     "only what was searched.");
 }
 
+void write_counterexamples(std::ostream& out, const Report& r, const PageLinks& links, bool witnesses);
+
 void write_verdicts(std::ostream& out, const Report& r, const PageLinks& links) {
   const nlohmann::json& report = r.json;
   const std::string& file = r.file;
@@ -52,17 +54,29 @@ void write_verdicts(std::ostream& out, const Report& r, const PageLinks& links) 
     const std::string verdict = c.at("verdict").get<std::string>();
     const nlohmann::json& cx = c.at("smallest_counterexample");
     std::string variant = cx.is_null() ? "canonical" : cx.at("variant").get<std::string>();
-    std::string shown = verdict == "holds" ? "holds up to the sizes checked" : verdict == "fails" ? "**refuted**" : verdict;
+    // An existential claim (a prediction) that holds has a witness: it is confirmed.
+    std::string shown = verdict == "holds" ? (existential(c) ? "**confirmed**" : "holds up to the sizes checked")
+                        : verdict == "fails" ? "**refuted**"
+                                             : verdict;
     out << fmt::format("| `{}` | {} | {} | {} | {} |\n", id, shown, c.at("instances").dump(), checked_on(rows, id, variant),
                        cx.is_null() ? "—"
-                                    : fmt::format("`{}`, k = {}, t = {}", cx.at("instance").get<std::string>(),
-                                                  cx.at("robots").dump(), cx.at("time").dump()));
+                                    : fmt::format("{}`{}`, k = {}, {}", existential(c) ? "witness: " : "",
+                                                  cx.at("instance").get<std::string>(), cx.at("robots").dump(),
+                                                  breaks_at(cx)));
   }
-  out << "\n## Refuted claims\n\n";
+  write_counterexamples(out, r, links, false);
+  write_counterexamples(out, r, links, true);
+}
+
+void write_counterexamples(std::ostream& out, const Report& r, const PageLinks& links, bool witnesses) {
+  const nlohmann::json& report = r.json;
+  const std::string& file = r.file;
+  const nlohmann::json& rows = field(report, "rows", file);
   bool any = false;
   for (const nlohmann::json& c : field(report, "claims", file)) {
     const nlohmann::json& cx = c.at("smallest_counterexample");
-    if (cx.is_null()) continue;
+    if (cx.is_null() || existential(c) != witnesses) continue;
+    if (!any) out << (witnesses ? "## Confirmed predictions\n\n" : "\n## Refuted claims\n\n");
     any = true;
     const std::string id = c.at("id").get<std::string>();
     const std::string instance = cx.at("instance").get<std::string>();
@@ -70,20 +84,35 @@ void write_verdicts(std::ostream& out, const Report& r, const PageLinks& links) 
     for (const nlohmann::json& row : rows)
       if (row.contains("violations") && row["violations"].contains(id)) failing += row["violations"][id].get<std::size_t>();
     out << fmt::format("### `{}`\n\n> {}\n\n", id, c.at("statement").get<std::string>());
-    out << fmt::format(
-        "Fails on {} of the {} searches where it applies. Smallest counterexample (fewest edges, then vertices, "
-        "robots, time): `{}` ({}), k = {}, {} rules, at t = {}: {}.\n\n",
-        failing, c.at("instances").dump(), instance, edges_text(counterexample_graph(cx, file)), cx.at("robots").dump(),
-        cx.at("variant").get<std::string>(), cx.at("time").dump(), cx.at("explanation").get<std::string>());
-    out << fmt::format("The execution (per time t, the port each robot announced; `-`: none): `{}`\n\n",
-                       moves_text(cx.at("joint_moves")));
+    const std::string variant = cx.at("variant").get<std::string>();
+    const std::string where = breaks_at(cx);
+    if (witnesses)
+      out << fmt::format("Confirmed on {} of the {} searches where it applies. Smallest witness (fewest edges, then "
+                         "vertices, robots, length): `{}` ({}), k = {}, {} rules, {}: {}.\n\n",
+                         field(c, "holds", file).dump(), c.at("instances").dump(), instance,
+                         edges_text(counterexample_graph(cx, file)), cx.at("robots").dump(), variant, where,
+                         cx.at("explanation").get<std::string>());
+    else
+      out << fmt::format("Fails on {} of the {} searches where it applies. Smallest counterexample (fewest edges, then "
+                         "vertices, robots, time): `{}` ({}), k = {}, {} rules, {}{}: {}.\n\n",
+                         failing, c.at("instances").dump(), instance, edges_text(counterexample_graph(cx, file)),
+                         cx.at("robots").dump(), variant, where.rfind("t = ", 0) == 0 ? "at " : "", where,
+                         cx.at("explanation").get<std::string>());
+    const std::optional<Rules> rules = parse_variant(variant);
+    if (rules && trace_version_for(*rules) == 1)
+      out << fmt::format("The execution (per time t, the port each robot announced; `-`: none): `{}`\n\n",
+                         moves_text(cx.at("joint_moves")));
+    else
+      out << fmt::format("The execution, line by line as its trace has it (t:(ports) per step; faults and events in "
+                         "words; after `loop:` the lines repeat for ever): `{}`\n\n",
+                         execution_text(counterexample_trace(cx, id).trace));
     out << fmt::format("Replay it: `{}` writes `DIR/{}.trace.jsonl` for `mrdfs replay`.", replay_command(cx, id), id);
     if (links.drawings)
       out << fmt::format(" Drawn (the violating world): [`{0}/{1}.dot`]({0}/{1}.dot), [svg]({0}/{1}.svg).",
                          links.figures, id);
     out << "\n\n";
   }
-  if (!any) out << "None: every claim holds on every execution checked.\n\n";
+  if (!any && !witnesses) out << "\n## Refuted claims\n\nNone: every claim holds on every execution checked.\n\n";
 }
 
 void write_variants(std::ostream& out, const Report& r) {

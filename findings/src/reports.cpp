@@ -4,9 +4,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <optional>
 
 #include "mrdfs/checker/report.hpp"
 #include "mrdfs/model/errors.hpp"
+#include "mrdfs/model/rules.hpp"
 #include "mrdfs/properties/registry.hpp"
 
 namespace mrdfs::findings {
@@ -65,6 +67,18 @@ std::string moves_text(const nlohmann::json& moves) {
   }
   return out;
 }
+
+std::string breaks_at(const nlohmann::json& cx) {
+  const std::optional<Rules> rules = parse_variant(cx.at("variant").get<std::string>());
+  const bool async = rules && rules->async;
+  if (cx.contains("loop_start"))
+    return fmt::format("a lasso looping from {} {}", async ? "event" : "step", cx["loop_start"].dump());
+  if (async && cx.contains("events")) return fmt::format("{} events", cx["events"].size());
+  if (rules && !rules->timed()) return fmt::format("{} steps", cx.at("joint_moves").size());
+  return fmt::format("t = {}", cx.at("time").dump());
+}
+
+bool existential(const nlohmann::json& claim) { return claim.value("quantifier", "universal") == "existential"; }
 
 std::string replay_command(const nlohmann::json& cx, const std::string& claim) {
   return fmt::format("mrdfs verify {} --robots {} --variant {} --claims {} --counterexamples DIR",

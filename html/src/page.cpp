@@ -55,19 +55,6 @@ std::string verdict_cell(const std::string& verdict, bool existential) {
   return fmt::format("<td class=\"verdict {}\">{}</td>", css, escape(shown));
 }
 
-bool existential(const nlohmann::json& claim) { return claim.value("quantifier", "universal") == "existential"; }
-
-// Returns where a counterexample breaks, in the report's own terms: "t = 12"
-// under a clock, "22 events" under async, "a lasso looping from step 5".
-std::string where_text(const nlohmann::json& cx) {
-  const std::optional<Rules> rules = parse_variant(cx.at("variant").get<std::string>());
-  const bool async = rules && rules->async;
-  if (cx.contains("loop_start"))
-    return fmt::format("a lasso looping from {} {}", async ? "event" : "step", cx["loop_start"].dump());
-  if (async && cx.contains("events")) return fmt::format("{} events", cx["events"].size());
-  if (rules && !rules->timed()) return fmt::format("{} steps", cx.at("joint_moves").size());
-  return fmt::format("t = {}", cx.at("time").dump());
-}
 
 void write_summary(std::ostream& out, const findings::Report& r) {
   const nlohmann::json& j = r.json;
@@ -109,15 +96,15 @@ void write_claims(std::ostream& out, const findings::Report& r, const std::set<s
     const std::string variant = cx.is_null() ? "canonical" : cx.at("variant").get<std::string>();
     std::string smallest = "\u2014";
     if (!cx.is_null()) {
-      smallest = fmt::format("{}<code>{}</code>, k = {}, {}", existential(c) ? "witness: " : "",
+      smallest = fmt::format("{}<code>{}</code>, k = {}, {}", findings::existential(c) ? "witness: " : "",
                              escape(cx.at("instance").get<std::string>()), cx.at("robots").dump(),
-                             escape(where_text(cx)));
+                             escape(findings::breaks_at(cx)));
       if (animated.count(id)) smallest += fmt::format(" <a href=\"#cx-{}\">animated</a>", escape(id));
     }
     out << fmt::format("<tr data-claim=\"{0}\"><td title=\"{1}\"><code>{0}</code></td><td>{2}</td>{3}<td class=\"number\">{4}"
                        "</td><td class=\"number\">{5}</td><td>{6}</td><td>{7}</td></tr>\n",
                        escape(id), escape(c.at("statement").get<std::string>()), escape(c.at("scope").get<std::string>()),
-                       verdict_cell(c.at("verdict").get<std::string>(), existential(c)), c.at("instances").dump(),
+                       verdict_cell(c.at("verdict").get<std::string>(), findings::existential(c)), c.at("instances").dump(),
                        escape(c.at("executions").get<std::string>()), escape(findings::checked_on(rows, id, variant)),
                        smallest);
   }
@@ -246,7 +233,7 @@ void write_player(std::ostream& out, const Animation& a, const nlohmann::json& c
                      escape(a.statement));
   out << fmt::format("<p>{}: <code>{}</code> ({}), k = {}, {} rules, {}: {}.</p>\n",
                      a.witness ? "Smallest witness" : "Smallest counterexample", escape(a.instance),
-                     escape(findings::edges_text(graph)), a.robots, escape(a.variant), escape(where_text(cx)),
+                     escape(findings::edges_text(graph)), a.robots, escape(a.variant), escape(findings::breaks_at(cx)),
                      escape(a.explanation));
   const std::size_t frames = std::max(run.frames.size(), a.compare ? a.compare->frames.size() : 0);
   out << "<div class=\"player\" tabindex=\"0\">\n<div class=\"controls\">"

@@ -55,5 +55,18 @@ TEST(Page, AReportOfAnotherVersionIsRefused) {
   EXPECT_THROW(findings_page(r, PageLinks{}), InputError);
 }
 
+TEST(Page, AConfirmedPredictionIsAWitnessWithItsTraceLines) {
+  const std::string page = findings_page(Reports{test::witness_report(), {}, {}}, PageLinks{});
+  EXPECT_NE(page.find("| `erasure-nontermination` | **confirmed** | 1 |"), std::string::npos) << page;
+  EXPECT_NE(page.find("| witness: `star:n=2`, k = 1, a lasso looping from step 5 |"), std::string::npos) << page;
+  const std::size_t witnesses = page.find("## Confirmed predictions");
+  ASSERT_NE(witnesses, std::string::npos);
+  EXPECT_LT(page.find("## Refuted claims"), witnesses);
+  EXPECT_EQ(page.find("### `erasure-nontermination`"), page.find("### ", witnesses)) << "a witness is no refutation";
+  EXPECT_NE(page.find("`0:(0) 1:(0) 2:(1) 3:(0) erase port 0 at 0 4:(0) loop: erase port 1 at 0 5:(0) erase port 0 at 1 "
+                      "6:(1) erase port 0 at 0 7:(0) erase port 0 at 2 8:(0)`"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace mrdfs::findings

@@ -49,4 +49,19 @@ inline Report two_variant_report() {
                 "two.json"};
 }
 
+// The two-variant report with a confirmed prediction: erasure-nontermination's
+// lasso (an existential claim's witness), as `mrdfs verify star:n=2 --robots 1
+// --variant erase-finished:inf` reports it.
+inline Report witness_report() {
+  Report r = two_variant_report();
+  r.json["claims"].push_back(nlohmann::json::parse(R"({"id": "erasure-nontermination", "scope": "graphs",
+    "statement": "erasure can keep it from terminating", "verdict": "holds", "quantifier": "existential",
+    "instances": 1, "holds": 1, "fails": 0, "unknown": 0, "executions": "0", "smallest_counterexample": {"instance": "star:n=2", "robots": 1,
+    "variant": "erase-finished:inf", "time": 9, "explanation": "it repeats its loop forever",
+    "graph": {"vertices": 3, "edges": [[0, 1], [0, 2]], "root": 0},
+    "joint_moves": [[0], [0], [1], [0], [0], [0], [1], [0], [0]],
+    "erasures": [null, null, null, null, 0, 1, 2, 0, 3], "loop_start": 5}})"));
+  return r;
+}
+
 }  // namespace mrdfs::findings::test

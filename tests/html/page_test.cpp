@@ -107,22 +107,8 @@ TEST(Page, CounterexamplesComeFirstAndTheTablesAfter) {
   EXPECT_EQ(tag.find("width="), std::string::npos) << tag;
 }
 
-// A report with a confirmed prediction (erasure-nontermination's lasso, an
-// existential claim) and a counterexample that does not replay.
-findings::Report witness_report() {
-  findings::Report r = findings::test::two_variant_report();
-  r.json["claims"].push_back(nlohmann::json::parse(R"({"id": "erasure-nontermination", "scope": "graphs",
-    "statement": "erasure can keep it from terminating", "verdict": "holds", "quantifier": "existential",
-    "instances": 1, "executions": "0", "smallest_counterexample": {"instance": "star:n=2", "robots": 1,
-    "variant": "erase-finished:inf", "time": 9, "explanation": "it repeats its loop forever",
-    "graph": {"vertices": 3, "edges": [[0, 1], [0, 2]], "root": 0},
-    "joint_moves": [[0], [0], [1], [0], [0], [0], [1], [0], [0]],
-    "erasures": [null, null, null, null, 0, 1, 2, 0, 3], "loop_start": 5}})"));
-  return r;
-}
-
 TEST(Page, AConfirmedPredictionIsAWitnessWithItsLoopNotABreak) {
-  const std::string page = report_page(PageInput{witness_report(), {}, "test"});
+  const std::string page = report_page(PageInput{findings::test::witness_report(), {}, "test"});
   EXPECT_NE(page.find("<article class=\"counterexample witness\" id=\"cx-erasure-nontermination\""), std::string::npos);
   EXPECT_NE(page.find("<span class=\"badge\">confirmed prediction</span>"), std::string::npos);
   EXPECT_NE(page.find("<td class=\"verdict holds\">confirmed</td>"), std::string::npos);
@@ -135,7 +121,7 @@ TEST(Page, AConfirmedPredictionIsAWitnessWithItsLoopNotABreak) {
 }
 
 TEST(Page, ACounterexampleThatCannotBeDrawnIsNamedOrRefused) {
-  findings::Report r = witness_report();
+  findings::Report r = findings::test::witness_report();
   r.json["claims"].back()["smallest_counterexample"]["erasures"][8] = nullptr;  // the loop no longer closes
   EXPECT_THROW(report_page(PageInput{r, {}, "test"}), InputError) << "mrdfs report: bad input, nothing written";
   const std::string page = report_page(PageInput{r, {}, "test", true});

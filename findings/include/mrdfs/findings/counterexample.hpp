@@ -59,6 +59,12 @@ CounterexampleTrace counterexample_trace(Model model, const checker::Counterexam
 Replay replay_counterexample(const CounterexampleTrace& trace, const StepObserver& observe = {},
                              const EventObserver& observe_event = {});
 
+// Returns the trace's lines in a few words each, in order: "3:(0,-)" for a
+// step line (each robot's port, `-` for none), "r1 crashes", "erase port 0 at
+// 1", under async "r0 takes 1", "r0 terminates", "r0 arrives"; "loop:" where
+// a lasso's loop begins.
+std::string execution_text(const Trace& trace);
+
 // Returns the violating (last) world of the counterexample of `claim` (a
 // lasso: the world its loop returns to) as a DOT drawing titled with the
 // claim, the instance, k, the variant and where it breaks.

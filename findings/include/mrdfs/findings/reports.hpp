@@ -43,6 +43,16 @@ std::string checked_on(const nlohmann::json& rows, const std::string& claim, con
 // Returns a counterexample's joint moves as "0:(0,1) 1:(0,-) ..." (time:(port of each robot)).
 std::string moves_text(const nlohmann::json& joint_moves);
 
+// Returns where a counterexample ends, in its reading's terms: "t = 12"
+// under a clock, "22 events" under async, "9 steps" without a clock, "a lasso
+// looping from step 5" (or "from event 3") for a run that never ends.
+std::string breaks_at(const nlohmann::json& counterexample);
+
+// Returns true iff a claim of a report is existential (erasure-nontermination:
+// "some run never terminates"): its smallest counterexample is a witness that
+// confirms it, not a refutation.
+bool existential(const nlohmann::json& claim);
+
 // Returns the command that writes the counterexample of `claim` as a trace.
 std::string replay_command(const nlohmann::json& counterexample, const std::string& claim);
 
