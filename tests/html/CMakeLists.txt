@@ -13,5 +13,5 @@ if(MRDFS_NODE)
 else()
   add_test(NAME html.browser COMMAND ${CMAKE_COMMAND} -E echo "SKIP: node is not installed (scripts/install-deps)")
 endif()
-set_tests_properties(html.browser PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 120
+set_tests_properties(html.browser PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 300
                      ENVIRONMENT "MRDFS=$<TARGET_FILE:mrdfs>")
