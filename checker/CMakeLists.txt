@@ -9,6 +9,7 @@ add_library(mrdfs_checker
   src/live.cpp
   src/trace.cpp
   src/counterexample_trace.cpp
+  src/simulation.cpp
   src/search.cpp
   src/exchange.cpp
   src/untimed_search.cpp

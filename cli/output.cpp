@@ -63,8 +63,13 @@ void print_step_table_row(std::ostream& out, const Model& model, const StepRecor
   for (std::size_t i = 0; i < model.robots(); ++i) {
     Vertex v = L.vertex(w, i);
     std::string cell;
-    if (L.status(w, i) == RobotStatus::terminated) {
-      cell = L.finish_time(w, i) == record.time ? fmt::format("{} done", v) : "-";
+    if (L.status(w, i) == RobotStatus::crashed) {
+      cell = fmt::format("{} crashed", v);
+    } else if (L.status(w, i) == RobotStatus::terminated) {
+      // Without a clock (erase-finished) no finishing time is kept: a robot
+      // terminates in the step in which it came back to the root.
+      const bool now = model.rules().timed() ? L.finish_time(w, i) == record.time : record.moved[i] != kNoPort;
+      cell = now ? fmt::format("{} done", v) : "-";
     } else {
       Port p = L.next_port(w, i);
       char kind = 'e';

@@ -11,6 +11,7 @@
 
 #include "commands.hpp"
 #include "mrdfs/checker/draw.hpp"
+#include "mrdfs/checker/simulation.hpp"
 #include "mrdfs/checker/trace.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/simulate.hpp"
@@ -28,7 +29,7 @@ struct ReplayOptions {
 
 // The verdict line and the exit status: 0 the trace replays to termination
 // (or is a lasso whose loop closes), 3 it stops before.
-int finish(const ReplayOptions& o, const Trace& trace, const Replay& replay) {
+int finish(const ReplayOptions& o, const Trace& trace, const RunRecord& replay) {
   if (replay.lasso) {
     if (!o.json)
       std::cout << fmt::format("replay: every line conforms to the model, and the loop from line {} returns to the "
@@ -37,49 +38,14 @@ int finish(const ReplayOptions& o, const Trace& trace, const Replay& replay) {
     return 0;
   }
   if (!replay.complete) {
-    std::cerr << fmt::format("mrdfs replay: incomplete: {} ends after {} step{} and {} event{} before every robot "
-                             "has terminated\n",
-                             o.trace, replay.steps, replay.steps == 1 ? "" : "s", replay.events,
-                             replay.events == 1 ? "" : "s");
+    std::cerr << fmt::format("mrdfs replay: incomplete: {} ends after {} step line{} and {} event line{} before every "
+                             "robot has terminated\n",
+                             o.trace, trace.steps.size(), trace.steps.size() == 1 ? "" : "s", trace.events.size(),
+                             trace.events.size() == 1 ? "" : "s");
     return 3;
   }
   if (!o.json) std::cout << "replay: every step conforms to the model\n";
   return 0;
-}
-
-// An asynchronous trace: one row per event, and the work each robot did.
-int replay_events(const ReplayOptions& o, const Model& model, const Trace& trace) {
-  const bool table = !o.json && !o.no_table;
-  if (table) print_event_table_header(std::cout);
-  std::uint64_t n = 0;
-  Replay replay = replay_trace(model, trace, o.trace, {}, [&](const Event& e, const std::uint8_t* before,
-                                                             const std::uint8_t* after) {
-    ++n;
-    if (table) print_event_table_row(std::cout, model, n, e, before, after);
-    if (!o.dot_dir.empty())
-      write_file_atomically(fmt::format("{}/event-{:05}.dot", o.dot_dir, n), [&](std::ostream& out) {
-        write_world_dot(out, model, after, fmt::format("event {}", n));
-      });
-  });
-  // The work: one traversal per arrive event.
-  std::vector<std::uint64_t> work(model.robots(), 0);
-  for (const TraceEvent& e : trace.events)
-    if (e.event.kind == EventKind::arrive) ++work[e.event.robot];
-  std::uint64_t total = 0;
-  for (std::uint64_t w : work) total += w;
-  if (o.json) {
-    nlohmann::json j = {{"reading", model.rules().variant_name()}, {"complete", replay.complete},
-                        {"lasso", replay.lasso}, {"events", replay.events}, {"work", work}, {"total_work", total}};
-    std::cout << j.dump() << '\n';
-  } else {
-    std::cout << fmt::format("{}: {} after {} events; work (edge traversals) per robot: {}, total {}; 2e = {}\n",
-                             model.rules().variant_name(),
-                             replay.lasso      ? "a lasso"
-                             : replay.complete ? "every robot has terminated or crashed"
-                                               : "not finished",
-                             replay.events, fmt::join(work, " "), total, 2 * model.graph().edge_count());
-  }
-  return finish(o, trace, replay);
 }
 
 int run_replay(const ReplayOptions& o) {
@@ -95,41 +61,55 @@ int run_replay(const ReplayOptions& o) {
   // replay prints no table and leaves no drawing; the second prints and draws
   // each line as it is replayed. Neither keeps a world but the current one.
   replay_trace(model, trace, o.trace);
-  if (model.rules().async) return replay_events(o, model, trace);
+  const bool async = model.rules().async;
   const bool table = !o.json && !o.no_table;
-  if (table) print_step_table_header(std::cout, model);
-  EdgeUsage usage(model);
-  std::uint64_t moves = 0, steps = 0;
-  std::uint32_t last_time = 0;
-  Replay replay = replay_trace(
+  if (table) async ? print_event_table_header(std::cout) : print_step_table_header(std::cout, model);
+  auto draw = [&](const std::string& name, const std::uint8_t* world, const std::string& title) {
+    write_file_atomically(fmt::format("{}/{}.dot", o.dot_dir, name),
+                          [&](std::ostream& out) { write_world_dot(out, model, world, title); });
+  };
+  std::uint64_t steps = 0, events = 0;
+  const RunRecord run = replay_run(
       model, trace, o.trace,
       [&](const StepRecord& record, const std::uint8_t* world) {
-        moves += usage.add(record);
+        // No clock (erase-finished): the rows are numbered by their step lines.
+        StepRecord numbered = record;
+        if (!model.rules().timed()) numbered.time = static_cast<std::uint32_t>(steps);
+        if (table) print_step_table_row(std::cout, model, numbered, world);
+        if (!o.dot_dir.empty()) draw(fmt::format("step-{:05}", steps), world, fmt::format("t = {}", steps));
         ++steps;
-        last_time = record.time;
-        if (table && !model.rules().timed()) {
-          // No clock (erase-finished): the rows are numbered by their step lines.
-          StepRecord numbered = record;
-          numbered.time = static_cast<std::uint32_t>(steps - 1);
-          print_step_table_row(std::cout, model, numbered, world);
-        } else if (table) {
-          print_step_table_row(std::cout, model, record, world);
-        }
-        if (!o.dot_dir.empty())
-          write_file_atomically(fmt::format("{}/step-{:05}.dot", o.dot_dir, steps - 1), [&](std::ostream& out) {
-            write_world_dot(out, model, world, fmt::format("t = {}", steps - 1));
-          });
       },
-      [&](const Event& fault, const std::uint8_t*, const std::uint8_t*) {
-        if (table) print_fault_row(std::cout, static_cast<std::uint32_t>(steps), fault);
+      [&](const Event& e, const std::uint8_t* before, const std::uint8_t* after) {
+        ++events;
+        if (!async) {
+          if (table) print_fault_row(std::cout, static_cast<std::uint32_t>(steps), e);
+          return;
+        }
+        if (table) print_event_table_row(std::cout, model, events, e, before, after);
+        if (!o.dot_dir.empty()) draw(fmt::format("event-{:05}", events), after, fmt::format("event {}", events));
       });
-  RunSummary summary = summarize(model, replay.last.data(), usage, moves, steps > 0 ? steps - 1 : 0);
-  if (o.json)
-    std::cout << summary_json(model, summary, trace.header.policy) << '\n';
-  else
-    print_summary(std::cout, model, summary);
-  (void)last_time;
-  return finish(o, trace, replay);
+  if (async) {
+    // The work: one traversal per arrive event.
+    std::uint64_t total = 0;
+    for (std::uint64_t w : run.work) total += w;
+    if (o.json) {
+      nlohmann::json j = {{"reading", model.rules().variant_name()}, {"complete", run.complete},
+                          {"lasso", run.lasso}, {"events", run.events}, {"work", run.work}, {"total_work", total}};
+      std::cout << j.dump() << '\n';
+    } else {
+      std::cout << fmt::format("{}: {} after {} events; work (edge traversals) per robot: {}, total {}; 2e = {}\n",
+                               model.rules().variant_name(),
+                               run.lasso      ? "a lasso"
+                               : run.complete ? "every robot has terminated or crashed"
+                                              : "not finished",
+                               run.events, fmt::join(run.work, " "), total, 2 * model.graph().edge_count());
+    }
+  } else if (o.json) {
+    std::cout << summary_json(model, run.summary, trace.header.policy) << '\n';
+  } else {
+    print_summary(std::cout, model, run.summary);
+  }
+  return finish(o, trace, run);
 }
 }  // namespace
 

@@ -6,13 +6,13 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <random>
+#include <optional>
 
 #include "commands.hpp"
 #include "mrdfs/checker/draw.hpp"
+#include "mrdfs/checker/simulation.hpp"
 #include "mrdfs/checker/trace.hpp"
 #include "mrdfs/model/errors.hpp"
-#include "mrdfs/model/simulate.hpp"
 #include "mrdfs/model/events.hpp"
 #include "options.hpp"
 #include "output.hpp"
@@ -33,124 +33,77 @@ struct SimulateOptions {
   std::uint64_t max_steps = 0;
 };
 
-// Async: one run of events, the next event drawn by --policy (first: the
-// lowest robot acts first; random: any possible event, faults included).
-int run_simulate_events(const SimulateOptions& o, const Model& model) {
-  if (o.policy != "first" && o.policy != "random")
-    throw InputError("--policy " + o.policy + ": under async the policy is first or random (it chooses who acts)");
-  const std::uint64_t max_events = o.max_steps ? o.max_steps : 16 * model.graph().edge_count() * model.robots() + 64;
-  std::mt19937_64 rng(o.seed);
-  const bool table = !o.json && !o.no_table;
-  if (table) print_event_table_header(std::cout);
-  if (!o.dot_dir.empty()) make_directory(o.dot_dir);
-  std::unique_ptr<AtomicFile> trace;
-  if (!o.trace.empty()) {
-    trace = std::make_unique<AtomicFile>(o.trace);
-    write_trace_header(trace->stream(), TraceHeader{model.graph(), model.robots(), model.rules(), o.policy});
-  }
-  World world;
-  std::uint64_t n = 0;
-  EventRunSummary summary = run_events(
-      model, o.policy == "random" ? &rng : nullptr, max_events, world,
-      [&](const Event& e, const std::uint8_t* before, const std::uint8_t* after) {
-        ++n;
-        if (table) print_event_table_row(std::cout, model, n, e, before, after);
-        if (trace) write_trace_event(trace->stream(), e);
-        if (!o.dot_dir.empty()) {
-          std::string path = fmt::format("{}/event-{:05}.dot", o.dot_dir, n);
-          write_file_atomically(path, [&](std::ostream& out) {
-            write_world_dot(out, model, after, fmt::format("event {}", n));
-          });
-        }
-      });
-  if (trace) {
-    if (summary.complete) write_trace_work_end(trace->stream(), summary.work);
-    trace->commit();
+// Prints the summary: the work of each robot under async, else the step
+// summary of output.hpp.
+void print_result(const SimulateOptions& o, const Model& model, const RunRecord& run) {
+  if (!model.rules().async) {
+    if (o.json)
+      std::cout << summary_json(model, run.summary, run.policy) << '\n';
+    else
+      print_summary(std::cout, model, run.summary);
+    return;
   }
   std::uint64_t total = 0;
-  for (std::uint64_t w : summary.work) total += w;
+  for (std::uint64_t w : run.work) total += w;
   if (o.json) {
-    nlohmann::json j = {{"reading", model.rules().variant_name()}, {"complete", summary.complete},
-                        {"events", summary.events},                 {"work", summary.work},
-                        {"total_work", total},                      {"multiplicity", summary.multiplicity}};
+    nlohmann::json j = {{"reading", model.rules().variant_name()}, {"complete", run.complete},
+                        {"events", run.events},                     {"work", run.work},
+                        {"total_work", total},                      {"multiplicity", run.multiplicity}};
     std::vector<std::string> status;
-    for (RobotStatus st : summary.status)
+    for (RobotStatus st : run.status)
       status.push_back(st == RobotStatus::terminated ? "terminated" : st == RobotStatus::crashed ? "crashed" : "live");
     j["status"] = status;
     std::cout << j.dump() << '\n';
-  } else {
-    std::cout << fmt::format("{} ({}): {} after {} events; work (edge traversals) per robot:", model.rules().variant_name(),
-                             o.policy, summary.complete ? "every robot has terminated or crashed" : "stopped", summary.events);
-    for (std::size_t i = 0; i < summary.work.size(); ++i)
-      std::cout << fmt::format(" {}{}", summary.work[i], summary.status[i] == RobotStatus::crashed ? " (crashed)" : "");
-    std::cout << fmt::format(", total {}; 2e = {}\n", total, 2 * model.graph().edge_count());
+    return;
   }
-  return summary.complete ? 0 : 3;
+  std::cout << fmt::format("{} ({}): {} after {} events; work (edge traversals) per robot:", model.rules().variant_name(),
+                           o.policy, run.complete ? "every robot has terminated or crashed" : "stopped", run.events);
+  for (std::size_t i = 0; i < run.work.size(); ++i)
+    std::cout << fmt::format(" {}{}", run.work[i], run.status[i] == RobotStatus::crashed ? " (crashed)" : "");
+  std::cout << fmt::format(", total {}; 2e = {}\n", total, 2 * model.graph().edge_count());
 }
 
 int run_simulate(const SimulateOptions& o) {
   Graph graph = load_instance(o.graph_file, o.family);
   Rules rules = parse_rules(o.variant, o.algorithm);
   Model model(std::move(graph), o.robots, rules);
-  if (rules.async) return run_simulate_events(o, model);
-  auto policy = make_policy(o.policy, o.seed);
-  if (!policy) throw InputError("--policy " + o.policy + ": expected first, random or homogeneous");
-  const bool faults = rules.crash > 0 || rules.erase_finished > 0;
-  const std::uint64_t max_steps = o.max_steps ? o.max_steps : 8 * model.graph().edge_count() + 16;
-  std::mt19937_64 fault_rng(o.seed ^ 0x5EEDFA17u);
-
+  if (std::optional<std::string> problem = policy_problem(rules, o.policy))
+    throw InputError(fmt::format("--policy {}: {}", o.policy, *problem));
+  // The trace file is opened first, so that an unwritable one is an error before any output.
   std::unique_ptr<AtomicFile> trace;
-  if (!o.trace.empty()) {
-    trace = std::make_unique<AtomicFile>(o.trace);
-    write_trace_header(trace->stream(), TraceHeader{model.graph(), model.robots(), rules, policy->name()});
-  }
+  if (!o.trace.empty()) trace = std::make_unique<AtomicFile>(o.trace);
   if (!o.dot_dir.empty()) make_directory(o.dot_dir);
   const bool table = !o.json && !o.no_table;
-  if (table) print_step_table_header(std::cout, model);
-
-  World world;
-  std::vector<std::uint64_t> work(model.robots(), 0);
-  std::size_t steps_written = 0;
-  RunSummary summary = run_policy(model, *policy, max_steps, world, [&](const StepRecord& record,
-                                                                        const std::uint8_t* w) {
-    if (table) {
-      for (RobotId r : record.crashed) std::cout << fmt::format("  (before t = {}: robot {} crashes)\n", record.time, r);
-      if (record.erased_slot != kNoSlot) std::cout << fmt::format("  (before t = {}: a finished mark is erased, port slot {})\n", record.time, record.erased_slot);
-      print_step_table_row(std::cout, model, record, w);
-    }
-    for (std::size_t i = 0; i < model.robots(); ++i)
-      if (record.moved[i] != kNoPort) ++work[i];
-    if (trace) {
-      // The faults made before this step come first (trace format v2).
-      for (RobotId r : record.crashed) write_trace_event(trace->stream(), Event{EventKind::crash, r, kNoPort, 0});
-      if (record.erased_slot != kNoSlot)
-        write_trace_event(trace->stream(), erasure_of_slot(model.graph(), record.erased_slot));
-      TraceStep step{static_cast<std::uint32_t>(steps_written++), {}, record.choices};
-      for (std::size_t i = 0; i < model.robots(); ++i)
-        step.moves.push_back(model.layout().status(w, i) == RobotStatus::active
-                                 ? model.layout().next_port(w, i)
-                                 : kNoPort);
-      write_trace_step(trace->stream(), step);
-    }
-    if (!o.dot_dir.empty()) {
-      std::string path = fmt::format("{}/step-{:05}.dot", o.dot_dir, record.time);
-      write_file_atomically(path, [&](std::ostream& out) {
-        write_world_dot(out, model, w, fmt::format("t = {}", record.time));
+  if (table) rules.async ? print_event_table_header(std::cout) : print_step_table_header(std::cout, model);
+  auto draw = [&](const std::string& name, const std::uint8_t* world, const std::string& title) {
+    write_file_atomically(fmt::format("{}/{}.dot", o.dot_dir, name),
+                          [&](std::ostream& out) { write_world_dot(out, model, world, title); });
+  };
+  std::uint64_t n = 0;
+  const RunRecord run = simulate_run(
+      model, SimulationOptions{o.policy, o.seed, o.max_steps}, trace ? &trace->stream() : nullptr,
+      [&](const StepRecord& record, const std::uint8_t* w) {
+        // Without a clock (erase-finished) the rows are numbered by their step lines.
+        StepRecord numbered = record;
+        if (!rules.timed()) numbered.time = static_cast<std::uint32_t>(n);
+        if (table) {
+          for (RobotId r : record.crashed)
+            print_fault_row(std::cout, numbered.time, Event{EventKind::crash, r, kNoPort, 0});
+          if (record.erased_slot != kNoSlot)
+            print_fault_row(std::cout, numbered.time, erasure_of_slot(model.graph(), record.erased_slot));
+          print_step_table_row(std::cout, model, numbered, w);
+        }
+        if (!o.dot_dir.empty()) draw(fmt::format("step-{:05}", numbered.time), w, fmt::format("t = {}", numbered.time));
+        ++n;
+      },
+      [&](const Event& e, const std::uint8_t* before, const std::uint8_t* after) {
+        ++n;
+        if (table) print_event_table_row(std::cout, model, n, e, before, after);
+        if (!o.dot_dir.empty()) draw(fmt::format("event-{:05}", n), after, fmt::format("event {}", n));
       });
-    }
-  }, faults && o.policy == "random" ? &fault_rng : nullptr);
-  if (trace) {
-    if (summary.complete && rules.timed())
-      write_trace_end(trace->stream(), summary.exploration_time, summary.finish_times);
-    else if (summary.complete)
-      write_trace_work_end(trace->stream(), work);
-    trace->commit();
-  }
-  if (o.json)
-    std::cout << summary_json(model, summary, policy->name()) << '\n';
-  else
-    print_summary(std::cout, model, summary);
-  return summary.complete ? 0 : 3;
+  if (trace) trace->commit();
+  print_result(o, model, run);
+  return run.complete ? 0 : 3;
 }
 
 }  // namespace
