@@ -4,7 +4,8 @@
 // Checker functions called (the surface to adapt when certification
 // changes): certify_live and the Implementation interface (live.hpp, through
 // PythonRobots); certify_trace and check_claims_on_execution (certify.hpp);
-// read_trace, replay_trace and write_trace_header/_step/_end (trace.hpp).
+// read_trace (trace.hpp); simulate_run, replay_run and policy_problem
+// (simulation.hpp), which `mrdfs simulate` and `mrdfs replay` call too.
 #include "calls.hpp"
 
 #include <fmt/format.h>
@@ -13,6 +14,7 @@
 
 #include "mrdfs/checker/certify.hpp"
 #include "mrdfs/checker/live.hpp"
+#include "mrdfs/checker/simulation.hpp"
 #include "mrdfs/checker/trace.hpp"
 #include "mrdfs/generators/instances.hpp"
 #include "mrdfs/model/errors.hpp"
@@ -37,28 +39,64 @@ Rules rules_of(const std::string& variant, int algorithm) {
   return *rules;
 }
 
-std::vector<Vertex> positions_of(const Model& model, const std::uint8_t* world) {
-  std::vector<Vertex> at(model.robots());
-  for (std::size_t i = 0; i < model.robots(); ++i) at[i] = model.layout().vertex(world, i);
+// Each robot's vertex, or none while it travels (async).
+std::vector<std::optional<Vertex>> positions_of(const Model& model, const std::uint8_t* world) {
+  const WorldLayout& L = model.layout();
+  std::vector<std::optional<Vertex>> at(model.robots());
+  for (std::size_t i = 0; i < model.robots(); ++i) {
+    const bool travelling = model.rules().async && L.next_port(world, i) != kNoPort &&
+                            (L.status(world, i) == RobotStatus::active || L.status(world, i) == RobotStatus::crashed);
+    if (!travelling) at[i] = L.vertex(world, i);
+  }
   return at;
 }
 
-// The fields of an execution that come from the model and its summary.
-Execution execution_of(const Model& model, const RunSummary& summary) {
+// The fields of an execution that come from the model and the run.
+Execution execution_of(const Model& model, const RunRecord& run) {
   Execution x;
   x.robots = model.robots();
   for (const Edge& e : model.graph().edges()) x.edges.emplace_back(e.u, e.v);
   x.root = model.graph().root();
   x.variant = model.rules().variant_name();
   x.algorithm = static_cast<int>(model.rules().algorithm);
-  x.complete = summary.complete;
-  x.exploration_time = summary.exploration_time;
-  x.finish_times = summary.finish_times;
-  x.multiplicity = summary.multiplicity;
-  x.moves = summary.moves;
-  x.steps = summary.steps;
+  x.policy = run.policy;
+  x.timed = model.rules().timed();
+  x.complete = run.complete;
+  x.lasso = run.lasso;
+  if (x.timed) {
+    x.finish_times = run.summary.finish_times;
+    if (run.complete) x.exploration_time = run.summary.exploration_time;
+  }
+  x.multiplicity = run.multiplicity;
+  x.moves = run.moves;
+  x.steps = run.steps;
+  x.events = run.events;
+  x.work = run.work;
+  for (RobotStatus s : run.status)
+    x.status.push_back(s == RobotStatus::terminated ? "terminated" : s == RobotStatus::crashed ? "crashed" : "live");
   return x;
 }
+
+// Observers that record the positions: after each step line (synchronous)
+// or each event (async, after the start).
+struct Positions {
+  const Model& model;
+  std::vector<std::vector<std::optional<Vertex>>> at;
+
+  explicit Positions(const Model& m) : model(m) {
+    if (!m.rules().async) return;
+    const World genesis = m.genesis();
+    at.push_back(positions_of(m, genesis.data()));
+  }
+  StepObserver steps() {
+    return [this](const StepRecord&, const std::uint8_t* w) { at.push_back(positions_of(model, w)); };
+  }
+  EventObserver events() {
+    return [this](const Event&, const std::uint8_t*, const std::uint8_t* after) {
+      if (model.rules().async) at.push_back(positions_of(model, after));
+    };
+  }
+};
 
 DepartureRecord departure_of(const Departure& d, const std::string& instance, std::size_t robots,
                              std::uint64_t run) {
@@ -75,28 +113,16 @@ Trace read_trace_text(const std::string& text, const std::string& source) {
 Execution simulate(const std::string& instance, std::size_t robots, const std::string& policy_name,
                    std::uint64_t seed, const std::string& variant, int algorithm, std::uint64_t max_steps) {
   Rules rules = rules_of(variant, algorithm);
+  if (std::optional<std::string> problem = policy_problem(rules, policy_name))
+    throw InputError(fmt::format("policy='{}': {}", policy_name, *problem));
   Model model(generators::single_instance(instance), robots, rules);
-  std::unique_ptr<Policy> policy = make_policy(policy_name, seed);
-  if (!policy) throw InputError("policy='" + policy_name + "': expected first, random or homogeneous");
-  if (max_steps == 0) max_steps = 8 * model.graph().edge_count() + 16;
   std::ostringstream trace;
-  write_trace_header(trace, TraceHeader{model.graph(), model.robots(), rules, policy->name()});
-  std::vector<std::vector<Vertex>> positions;
-  World world;
-  RunSummary summary = run_policy(model, *policy, max_steps, world, [&](const StepRecord& record,
-                                                                        const std::uint8_t* w) {
-    TraceStep step{record.time, {}, record.choices};
-    for (std::size_t i = 0; i < model.robots(); ++i)
-      step.moves.push_back(model.layout().status(w, i) == RobotStatus::active ? model.layout().next_port(w, i)
-                                                                              : kNoPort);
-    write_trace_step(trace, step);
-    positions.push_back(positions_of(model, w));
-  });
-  if (summary.complete) write_trace_end(trace, summary.exploration_time, summary.finish_times);
-  Execution x = execution_of(model, summary);
+  Positions positions(model);
+  const RunRecord run = simulate_run(model, SimulationOptions{policy_name, seed, max_steps}, &trace, positions.steps(),
+                                     positions.events());
+  Execution x = execution_of(model, run);
   x.instance = instance;
-  x.policy = policy->name();
-  x.positions = std::move(positions);
+  x.positions = std::move(positions.at);
   x.trace = trace.str();
   return x;
 }
@@ -104,21 +130,11 @@ Execution simulate(const std::string& instance, std::size_t robots, const std::s
 Execution replay(const std::string& text, const std::string& source) {
   Trace trace = read_trace_text(text, source);
   Model model(trace.header.graph, trace.header.robots, trace.header.rules);
-  EdgeUsage usage(model);
-  std::uint64_t moves = 0, records = 0;
-  std::vector<std::vector<Vertex>> positions;
-  const Replay replayed = replay_trace(model, trace, source, [&](const StepRecord& record, const std::uint8_t* world) {
-    moves += usage.add(record);
-    ++records;
-    positions.push_back(positions_of(model, world));
-  });
-  // The first record is genesis (the announcements at time 0), not a step of time.
-  const std::uint64_t steps = records == 0 ? 0 : records - 1;
-  const World last = records == 0 ? model.genesis() : replayed.last;
-  Execution x = execution_of(model, summarize(model, last.data(), usage, moves, steps));
+  Positions positions(model);
+  const RunRecord run = replay_run(model, trace, source, positions.steps(), positions.events());
+  Execution x = execution_of(model, run);
   x.instance = source;
-  x.policy = trace.header.policy;
-  x.positions = std::move(positions);
+  x.positions = std::move(positions.at);
   x.trace = text;
   return x;
 }

@@ -20,7 +20,8 @@ namespace mrdfs::python {
 
 namespace py = pybind11;
 
-// One execution, simulated or replayed from a trace.
+// One execution, simulated or replayed from a trace, under any reading (the
+// run of checker/simulation.hpp, as `mrdfs simulate` and `mrdfs replay` see it).
 struct Execution {
   std::string instance;  // the spec simulated, or the trace's source
   std::size_t robots = 0;
@@ -28,13 +29,19 @@ struct Execution {
   Vertex root = 0;
   std::string variant, policy;
   int algorithm = 1;
-  bool complete = false;  // every robot terminated
-  std::uint32_t exploration_time = 0;
-  std::vector<std::uint32_t> finish_times;  // by robot
+  bool timed = true;      // the reading has a clock (not async, not erase-finished)
+  bool complete = false;  // every robot terminated or crashed
+  bool lasso = false;     // replayed: a lasso whose loop closes (it never terminates)
+  std::optional<std::uint32_t> exploration_time;           // t_c: under a clock, once complete
+  std::optional<std::vector<std::uint32_t>> finish_times;  // by robot, under a clock (0: crashed)
   std::vector<std::uint32_t> multiplicity;  // by edge id: distinct robots that used it
-  std::uint64_t moves = 0, steps = 0;
-  std::vector<std::vector<Vertex>> positions;  // positions[T][i]: robot i's vertex at time T
-  std::string trace;                           // the execution as a JSON Lines trace
+  std::uint64_t moves = 0, steps = 0, events = 0;
+  std::vector<std::uint64_t> work;    // by robot: edge traversals
+  std::vector<std::string> status;    // by robot: "terminated", "crashed" or "live"
+  // Synchronous readings: positions[t][i], robot i's vertex after step line t.
+  // Async: positions[n][i] after n events (n = 0: the start), None while it travels.
+  std::vector<std::vector<std::optional<Vertex>>> positions;
+  std::string trace;  // the execution as a JSON Lines trace
 };
 
 // The first move that departs from the model.
@@ -75,13 +82,15 @@ struct Certificate {
   std::optional<std::string> traceback;  // of a failure that was a Python exception
 };
 
-// Runs one execution of `policy` on the one instance `instance` names.
-// Throws InputError for a bad spec, policy, variant or algorithm.
+// Runs one execution of `policy` on the one instance `instance` names, as
+// `mrdfs simulate` does (the same run, trace and numbers). Throws InputError
+// for a bad spec, policy, variant or algorithm.
 Execution simulate(const std::string& instance, std::size_t robots, const std::string& policy,
                    std::uint64_t seed, const std::string& variant, int algorithm, std::uint64_t max_steps);
 
-// Replays a JSON Lines trace through the model, verifying every step. Throws
-// InputError naming `source`, the step and the rule where it does not replay.
+// Replays a JSON Lines trace through the model, verifying every line, as
+// `mrdfs replay` does. Throws InputError naming `source`, the line and the
+// rule where it does not replay.
 Execution replay(const std::string& trace, const std::string& source);
 
 // Certifies a JSON Lines trace; on a conforming trace, evaluates every claim

@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <fstream>
 #include <sstream>
@@ -92,26 +93,45 @@ PYBIND11_MODULE(mrdfs, m) {
   m.attr("__version__") = MRDFS_VERSION;
   py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
 
-  py::class_<Execution>(m, "Execution", "One execution of MR-DFS, simulated or replayed.")
+  py::class_<Execution>(m, "Execution",
+                        "One execution of MR-DFS, simulated or replayed, under any reading (the run `mrdfs simulate`\n"
+                        "and `mrdfs replay` give).")
       .def_readonly("instance", &Execution::instance, "The spec simulated, or the trace's source")
       .def_readonly("robots", &Execution::robots, "k")
       .def_readonly("edges", &Execution::edges, "The graph's edges (u, v) by edge id; ports follow this order")
       .def_readonly("root", &Execution::root)
-      .def_readonly("variant", &Execution::variant)
+      .def_readonly("variant", &Execution::variant, "The reading, e.g. 'canonical', 'async+crash:1'")
       .def_readonly("algorithm", &Execution::algorithm, "1 (graphs) or 2 (trees)")
       .def_readonly("policy", &Execution::policy, "Who resolved the choices (a trace's header says)")
-      .def_readonly("complete", &Execution::complete, "True iff every robot terminated")
-      .def_readonly("exploration_time", &Execution::exploration_time, "t_c, the last finishing time")
-      .def_readonly("finish_times", &Execution::finish_times, "By robot")
+      .def_readonly("timed", &Execution::timed, "The reading has a clock (not async, not erase-finished)")
+      .def_readonly("complete", &Execution::complete, "True iff every robot terminated or crashed")
+      .def_readonly("lasso", &Execution::lasso, "Replayed: a lasso whose loop closes (the run never terminates)")
+      .def_readonly("exploration_time", &Execution::exploration_time,
+                    "t_c, the last finishing time: under a clock once complete, else None")
+      .def_readonly("finish_times", &Execution::finish_times, "By robot, under a clock (0: crashed), else None")
       .def_readonly("multiplicity", &Execution::multiplicity, "By edge id: how many distinct robots used it")
       .def_readonly("moves", &Execution::moves, "Edge traversals by all robots together")
-      .def_readonly("steps", &Execution::steps, "Steps of time taken")
-      .def_readonly("positions", &Execution::positions, "positions[t][i]: robot i's vertex at time t")
+      .def_readonly("steps", &Execution::steps, "Steps of time taken (synchronous readings; 0 under async)")
+      .def_readonly("events", &Execution::events,
+                    "Async: events; synchronous readings: crashes and erasures between steps")
+      .def_readonly("work", &Execution::work, "By robot: its edge traversals (a bounce's way back is one)")
+      .def_readonly("status", &Execution::status, "By robot at the end: 'terminated', 'crashed' or 'live'")
+      .def_readonly("positions", &Execution::positions,
+                    "positions[t][i]: robot i's vertex after step line t; async: after n events (n = 0: the\n"
+                    "start), None while it travels")
       .def_readonly("trace", &Execution::trace, "The execution as a JSON Lines trace (docs/trace-format.md)")
       .def("__repr__", [](const Execution& x) {
-        return fmt::format("<mrdfs.Execution {} k={} {}: {}>", x.instance, x.robots, x.variant,
-                           x.complete ? fmt::format("t_c = {}", x.exploration_time)
-                                      : fmt::format("incomplete after {} steps", x.steps));
+        std::string what;
+        if (x.lasso)
+          what = "a lasso, it never terminates";
+        else if (!x.complete)
+          what = x.timed || x.steps > 0 ? fmt::format("incomplete after {} steps", x.steps)
+                                        : fmt::format("incomplete after {} events", x.events);
+        else if (x.exploration_time)
+          what = fmt::format("t_c = {}", *x.exploration_time);
+        else
+          what = fmt::format("complete, work {}", fmt::join(x.work, " "));
+        return fmt::format("<mrdfs.Execution {} k={} {}: {}>", x.instance, x.robots, x.variant, what);
       });
 
   py::class_<DepartureRecord>(m, "Departure", "The first move that departs from the model.")
@@ -180,14 +200,19 @@ PYBIND11_MODULE(mrdfs, m) {
       },
       "instance"_a, "robots"_a, py::kw_only(), "policy"_a = "first", "seed"_a = 1, "variant"_a = "canonical",
       "algorithm"_a = 1, "max_steps"_a = 0,
-      "Runs MR-DFS once on the instance the spec names (mrdfs help instances) with `robots` robots,\n"
-      "every choice resolved by `policy`: 'first', 'random' (seeded) or 'homogeneous'. Stops after\n"
-      "max_steps steps (0: 8e + 16). Returns an Execution; raises InputError for bad arguments.");
+      "Runs MR-DFS once on the instance the spec names (mrdfs help instances) with `robots` robots\n"
+      "under the reading `variant` (any of mrdfs help variants: async, crash:f, erase-finished:m ...),\n"
+      "every choice resolved by `policy`: 'first', 'random' (seeded) or 'homogeneous'; under async\n"
+      "'first' (the lowest robot acts first, no faults) or 'random' (any possible event, faults\n"
+      "included). The same run, trace and numbers as `mrdfs simulate`. Stops after max_steps steps\n"
+      "or events (0: 8e + 16 steps, 16ek + 64 events). Returns an Execution; raises InputError for\n"
+      "bad arguments.");
   m.def(
       "replay", [](const py::object& trace) { auto [text, source] = trace_text(trace); return replay(text, source); },
       "trace"_a,
-      "Replays a trace (its JSON Lines text, or a path to it) through the model, verifying every step.\n"
-      "Returns an Execution; raises InputError naming the step and the rule where it does not replay.");
+      "Replays a trace (its JSON Lines text, or a path to it; format v1 or v2: async events, faults,\n"
+      "lassos) through the model, verifying every line, as `mrdfs replay` does. Returns an Execution;\n"
+      "raises InputError naming the line and the rule where it does not replay.");
   m.def(
       "certify_trace",
       [](const py::object& trace) { auto [text, source] = trace_text(trace); return certify_trace(text, source); },

@@ -116,6 +116,113 @@ class TestReplayAndCertifyTrace:
             mrdfs.replay(42)
 
 
+def cli(*args):
+    return subprocess.run([os.environ["MRDFS"], *args], capture_output=True, text=True)
+
+
+def table_positions(table, robots, root):
+    """Each robot's vertex after each row of the CLI's step or event table (None: on an edge)."""
+    rows = [line for line in table.splitlines() if line[:6].strip().isdigit()]
+    if table.lstrip().startswith("event"):
+        at, out = [root] * robots, [[root] * robots]
+        for row in rows:
+            fields = row.split(None, 3)
+            robot, kind, what = fields[1], fields[2], fields[3] if len(fields) > 3 else ""
+            if robot != "-":
+                r = int(robot)
+                if kind == "choose":
+                    at[r] = int(what.split()[-1]) if what.startswith("terminates") else None
+                elif kind == "arrive":
+                    at[r] = None if "bounces back" in what else int(what.split(">")[1].split()[0])
+            out.append(list(at))
+        return out
+    at, out = [root] * robots, []
+    for row in rows:
+        cells = [row[7 + 14 * i:7 + 14 * (i + 1)].strip() for i in range(robots)]
+        at = [int(c.split(">")[0].split()[0]) if c[:1].isdigit() else v for c, v in zip(cells, at)]
+        out.append(list(at))
+    return out
+
+
+# Every reading, under the deterministic policy and seeded random ones, on a
+# tree and on a graph with a cycle: the module's run is the CLI's.
+READINGS = ["canonical", "literal-bounce", "async", "crash:1", "erase-finished:1", "erase-finished:inf",
+            "async+crash:1", "async+erase-finished:1"]
+RUNS = [(v, spec, policy, seed) for v in READINGS for spec in ("trees:e=3,index=0", "cycle:n=4")
+        for policy, seed in (("first", 1), ("random", 5), ("random", 12))]
+
+
+class TestEveryReadingIsTheCLIs:
+    @pytest.mark.parametrize("variant, spec, policy, seed", RUNS)
+    def test_simulate_and_replay_give_the_cli_s_trace_table_and_numbers(self, tmp_path, variant, spec, policy, seed):
+        path = tmp_path / "run.jsonl"
+        args = ["simulate", "--family", spec, "--robots", "2", "--variant", variant, "--policy", policy,
+                "--seed", str(seed)]
+        run = cli(*args, "--trace", str(path), "--json")
+        assert run.returncode in (0, 3), run.stderr
+        summary = json.loads(run.stdout)
+        x = mrdfs.simulate(spec, 2, variant=variant, policy=policy, seed=seed)
+        assert x.trace == path.read_text(), "the module writes the CLI's trace, byte for byte"
+        assert x.complete == summary["complete"] and x.multiplicity == summary["multiplicity"]
+        assert x.timed == (not variant.startswith("async") and "erase-finished" not in variant)
+        if "async" in variant:
+            assert (x.events, x.work, x.status) == (summary["events"], summary["work"], summary["status"])
+            assert x.steps == 0 and x.exploration_time is None and x.finish_times is None
+        else:
+            assert (x.steps, x.moves) == (summary["steps"], summary["moves"])
+            if x.timed:
+                assert x.finish_times == summary["finish_times"]
+                assert x.exploration_time == (summary["exploration_time"] if x.complete else None)
+            else:
+                assert x.exploration_time is None and x.finish_times is None, "no clock, no times"
+        assert sum(x.work) == x.moves
+        # The CLI's table: each robot's vertex after each row.
+        table = cli(*args).stdout
+        assert x.positions == table_positions(table, 2, x.root)
+        # Replayed, by the module and by the CLI, the trace gives the same run.
+        r = mrdfs.replay(path)
+        again = cli("replay", str(path), "--json")
+        assert again.returncode == (0 if x.complete else 3), again.stderr
+        replayed = json.loads(again.stdout)
+        assert (r.complete, r.lasso, r.work, r.multiplicity, r.positions, r.status) == (
+            x.complete, False, x.work, x.multiplicity, x.positions, x.status)
+        assert (r.steps, r.events, r.exploration_time, r.finish_times) == (x.steps, x.events, x.exploration_time,
+                                                                          x.finish_times)
+        if "async" in variant:
+            assert (r.events, r.work) == (replayed["events"], replayed["work"])
+        else:
+            assert (r.steps, r.moves, r.multiplicity) == (replayed["steps"], replayed["moves"], replayed["multiplicity"])
+        assert r.positions == table_positions(cli("replay", str(path)).stdout, 2, r.root)
+
+    def test_the_issue_s_async_run_moves_every_robot_to_termination(self):
+        # Issue 23: this run had no robot move (40 empty steps at t = 0).
+        x = mrdfs.simulate("trees:e=3,index=0", 2, variant="async", policy="random", seed=5)
+        assert (x.complete, x.events, x.work, x.status) == (True, 22, [6, 4], ["terminated", "terminated"])
+        assert repr(x) == "<mrdfs.Execution trees:e=3,index=0 k=2 async: complete, work 6 4>"
+        assert x.positions[0] == [0, 0] and len(x.positions) == 23
+        assert mrdfs.replay(x.trace).complete
+
+    def test_without_a_clock_the_steps_are_numbered_and_both_replays_accept_them(self):
+        # Issue 23: under erase-finished:1 every step line said t = 0.
+        x = mrdfs.simulate("trees:e=3,index=0", 2, variant="erase-finished:1", policy="random", seed=5)
+        steps = [json.loads(line)["t"] for line in x.trace.splitlines() if '"t"' in line]
+        assert steps == list(range(len(steps))) and len(steps) == x.steps + 1
+        assert mrdfs.replay(x.trace).complete and mrdfs.certify_trace(x.trace).conforms
+
+    def test_a_lasso_written_by_verify_replays_as_one(self, tmp_path):
+        run = cli("verify", "star:n=2", "--robots", "1", "--variant", "erase-finished:inf", "--claims", "termination",
+                  "--counterexamples", str(tmp_path))
+        assert run.returncode == 1, run.stderr
+        r = mrdfs.replay(tmp_path / "termination.trace.jsonl")
+        assert (r.lasso, r.complete, r.exploration_time) == (True, False, None)
+        assert repr(r).endswith("a lasso, it never terminates>")
+        assert json.loads(cli("replay", str(tmp_path / "termination.trace.jsonl"), "--json").stdout)["complete"] is False
+
+    def test_a_policy_the_reading_does_not_have_is_named(self):
+        with pytest.raises(mrdfs.InputError, match="policy='homogeneous': under async the policy is first or random"):
+            mrdfs.simulate("path:n=2", 1, variant="async", policy="homogeneous")
+
+
 class Recording(mrdfs_robots.Robot):
     seen = []
 
