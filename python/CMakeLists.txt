@@ -1,4 +1,4 @@
-# The Python module `mrdfs` (docs/python.md): pybind11 bindings of the model,
+# The Python package `mrdfs` (docs/python.md): pybind11 bindings of the model,
 # replay, trace certification and in-process live certification, for users'
 # pytest suites. Built for Debian's /usr/bin/python3, whose packages
 # (python3-pybind11, python3-pytest) scripts/install-deps installs: the first
@@ -25,8 +25,16 @@ if(NOT pybind11_FOUND)
                       "(Debian: apt-get install pybind11-dev python3-dev, or scripts/install-deps)")
 endif()
 
+# The package mrdfs: the compiled module mrdfs._mrdfs, the __init__.py that
+# names its contents, their type stubs (__init__.pyi) and the PEP 561 marker
+# py.typed. The build tree holds the package as it is installed
+# (build/<preset>/python/mrdfs/), so that PYTHONPATH=build/<preset>/python imports it.
 pybind11_add_module(mrdfs_python NO_EXTRAS module.cpp calls.cpp python_robots.cpp)
-set_target_properties(mrdfs_python PROPERTIES OUTPUT_NAME mrdfs)
+set(MRDFS_PYTHON_PACKAGE_FILES mrdfs/__init__.py mrdfs/__init__.pyi mrdfs/py.typed)
+foreach(file IN LISTS MRDFS_PYTHON_PACKAGE_FILES)
+  configure_file(${file} ${CMAKE_CURRENT_BINARY_DIR}/${file} COPYONLY)
+endforeach()
+set_target_properties(mrdfs_python PROPERTIES OUTPUT_NAME _mrdfs LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/mrdfs)
 target_compile_definitions(mrdfs_python PRIVATE MRDFS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(mrdfs_python PRIVATE mrdfs::properties mrdfs::checker mrdfs::generators mrdfs::model
                       fmt::fmt)
@@ -36,4 +44,5 @@ target_link_options(mrdfs_python PRIVATE -Wl,--exclude-libs,ALL)
 
 set(MRDFS_PYTHON_INSTALL_DIR lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages
     CACHE STRING "Where cmake --install puts the module mrdfs, under the prefix")
-install(TARGETS mrdfs_python LIBRARY DESTINATION ${MRDFS_PYTHON_INSTALL_DIR} COMPONENT python)
+install(TARGETS mrdfs_python LIBRARY DESTINATION ${MRDFS_PYTHON_INSTALL_DIR}/mrdfs COMPONENT python)
+install(FILES ${MRDFS_PYTHON_PACKAGE_FILES} DESTINATION ${MRDFS_PYTHON_INSTALL_DIR}/mrdfs COMPONENT python)

@@ -85,7 +85,7 @@ std::string orders_words(const Certificate& c) {
 
 }  // namespace
 
-PYBIND11_MODULE(mrdfs, m) {
+PYBIND11_MODULE(_mrdfs, m) {
   m.doc() =
       "mrdfs-verify's reference model of Multi-Robot Depth-First Search (Brass et al.) in Python:\n"
       "simulate and replay executions, certify traces, and certify your own robots in process\n"
