@@ -30,7 +30,26 @@ target_include_directories(mrdfs_checker PUBLIC $<BUILD_INTERFACE:${CMAKE_CURREN
 target_link_libraries(mrdfs_checker PUBLIC mrdfs::model nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
 # sweep.cpp and sample.cpp run worker threads.
 target_link_libraries(mrdfs_checker PRIVATE Threads::Threads)
-mrdfs_install_library(mrdfs_checker checker)
+mrdfs_install_library(mrdfs_checker checker HEADERS
+  mrdfs/checker/certify.hpp
+  mrdfs/checker/checkpoint.hpp
+  mrdfs/checker/count.hpp
+  mrdfs/checker/counterexample_trace.hpp
+  mrdfs/checker/draw.hpp
+  mrdfs/checker/execution.hpp
+  mrdfs/checker/live.hpp
+  mrdfs/checker/property.hpp
+  mrdfs/checker/protocol.hpp
+  mrdfs/checker/referee.hpp
+  mrdfs/checker/report.hpp
+  mrdfs/checker/report_reader.hpp
+  mrdfs/checker/sample.hpp
+  mrdfs/checker/search.hpp
+  mrdfs/checker/simulation.hpp
+  mrdfs/checker/sweep.hpp
+  mrdfs/checker/trace.hpp
+  mrdfs/checker/trace_evaluator.hpp
+)
 
 # The MPI layer of a distributed sweep (distributed.hpp): a library of its own,
 # so that mrdfs::checker builds and links without MPI.

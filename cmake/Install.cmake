@@ -1,6 +1,6 @@
 # `cmake --install` for users' own CMake projects (docs/library.md): the
-# headers, the static libraries of model/, generators/, checker/ and
-# properties/, and a package config, so that a project can
+# public headers, the static libraries of model/, generators/, checker/,
+# properties/, findings/ and html/, and a package config, so that a project can
 #     find_package(mrdfs CONFIG REQUIRED)
 #     target_link_libraries(my_robots PRIVATE mrdfs::checker mrdfs::generators)
 # with the same target names as in this build tree. Components: development
@@ -13,17 +13,30 @@ include(CMakePackageConfigHelpers)
 
 set(MRDFS_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/mrdfs)
 
-# mrdfs_install_library(TARGET NAME): installs TARGET as mrdfs::NAME and its
-# public headers (the folder include/ beside the calling CMakeLists.txt).
-# Position-independent code, so that the static library also links into
-# shared objects: the Python module (python/), a user's ROS node or plugin.
+# mrdfs_install_library(TARGET NAME HEADERS h...): installs TARGET as mrdfs::NAME
+# and the headers listed, paths under the include/ folder beside the calling
+# CMakeLists.txt: the library's public API (docs/library.md lists them, with
+# their entry points; install.header_list checks that it lists exactly these).
+# A header not listed (pool.hpp, exchange.hpp: forward-declared where the API
+# names them) is not installed. C++20 is a usage requirement: a project that
+# sets no standard compiles the headers (install.consumer). Position-
+# independent code, so that the static library also links into shared
+# objects: the Python module (python/), a user's ROS node or plugin.
 function(mrdfs_install_library target name)
+  cmake_parse_arguments(PARSE_ARGV 2 ARG "" "" "HEADERS")
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  target_compile_features(${target} PUBLIC cxx_std_20)
   install(TARGETS ${target} EXPORT mrdfsTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development
           INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-          COMPONENT development)
+  foreach(header IN LISTS ARG_HEADERS)
+    set(file ${CMAKE_CURRENT_SOURCE_DIR}/include/${header})
+    if(NOT EXISTS ${file})
+      message(FATAL_ERROR "mrdfs_install_library(${target}): no header ${file}")
+    endif()
+    get_filename_component(folder ${header} DIRECTORY)
+    install(FILES ${file} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${folder} COMPONENT development)
+  endforeach()
 endfunction()
 
 install(EXPORT mrdfsTargets NAMESPACE mrdfs:: DESTINATION ${MRDFS_INSTALL_CMAKEDIR} COMPONENT development)

@@ -7,6 +7,12 @@ add_library(mrdfs_findings
   src/page.cpp
 )
 add_library(mrdfs::findings ALIAS mrdfs_findings)
-target_include_directories(mrdfs_findings PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(mrdfs_findings PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(mrdfs_findings PUBLIC mrdfs::checker mrdfs::model nlohmann_json::nlohmann_json
                       PRIVATE mrdfs::properties mrdfs::generators fmt::fmt)
+mrdfs_install_library(mrdfs_findings findings HEADERS
+  mrdfs/findings/counterexample.hpp
+  mrdfs/findings/page.hpp
+  mrdfs/findings/reports.hpp
+)

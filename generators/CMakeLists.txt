@@ -27,7 +27,18 @@ target_include_directories(mrdfs_generators PUBLIC $<BUILD_INTERFACE:${CMAKE_CUR
                                                    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(mrdfs_generators PUBLIC mrdfs::model PRIVATE PkgConfig::NAUTY)
-mrdfs_install_library(mrdfs_generators generators)
+mrdfs_install_library(mrdfs_generators generators HEADERS
+  mrdfs/generators/automorphisms.hpp
+  mrdfs/generators/connected_graphs.hpp
+  mrdfs/generators/families.hpp
+  mrdfs/generators/graph_io.hpp
+  mrdfs/generators/instances.hpp
+  mrdfs/generators/limits.hpp
+  mrdfs/generators/port_conventions.hpp
+  mrdfs/generators/random.hpp
+  mrdfs/generators/rooted_graphs.hpp
+  mrdfs/generators/rooted_trees.hpp
+)
 
 # RapidCheck generators of rooted trees and graphs, header-only, kept apart so
 # that the main library does not depend on RapidCheck.

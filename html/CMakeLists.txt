@@ -21,7 +21,13 @@ add_library(mrdfs_html
   ${MRDFS_HTML_ASSETS_HEADER}
 )
 add_library(mrdfs::html ALIAS mrdfs_html)
-target_include_directories(mrdfs_html PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+target_include_directories(mrdfs_html PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_link_libraries(mrdfs_html PUBLIC mrdfs::findings mrdfs::checker mrdfs::model nlohmann_json::nlohmann_json
                       PRIVATE PkgConfig::GVC fmt::fmt)
+mrdfs_install_library(mrdfs_html html HEADERS
+  mrdfs/html/frames.hpp
+  mrdfs/html/layout.hpp
+  mrdfs/html/page.hpp
+)

@@ -20,4 +20,17 @@ target_link_libraries(mrdfs_model PUBLIC Boost::graph)
 # against g++ 12's SLP miscompilation that this build uses (docs/design.md,
 # "Compiler"). The build tree has it already, in every target's flags.
 target_compile_options(mrdfs_model INTERFACE $<INSTALL_INTERFACE:$<$<CXX_COMPILER_ID:GNU>:-fno-tree-slp-vectorize>>)
-mrdfs_install_library(mrdfs_model model)
+mrdfs_install_library(mrdfs_model model HEADERS
+  mrdfs/model/bounds.hpp
+  mrdfs/model/errors.hpp
+  mrdfs/model/events.hpp
+  mrdfs/model/graph.hpp
+  mrdfs/model/optimum.hpp
+  mrdfs/model/policy.hpp
+  mrdfs/model/rules.hpp
+  mrdfs/model/simulate.hpp
+  mrdfs/model/step.hpp
+  mrdfs/model/successors.hpp
+  mrdfs/model/uint128.hpp
+  mrdfs/model/world.hpp
+)

@@ -1,7 +1,8 @@
 # The installed package (cmake/Install.cmake) as a user's project sees it: the
 # development component is installed into a fresh prefix in this build tree,
-# then examples/cpp is configured, built and run against that prefix alone,
-# and every installed header is compiled against it.
+# then examples/cpp and a consumer that sets no C++ standard are configured,
+# built and run against that prefix alone, every installed header is compiled
+# against it, and the headers installed are those docs/library.md lists.
 set(prefix ${CMAKE_CURRENT_BINARY_DIR}/prefix)
 set(project_arguments -DPREFIX=${prefix} -DGENERATOR=${CMAKE_GENERATOR} -DCXX=${CMAKE_CXX_COMPILER}
                       -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
@@ -23,6 +24,21 @@ add_test(NAME install.example_cpp
                  "-DEXPECT=conforms on 485 instances with k = 1..2, [0-9]+ runs \\(every announcement order\\)"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/build_project.cmake)
 set_tests_properties(install.example_cpp PROPERTIES LABELS unit FIXTURES_REQUIRED mrdfs_prefix)
+
+# A project that sets no C++ standard links every installed library (the
+# report pages' too) and runs: a sweep, its JSON report, its HTML page.
+add_test(NAME install.consumer
+         COMMAND ${CMAKE_COMMAND} ${project_arguments} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DBINARY=${CMAKE_CURRENT_BINARY_DIR}/consumer -DRUN=consumer
+                 "-DEXPECT=consumer: lemma3-statement fails on trees:e=2,index=1, its trace 5 step lines; the page animates it"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/build_project.cmake)
+set_tests_properties(install.consumer PROPERTIES LABELS unit FIXTURES_REQUIRED mrdfs_prefix)
+
+# The installed headers are exactly those docs/library.md lists.
+add_test(NAME install.header_list
+         COMMAND ${CMAKE_COMMAND} -DPREFIX=${prefix} -DDOC=${PROJECT_SOURCE_DIR}/docs/library.md
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/header_list.cmake)
+set_tests_properties(install.header_list PROPERTIES LABELS unit FIXTURES_REQUIRED mrdfs_prefix)
 
 # Every installed header in one translation unit (seconds), and each alone
 # (a minute of Boost.Graph templates, hence slow).

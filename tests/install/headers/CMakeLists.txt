@@ -3,8 +3,7 @@
 # the source tree (and, with each_header, another header included before it).
 cmake_minimum_required(VERSION 3.25)
 project(mrdfs_installed_headers LANGUAGES CXX)
-set(CMAKE_CXX_STANDARD 20)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# No C++ standard is set here: the targets' usage requirement gives C++20.
 # The installed headers are what is checked: do not treat them as system headers.
 set(CMAKE_NO_SYSTEM_FROM_IMPORTED ON)
 
@@ -42,5 +41,6 @@ add_library(each_header OBJECT EXCLUDE_FROM_ALL ${sources})
 
 foreach(target all_headers each_header)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Werror)
-  target_link_libraries(${target} PRIVATE mrdfs::properties mrdfs::checker mrdfs::generators mrdfs::model)
+  target_link_libraries(${target} PRIVATE mrdfs::html mrdfs::findings mrdfs::properties mrdfs::checker
+                        mrdfs::generators mrdfs::model)
 endforeach()
