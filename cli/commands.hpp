@@ -3,6 +3,10 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <initializer_list>
+#include <string>
+#include <string_view>
+#include <utility>
 
 namespace mrdfs::cli {
 
@@ -11,6 +15,16 @@ namespace mrdfs::cli {
 struct CommandResult {
   int exit_code;
 };
+
+// Returns the "Exit status:" section of a subcommand's help: the codes this
+// command exits with, one a line, each with what it means here (within the
+// contract of README: 0 holds or finished, 1 a counterexample or failed
+// certification, 2 bad usage or input, 3 incomplete).
+inline std::string exit_status(std::initializer_list<std::pair<int, std::string_view>> codes) {
+  std::string text = "Exit status:";
+  for (const auto& [code, meaning] : codes) text += "\n  " + std::to_string(code) + "  " + std::string(meaning);
+  return text;
+}
 
 void register_simulate(CLI::App& app);
 void register_replay(CLI::App& app);

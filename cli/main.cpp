@@ -21,6 +21,7 @@ void register_help(CLI::App& app) {
   auto topic = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand("help", "Explain a topic: instances, variants, exit-codes");
   cmd->add_option("topic", *topic, "instances | variants | exit-codes")->required();
+  cmd->footer(mrdfs::cli::exit_status({{0, "the topic was printed"}, {2, "an unknown topic, or bad usage"}}));
   cmd->callback([topic] {
     if (*topic == "instances") {
       std::cout << mrdfs::generators::instance_language_help();
@@ -44,7 +45,6 @@ int main(int argc, char** argv) {
       "Gasparri, Xiao) against its reference semantics (SEMANTICS.md), the way a model checker\n"
       "checks a protocol.",
       "mrdfs"};
-  app.footer(kExitCodes);
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("mrdfs-verify ") + MRDFS_VERSION);
   mrdfs::cli::register_verify(app);
@@ -61,6 +61,10 @@ int main(int argc, char** argv) {
   mrdfs::cli::register_report(app);
   mrdfs::cli::register_merge(app);
   register_help(app);
+  // The list of all exit codes is the top-level help's only: set after the
+  // subcommands, which CLI11 gives their parent's footer when they are made,
+  // and whose help gives their own codes.
+  app.footer(kExitCodes);
   try {
     app.parse(argc, argv);
   } catch (const mrdfs::cli::CommandResult& result) {

@@ -18,6 +18,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "options.hpp"
 #include "mrdfs/checker/checkpoint.hpp"
 #include "mrdfs/checker/report.hpp"
 #include "mrdfs/checker/report_reader.hpp"
@@ -106,7 +107,7 @@ void register_merge(CLI::App& app) {
       "  for i in 0 1 2; do mrdfs verify trees:e=1..10 --shard $i/3 --json shard$i.json; done\n"
       "  mrdfs merge shard0.json shard1.json shard2.json --json all.json");
   cmd->add_option("report", o->reports, "The shards' JSON reports (mrdfs verify --shard i/N --json)")->required();
-  cmd->add_option("--json", o->json_out, "Write the merged JSON report (docs/report-format.md) to this file");
+  add_json_option(*cmd, o->json_out, "the merged report (docs/report-format.md)");
   cmd->callback([o] { run_merge(*o); });
 }
 

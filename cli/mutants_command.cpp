@@ -15,10 +15,12 @@
 // crashes); a mutant survives only if no reading kills it. Certification is of
 // synchronous traces with a clock, so it is a column of the timed readings only.
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
@@ -28,6 +30,7 @@
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/simulate.hpp"
 #include "mrdfs/properties/registry.hpp"
+#include "long_run.hpp"
 #include "options.hpp"
 #include "output.hpp"
 
@@ -41,6 +44,7 @@ struct MutantsOptions {
   std::string variants = "canonical,async,crash:1,async+crash:1,erase-finished:1,async+erase-finished:inf";
   std::uint64_t max_states = 200000;
   std::string json_out;
+  bool progress = false;
 };
 
 // One execution of `model` under `policy`, as a trace (moves and choices).
@@ -117,12 +121,26 @@ int run_mutants(const MutantsOptions& o) {
   std::vector<std::uint64_t> searches(readings.size(), 0);
   checker::SearchOptions options;
   options.limits.max_states = o.max_states;
-  for (std::size_t ri = 0; ri < readings.size(); ++ri) {
+  // SIGINT and SIGTERM stop the searches in progress; the kill matrix of the
+  // instances finished so far is printed and written, marked incomplete (exit 3).
+  StopSignals signals;
+  options.limits.stop = &signals.flag();
+  std::optional<ProgressLine> progress;
+  const bool terminal = isatty(STDERR_FILENO) != 0;
+  std::optional<std::uint64_t> instances_total;
+  if (std::optional<std::uint64_t> instances = generators::InstanceSource::parse(o.specs).count())
+    instances_total = *instances * readings.size();
+  if (o.progress || terminal) progress.emplace("mutants", "instances", "searches", instances_total, 0, terminal);
+  std::uint64_t instances_done = 0, searches_done = 0, reference_total = 0;
+  for (std::size_t ri = 0; ri < readings.size() && !signals.raised(); ++ri) {
     const Rules& reading = readings[ri];
     generators::InstanceSource source = generators::InstanceSource::parse(o.specs);
     generators::Instance instance;
-    while (source.next(instance)) {
-      for (std::size_t k = k_min; k <= k_max; ++k) {
+    while (!signals.raised() && source.next(instance)) {
+      // What this instance kills is recorded only once it is finished (a stopped search says nothing).
+      std::vector<KillMap> found(mutants.size());
+      std::uint64_t reference_searches = 0;
+      for (std::size_t k = k_min; k <= k_max && !signals.raised(); ++k) {
         if (reading.crash >= k) continue;  // crash:f needs a survivor
         Reference ref;
         Model canonical(instance.graph, k, reading);
@@ -139,13 +157,14 @@ int run_mutants(const MutantsOptions& o) {
           ref.usable = false;
         }
         if (!ref.usable) continue;  // no reference: the instance says nothing about the mutants
-        ++searches[ri];
-        for (std::size_t mi = 0; mi < mutants.size(); ++mi) {
+        ++reference_searches;
+        for (std::size_t mi = 0; mi < mutants.size() && !signals.raised(); ++mi) {
           Model model(instance.graph, k, mutants[mi].under(reading));
           auto record = [&](const std::string& column, const std::string& why) {
-            Kill& kill = kills[mi][ri][column];
+            Kill& kill = found[mi][column];
             if (kill.instances++ == 0) kill.first = fmt::format("{} k={}: {}", instance.name, k, why);
           };
+          ++searches_done;
           checker::SearchResult r;
           try {
             r = checker::search(model, ref.chosen, options);
@@ -181,8 +200,21 @@ int run_mutants(const MutantsOptions& o) {
           }
         }
       }
+      if (signals.raised()) break;
+      searches[ri] += reference_searches;
+      for (std::size_t mi = 0; mi < mutants.size(); ++mi)
+        for (auto& [column, kill] : found[mi]) {
+          Kill& into = kills[mi][ri][column];
+          if (into.instances == 0) into.first = kill.first;
+          into.instances += kill.instances;
+        }
+      ++instances_done;
+      if (progress) progress->update(instances_done, searches_done);
     }
   }
+  if (progress) progress->finish();
+  const bool interrupted = signals.raised();
+  for (std::size_t ri = 0; ri < readings.size(); ++ri) reference_total += searches[ri];
 
   // The kill matrix per reading: mutants x (claims, no-termination, certify).
   nlohmann::json report = nlohmann::json::array();
@@ -244,17 +276,25 @@ int run_mutants(const MutantsOptions& o) {
                                  cell["example"].get<std::string>());
   for (const auto& row : report)
     if (row["survives"].get<bool>())
-      std::cout << fmt::format("{}: SURVIVES under every reading\n", row["mutant"].get<std::string>());
+      std::cout << fmt::format("{}: {} under every reading\n", row["mutant"].get<std::string>(),
+                               interrupted ? "not killed so far" : "SURVIVES");
   if (!o.json_out.empty())
     write_file_atomically(o.json_out, [&](std::ostream& out) {
       std::vector<std::string> names;
       for (const Rules& r : readings) names.push_back(r.variant_name());
-      out << nlohmann::json{{"format", "mrdfs-mutants"}, {"version", 2},     {"specs", o.specs},
-                            {"robots", o.robots},        {"variants", names}, {"mutants", report}}
-                 .dump(2)
-          << '\n';
+      nlohmann::json j{{"format", "mrdfs-mutants"}, {"version", 2},     {"specs", o.specs},
+                       {"robots", o.robots},        {"variants", names}, {"mutants", report},
+                       {"complete", !interrupted}};
+      if (interrupted) j["stopped_by"] = "interrupted";
+      out << j.dump(2) << '\n';
     });
   std::cout << fmt::format("mutants: {} of {} killed\n", mutants.size() - survivors, mutants.size());
+  if (interrupted) {
+    std::cout << fmt::format("incomplete: interrupted after {} instances ({} reference searches); a mutant not "
+                             "killed so far may still be killed by the rest\n",
+                             instances_done, reference_total);
+    return 3;
+  }
   return survivors ? 1 : 0;
 }
 
@@ -269,18 +309,26 @@ void register_mutants(CLI::App& app) {
       "the kill matrix. A mutant is killed when a claim fails on it, when it does not terminate\n"
       "within --max-states states, or when one of its executions fails certification against the\n"
       "canonical model (synchronous readings). Each mutant is checked under each reading of\n"
-      "--variants. Exit status: 0 every mutant is killed under some reading, 1 some mutant survives\n"
-      "every reading, 2 bad usage.");
+      "--variants. SIGINT or SIGTERM stops the searches in progress: the kill matrix of the instances\n"
+      "finished so far is printed and --json written, marked incomplete. Progress goes to stderr on a\n"
+      "terminal, or with --progress.");
+  cmd->footer(exit_status({{0, "every mutant is killed under some reading"},
+                           {1, "some mutant survives every reading"},
+                           {2, "bad usage or input"},
+                           {3, "interrupted: the matrix of the instances finished so far is written"}}));
   cmd->add_option("specs", o->specs, "Instance specs (default: trees:e=1..4 graphs:n=2..3)")->type_name("SPEC...");
   cmd->add_option("--variants", o->variants,
                   "Readings to check each mutant under (comma-separated; canonical, async, crash:F, erase-finished:M "
                   "and '+'-combinations): a mutant is killed under a reading when a claim fails on it that holds "
                   "under the canonical rules of that reading")
       ->capture_default_str();
-  cmd->add_option("--robots,-k", o->robots, "Numbers of robots, K or A..B")->capture_default_str();
+  add_robots_option(*cmd, o->robots, "Numbers of robots, K or A..B")->capture_default_str();
   cmd->add_option("--max-states", o->max_states, "States per search before calling it non-terminating")
       ->capture_default_str();
-  cmd->add_option("--json", o->json_out, "Write the kill matrix as JSON")->type_name("OUT");
+  add_json_option(*cmd, o->json_out, "the kill matrix");
+  cmd->add_flag("--progress", o->progress,
+                "Report progress on stderr (instances done and in all, searches, ETA) as plain lines every\n"
+                "10 s; on by default, rewritten in place, when stderr is a terminal");
   cmd->callback([o] { throw CommandResult{run_mutants(*o)}; });
 }
 

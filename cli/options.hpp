@@ -57,4 +57,18 @@ nlohmann::json read_json_file(const std::string& option, const std::string& path
 // unknown one and listing the known ones.
 std::vector<Rules> parse_variants(const std::string& text, const std::string& option = "--variant");
 
+// Adds -k/--robots to a subcommand: what it means in every one, the number of
+// robots k (or, where the command runs several, K, A..B or a list of those).
+template <class T>
+CLI::Option* add_robots_option(CLI::App& command, T& robots, const std::string& help) {
+  return command.add_option("-k,--robots", robots, help);
+}
+
+// Adds --json FILE to a subcommand: what it means in every one, write the
+// command's JSON report (`what`) to FILE, atomically; FILE '-' is stdout.
+inline CLI::Option* add_json_option(CLI::App& command, std::string& path, const std::string& what) {
+  return command.add_option("--json", path, "Write " + what + " as JSON to FILE (atomically; '-': to stdout)")
+      ->type_name("FILE");
+}
+
 }  // namespace mrdfs::cli

@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <ostream>
 
@@ -37,6 +38,11 @@ void AtomicFile::commit() {
 }
 
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
+  if (path == "-") {  // --json -: to stdout
+    write(std::cout);
+    std::cout.flush();
+    return;
+  }
   AtomicFile file(path);
   write(file.stream());
   file.commit();

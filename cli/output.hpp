@@ -13,8 +13,8 @@
 namespace mrdfs::cli {
 
 // Writes a file atomically: `write` fills a temporary file next to `path`,
-// which is renamed to `path` only if `write` returns normally. Throws
-// InputError if the file cannot be written.
+// which is renamed to `path` only if `write` returns normally; `path` "-"
+// writes to stdout (--json -). Throws InputError if the file cannot be written.
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write);
 
 // A file written under a temporary name and renamed into place by commit();

@@ -15,6 +15,7 @@
 #include "mrdfs/checker/trace.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/simulate.hpp"
+#include "options.hpp"
 #include "output.hpp"
 
 namespace mrdfs::cli {
@@ -24,14 +25,15 @@ namespace {
 struct ReplayOptions {
   std::string trace;
   std::string dot_dir;
-  bool json = false, no_table = false;
+  std::string json;  // --json FILE ("-": stdout, and only the JSON there)
+  bool no_table = false;
 };
 
 // The verdict line and the exit status: 0 the trace replays to termination
 // (or is a lasso whose loop closes), 3 it stops before.
 int finish(const ReplayOptions& o, const Trace& trace, const RunRecord& replay) {
   if (replay.lasso) {
-    if (!o.json)
+    if (o.json != "-")
       std::cout << fmt::format("replay: every line conforms to the model, and the loop from line {} returns to the "
                                "world where it began: this run never terminates\n",
                                trace.loop->line);
@@ -44,7 +46,7 @@ int finish(const ReplayOptions& o, const Trace& trace, const RunRecord& replay) 
                              trace.events.size() == 1 ? "" : "s");
     return 3;
   }
-  if (!o.json) std::cout << "replay: every step conforms to the model\n";
+  if (o.json != "-") std::cout << "replay: every step conforms to the model\n";
   return 0;
 }
 
@@ -62,7 +64,7 @@ int run_replay(const ReplayOptions& o) {
   // each line as it is replayed. Neither keeps a world but the current one.
   replay_trace(model, trace, o.trace);
   const bool async = model.rules().async;
-  const bool table = !o.json && !o.no_table;
+  const bool table = o.json != "-" && !o.no_table;
   if (table) async ? print_event_table_header(std::cout) : print_step_table_header(std::cout, model);
   auto draw = [&](const std::string& name, const std::uint8_t* world, const std::string& title) {
     write_file_atomically(fmt::format("{}/{}.dot", o.dot_dir, name),
@@ -88,26 +90,30 @@ int run_replay(const ReplayOptions& o) {
         if (table) print_event_table_row(std::cout, model, events, e, before, after);
         if (!o.dot_dir.empty()) draw(fmt::format("event-{:05}", events), after, fmt::format("event {}", events));
       });
-  if (async) {
-    // The work: one traversal per arrive event.
-    std::uint64_t total = 0;
-    for (std::uint64_t w : run.work) total += w;
-    if (o.json) {
-      nlohmann::json j = {{"reading", model.rules().variant_name()}, {"complete", run.complete},
-                          {"lasso", run.lasso}, {"events", run.events}, {"work", run.work}, {"total_work", total}};
-      std::cout << j.dump() << '\n';
-    } else {
+  std::uint64_t total = 0;
+  for (std::uint64_t w : run.work) total += w;
+  if (!o.json.empty())
+    write_file_atomically(o.json, [&](std::ostream& out) {
+      if (!async) {
+        out << summary_json(model, run.summary, trace.header.policy) << '\n';
+        return;
+      }
+      out << nlohmann::json{{"reading", model.rules().variant_name()}, {"complete", run.complete},
+                            {"lasso", run.lasso},      {"events", run.events},
+                            {"work", run.work},        {"total_work", total}}
+                 .dump()
+          << '\n';
+    });
+  if (o.json != "-") {
+    if (async)
       std::cout << fmt::format("{}: {} after {} events; work (edge traversals) per robot: {}, total {}; 2e = {}\n",
                                model.rules().variant_name(),
                                run.lasso      ? "a lasso"
                                : run.complete ? "every robot has terminated or crashed"
                                               : "not finished",
                                run.events, fmt::join(run.work, " "), total, 2 * model.graph().edge_count());
-    }
-  } else if (o.json) {
-    std::cout << summary_json(model, run.summary, trace.header.policy) << '\n';
-  } else {
-    print_summary(std::cout, model, run.summary);
+    else
+      print_summary(std::cout, model, run.summary);
   }
   return finish(o, trace, run);
 }
@@ -124,13 +130,14 @@ void register_replay(CLI::App& app) {
       "and summary as simulate. Version 2: under async one event per line (choose, arrive, crash,\n"
       "erase), each checked against the rules; under the synchronous readings with faults, crash and\n"
       "erase lines between steps; a lasso's loop ({\"loop\": true} where it begins) must return to\n"
-      "the world where it began.\n"
-      "Exit status: 0 the trace replays to termination (or is a lasso whose loop closes), 2 it does\n"
-      "not replay (the line, robot and rule are named), 3 it ends before every robot has terminated.");
+      "the world where it began.");
+  cmd->footer(exit_status({{0, "the trace replays to termination, or is a lasso whose loop closes"},
+                           {2, "it does not replay (the line, robot and rule are named), or bad usage"},
+                           {3, "it ends before every robot has terminated (or crashed)"}}));
   cmd->add_option("trace", o->trace, "The trace file")->required()->type_name("TRACE");
   cmd->add_option("--dot-dir", o->dot_dir, "Write one Graphviz DOT drawing per time step into DIR")
       ->type_name("DIR");
-  cmd->add_flag("--json", o->json, "Print only the summary, as one JSON object");
+  add_json_option(*cmd, o->json, "the summary (with '-' it is all that is printed)");
   cmd->add_flag("--no-table", o->no_table, "Do not print the step table");
   cmd->callback([o] { throw CommandResult{run_replay(*o)}; });
 }

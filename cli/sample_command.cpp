@@ -204,7 +204,7 @@ void register_sample(CLI::App& app) {
   for (const RuleVariant& v : rule_variants()) variant_help_text += fmt::format("\n  {:<15} {}", v.name, v.summary);
   cmd->add_option("spec", o->specs, "Instance specs (mrdfs help instances), e.g. random-tree:e=300,seed=1..10")
       ->required();
-  cmd->add_option("--robots", o->robots, "Robot counts: K, A..B or a comma-separated list")->capture_default_str();
+  add_robots_option(*cmd, o->robots, "Robot counts: K, A..B or a comma-separated list")->capture_default_str();
   cmd->add_option("--runs", o->runs, "Random runs per (instance, robot count, variant), at least 1")
       ->required()
       ->type_name("N");
@@ -212,7 +212,7 @@ void register_sample(CLI::App& app) {
   cmd->add_option("--variant", o->variants, variant_help_text)->capture_default_str();
   cmd->add_option("--claims", o->claims, claim_help)->capture_default_str();
   cmd->add_option("--jobs", o->jobs, "Worker threads (default: the number of cores)");
-  cmd->add_option("--json", o->json_out, "Write the JSON report (docs/report-format.md, mode \"sampled\") to FILE");
+  add_json_option(*cmd, o->json_out, "the report (docs/report-format.md, mode \"sampled\")");
   cmd->add_option("--time-limit", o->time_limit, "Stop drawing runs after this many seconds (0: no limit)");
   cmd->add_option("--max-steps", o->max_steps, "Cut a run off after this many steps (default 8e + 64)");
   cmd->add_option("--counterexamples", o->counterexamples_dir,

@@ -29,33 +29,37 @@ struct SimulateOptions {
   std::string variant = "canonical";
   int algorithm = 1;
   std::string trace, dot_dir;
-  bool json = false, no_table = false;
+  std::string json;  // --json FILE ("-": stdout, and only the JSON there)
+  bool no_table = false;
   std::uint64_t max_steps = 0;
 };
 
-// Prints the summary: the work of each robot under async, else the step
-// summary of output.hpp.
+// Returns the run's summary as one JSON object: under async the work of each
+// robot, else the step summary of output.hpp.
+std::string result_json(const Model& model, const RunRecord& run) {
+  if (!model.rules().async) return summary_json(model, run.summary, run.policy);
+  std::uint64_t total = 0;
+  for (std::uint64_t w : run.work) total += w;
+  nlohmann::json j = {{"reading", model.rules().variant_name()}, {"complete", run.complete},
+                      {"events", run.events},                     {"work", run.work},
+                      {"total_work", total},                      {"multiplicity", run.multiplicity}};
+  std::vector<std::string> status;
+  for (RobotStatus st : run.status)
+    status.push_back(st == RobotStatus::terminated ? "terminated" : st == RobotStatus::crashed ? "crashed" : "live");
+  j["status"] = status;
+  return j.dump();
+}
+
+// Prints the summary in words, and writes its JSON to --json FILE.
 void print_result(const SimulateOptions& o, const Model& model, const RunRecord& run) {
+  if (!o.json.empty()) write_file_atomically(o.json, [&](std::ostream& out) { out << result_json(model, run) << '\n'; });
+  if (o.json == "-") return;
   if (!model.rules().async) {
-    if (o.json)
-      std::cout << summary_json(model, run.summary, run.policy) << '\n';
-    else
-      print_summary(std::cout, model, run.summary);
+    print_summary(std::cout, model, run.summary);
     return;
   }
   std::uint64_t total = 0;
   for (std::uint64_t w : run.work) total += w;
-  if (o.json) {
-    nlohmann::json j = {{"reading", model.rules().variant_name()}, {"complete", run.complete},
-                        {"events", run.events},                     {"work", run.work},
-                        {"total_work", total},                      {"multiplicity", run.multiplicity}};
-    std::vector<std::string> status;
-    for (RobotStatus st : run.status)
-      status.push_back(st == RobotStatus::terminated ? "terminated" : st == RobotStatus::crashed ? "crashed" : "live");
-    j["status"] = status;
-    std::cout << j.dump() << '\n';
-    return;
-  }
   std::cout << fmt::format("{} ({}): {} after {} events; work (edge traversals) per robot:", model.rules().variant_name(),
                            o.policy, run.complete ? "every robot has terminated or crashed" : "stopped", run.events);
   for (std::size_t i = 0; i < run.work.size(); ++i)
@@ -73,7 +77,7 @@ int run_simulate(const SimulateOptions& o) {
   std::unique_ptr<AtomicFile> trace;
   if (!o.trace.empty()) trace = std::make_unique<AtomicFile>(o.trace);
   if (!o.dot_dir.empty()) make_directory(o.dot_dir);
-  const bool table = !o.json && !o.no_table;
+  const bool table = o.json != "-" && !o.no_table;
   if (table) rules.async ? print_event_table_header(std::cout) : print_step_table_header(std::cout, model);
   auto draw = [&](const std::string& name, const std::uint8_t* world, const std::string& title) {
     write_file_atomically(fmt::format("{}/{}.dot", o.dot_dir, name),
@@ -120,15 +124,17 @@ void register_simulate(CLI::App& app) {
       "(v>w pP k: from v to w through port P; k = e explore, r retreat by the original\n"
       "entrance edge, b bounce; 'done' = terminates now) and the finished marks made at t\n"
       "(v:v-w = edge v-w finished at v). The summary gives e, r, k, t_c, each robot's\n"
-      "finishing time, each edge's multiplicity and the paper's bounds for the instance.\n"
-      "Exit status: 0 the run finished, 2 bad input, 3 the step limit was hit.");
+      "finishing time, each edge's multiplicity and the paper's bounds for the instance.");
+  cmd->footer(exit_status({{0, "the run finished (every robot terminated or crashed)"},
+                           {2, "bad usage or input (the message names what and where)"},
+                           {3, "the step limit (--max-steps) was hit; the trace so far is still written"}}));
   cmd->add_option("--graph", o->graph_file, "Graph file: Graphviz DOT (.dot, .gv) or edge list")
       ->type_name("FILE");
   cmd->add_option("--family", o->family,
                   "One instance in the instance language, e.g. path:n=5, star:n=4, nary:N=2,r=3,\n"
                   "cycle:n=6, complete:n=4, grid:w=3,h=2, trees:e=5,index=3 (mrdfs help instances)")
       ->type_name("SPEC");
-  cmd->add_option("--robots,-k", o->robots, "Number of robots k >= 1")->required()->type_name("K");
+  add_robots_option(*cmd, o->robots, "Number of robots k >= 1")->required()->type_name("K");
   cmd->add_option("--policy", o->policy,
                   "How ties are broken: first (lowest robot id announces first, lowest port among\n"
                   "ties), random (seeded), homogeneous (spread the robots of a step evenly)")
@@ -143,7 +149,7 @@ void register_simulate(CLI::App& app) {
       ->type_name("OUT.jsonl");
   cmd->add_option("--dot-dir", o->dot_dir, "Write one Graphviz DOT drawing per time step into DIR")
       ->type_name("DIR");
-  cmd->add_flag("--json", o->json, "Print only the summary, as one JSON object");
+  add_json_option(*cmd, o->json, "the summary (with '-' it is all that is printed)");
   cmd->add_flag("--no-table", o->no_table, "Do not print the step table");
   cmd->add_option("--max-steps", o->max_steps, "Stop after this many steps (default 8e + 16)");
   cmd->callback([o] { throw CommandResult{run_simulate(*o)}; });

@@ -211,11 +211,15 @@ void register_verify(CLI::App& app) {
   for (const RuleVariant& v : rule_variants()) variant_help_text += fmt::format("\n  {:<15} {}", v.name, v.summary);
   cmd->add_option("spec", o->specs,
                   "Instance specs (mrdfs help instances); default: trees:e=1..8 graphs:n=2..5");
-  cmd->add_option("--robots", o->robots, "Robot counts: K, A..B or a comma-separated list")->capture_default_str();
+  add_robots_option(*cmd, o->robots, "Robot counts: K, A..B or a comma-separated list")->capture_default_str();
   cmd->add_option("--variant", o->variants, variant_help_text)->capture_default_str();
   cmd->add_option("--claims", o->claims, claim_help)->capture_default_str();
   cmd->add_option("--jobs", o->jobs, "Worker threads (default: the number of cores)");
-  cmd->add_option("--json", o->json_out, "Write the JSON report (docs/report-format.md) to this file");
+  add_json_option(*cmd, o->json_out, "the report (docs/report-format.md)");
+  cmd->footer(exit_status({{0, "every claim checked holds (with --baseline: every row agrees with it)"},
+                           {1, "a counterexample (with --baseline: a difference from it)"},
+                           {2, "bad usage or input (the message names what and where)"},
+                           {3, "incomplete: a limit or a signal stopped the sweep; the partial report is written"}}));
   cmd->add_option("--reductions", o->reductions, "Reductions: 'none' or a comma-separated list of robot-symmetry, automorphisms, partial-order (async only; "
                   "execution counts are then not counted)")->capture_default_str();
   cmd->add_option("--max-states", o->max_states, "Stop a search after this many states (0: no limit)");

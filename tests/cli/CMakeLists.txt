@@ -31,3 +31,7 @@ add_test(NAME cli.certify
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli.certify PROPERTIES LABELS unit
                      ENVIRONMENT "MRDFS=$<TARGET_FILE:mrdfs>;MRDFS_SOURCE=${PROJECT_SOURCE_DIR}")
+add_test(NAME cli.command_line
+         COMMAND ${Python3_EXECUTABLE} -m unittest -v command_line_test
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli.command_line PROPERTIES LABELS unit ENVIRONMENT "MRDFS=$<TARGET_FILE:mrdfs>")

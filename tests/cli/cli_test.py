@@ -22,7 +22,7 @@ def run(*args, cwd=None):
 
 class Simulate(unittest.TestCase):
     def test_path_with_three_robots_takes_2r(self):
-        r = run("simulate", "--family", "path:n=5", "--robots", "3", "--json")
+        r = run("simulate", "--family", "path:n=5", "--robots", "3", "--json", "-")
         self.assertEqual(r.returncode, 0, r.stderr)
         s = json.loads(r.stdout)
         self.assertEqual(s["exploration_time"], 10)
@@ -52,10 +52,10 @@ class Simulate(unittest.TestCase):
                 header = json.loads(f.readline())
             self.assertEqual(header["format"], "mrdfs-trace")
             self.assertEqual(header["robots"], 2)
-            replay = run("replay", trace, "--json")
+            replay = run("replay", trace, "--json", "-")
             self.assertEqual(replay.returncode, 0, replay.stderr)
             sim = json.loads(run("simulate", "--family", "nary:N=2,r=2", "--robots", "2",
-                                 "--policy", "random", "--seed", "7", "--json").stdout)
+                                 "--policy", "random", "--seed", "7", "--json", "-").stdout)
             rep = json.loads(replay.stdout)
             self.assertEqual(rep["exploration_time"], sim["exploration_time"])
             self.assertEqual(rep["multiplicity"], sim["multiplicity"])
@@ -65,10 +65,10 @@ class Simulate(unittest.TestCase):
             g = os.path.join(d, "triangle.txt")
             with open(g, "w") as f:
                 f.write("# a triangle\nroot 0\n0 1\n1 2\n2 0\n")
-            r = run("simulate", "--graph", g, "--robots", "1", "--json")
+            r = run("simulate", "--graph", g, "--robots", "1", "--json", "-")
             self.assertEqual(r.returncode, 0, r.stderr)
             self.assertEqual(json.loads(r.stdout)["exploration_time"], 6)
-            lit = run("simulate", "--graph", g, "--robots", "1", "--variant", "literal-bounce", "--json")
+            lit = run("simulate", "--graph", g, "--robots", "1", "--variant", "literal-bounce", "--json", "-")
             self.assertEqual(json.loads(lit.stdout)["exploration_time"], 8)
 
 
@@ -403,7 +403,7 @@ class Verify(unittest.TestCase):
             self.assertEqual(r.returncode, 1, r.stderr)
             traces = [f for f in os.listdir(d) if f.endswith(".jsonl")]
             self.assertEqual(len(traces), 1)
-            replay = run("replay", os.path.join(d, traces[0]), "--json")
+            replay = run("replay", os.path.join(d, traces[0]), "--json", "-")
             self.assertEqual(replay.returncode, 0, replay.stderr)
             self.assertEqual(json.loads(replay.stdout)["finish_times"], [10, 12])
 
@@ -560,7 +560,7 @@ class Report(unittest.TestCase):
 
 class Claims(unittest.TestCase):
     def test_catalogue_lists_every_claim_verify_knows(self):
-        r = run("claims", "--json")
+        r = run("claims", "--json", "-")
         self.assertEqual(r.returncode, 0, r.stderr)
         ids = [c["id"] for c in json.loads(r.stdout)]
         for claim in ("lemma1", "lemma2", "theorem1", "lemma3-proof", "theorem3"):

@@ -110,7 +110,7 @@ class Reproduce(unittest.TestCase):
         self.assertEqual(len(runs), 6 * 3)
         for one in runs[::4]:
             sim = run("simulate", "--family", one["instance"], "--robots", "2", "--policy", "random",
-                      "--seed", one["policy_seed"], "--json")
+                      "--seed", one["policy_seed"], "--json", "-")
             self.assertEqual(sim.returncode, 0, sim.stderr)
             self.assertIn(f'"exploration_time": {one["t_c"]},', sim.stdout)
             self.assertIn(f'"radius": {one["radius"]},', sim.stdout)

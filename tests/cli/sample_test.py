@@ -77,7 +77,7 @@ class Sample(unittest.TestCase):
             self.assertEqual(found["robots"], 2)
             self.assertIn("policy random with seed", found["explanation"])
             trace = os.path.join(cx, "lemma2.trace.jsonl")
-            replay = run("replay", trace, "--json")
+            replay = run("replay", trace, "--json", "-")
             self.assertEqual(replay.returncode, 0, replay.stderr)
             summary = json.loads(replay.stdout)
             self.assertEqual(summary["exploration_time"], found["time"])
@@ -85,7 +85,7 @@ class Sample(unittest.TestCase):
             # The run's seed reproduces it under `mrdfs simulate`.
             seed = found["explanation"].rsplit(" ", 1)[1].rstrip(")")
             sim = run("simulate", "--family", found["instance"], "--robots", "2", "--policy", "random",
-                      "--seed", seed, "--json")
+                      "--seed", seed, "--json", "-")
             self.assertEqual(sim.returncode, 0, sim.stderr)
             self.assertEqual(json.loads(sim.stdout)["finish_times"], summary["finish_times"])
 

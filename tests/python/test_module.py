@@ -158,7 +158,7 @@ class TestEveryReadingIsTheCLIs:
         path = tmp_path / "run.jsonl"
         args = ["simulate", "--family", spec, "--robots", "2", "--variant", variant, "--policy", policy,
                 "--seed", str(seed)]
-        run = cli(*args, "--trace", str(path), "--json")
+        run = cli(*args, "--trace", str(path), "--json", "-")
         assert run.returncode in (0, 3), run.stderr
         summary = json.loads(run.stdout)
         x = mrdfs.simulate(spec, 2, variant=variant, policy=policy, seed=seed)
@@ -181,7 +181,7 @@ class TestEveryReadingIsTheCLIs:
         assert x.positions == table_positions(table, 2, x.root)
         # Replayed, by the module and by the CLI, the trace gives the same run.
         r = mrdfs.replay(path)
-        again = cli("replay", str(path), "--json")
+        again = cli("replay", str(path), "--json", "-")
         assert again.returncode == (0 if x.complete else 3), again.stderr
         replayed = json.loads(again.stdout)
         assert (r.complete, r.lasso, r.work, r.multiplicity, r.positions, r.status) == (
@@ -216,7 +216,7 @@ class TestEveryReadingIsTheCLIs:
         r = mrdfs.replay(tmp_path / "termination.trace.jsonl")
         assert (r.lasso, r.complete, r.exploration_time) == (True, False, None)
         assert repr(r).endswith("a lasso, it never terminates>")
-        assert json.loads(cli("replay", str(tmp_path / "termination.trace.jsonl"), "--json").stdout)["complete"] is False
+        assert json.loads(cli("replay", str(tmp_path / "termination.trace.jsonl"), "--json", "-").stdout)["complete"] is False
 
     def test_a_policy_the_reading_does_not_have_is_named(self):
         with pytest.raises(mrdfs.InputError, match="policy='homogeneous': under async the policy is first or random"):
