@@ -11,9 +11,11 @@
 
 #include "commands.hpp"
 #include "mrdfs/checker/draw.hpp"
+#include "mrdfs/checker/simulation.hpp"
 #include "mrdfs/checker/trace.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/simulate.hpp"
+#include "options.hpp"
 #include "output.hpp"
 
 namespace mrdfs::cli {
@@ -23,63 +25,29 @@ namespace {
 struct ReplayOptions {
   std::string trace;
   std::string dot_dir;
-  bool json = false, no_table = false;
+  std::string json;  // --json FILE ("-": stdout, and only the JSON there)
+  bool no_table = false;
 };
 
 // The verdict line and the exit status: 0 the trace replays to termination
 // (or is a lasso whose loop closes), 3 it stops before.
-int finish(const ReplayOptions& o, const Trace& trace, const Replay& replay) {
+int finish(const ReplayOptions& o, const Trace& trace, const RunRecord& replay) {
   if (replay.lasso) {
-    if (!o.json)
+    if (o.json != "-")
       std::cout << fmt::format("replay: every line conforms to the model, and the loop from line {} returns to the "
                                "world where it began: this run never terminates\n",
                                trace.loop->line);
     return 0;
   }
   if (!replay.complete) {
-    std::cerr << fmt::format("mrdfs replay: incomplete: {} ends after {} step{} and {} event{} before every robot "
-                             "has terminated\n",
-                             o.trace, replay.steps, replay.steps == 1 ? "" : "s", replay.events,
-                             replay.events == 1 ? "" : "s");
+    std::cerr << fmt::format("mrdfs replay: incomplete: {} ends after {} step line{} and {} event line{} before every "
+                             "robot has terminated\n",
+                             o.trace, trace.steps.size(), trace.steps.size() == 1 ? "" : "s", trace.events.size(),
+                             trace.events.size() == 1 ? "" : "s");
     return 3;
   }
-  if (!o.json) std::cout << "replay: every step conforms to the model\n";
+  if (o.json != "-") std::cout << "replay: every step conforms to the model\n";
   return 0;
-}
-
-// An asynchronous trace: one row per event, and the work each robot did.
-int replay_events(const ReplayOptions& o, const Model& model, const Trace& trace) {
-  const bool table = !o.json && !o.no_table;
-  if (table) print_event_table_header(std::cout);
-  std::uint64_t n = 0;
-  Replay replay = replay_trace(model, trace, o.trace, {}, [&](const Event& e, const std::uint8_t* before,
-                                                             const std::uint8_t* after) {
-    ++n;
-    if (table) print_event_table_row(std::cout, model, n, e, before, after);
-    if (!o.dot_dir.empty())
-      write_file_atomically(fmt::format("{}/event-{:05}.dot", o.dot_dir, n), [&](std::ostream& out) {
-        write_world_dot(out, model, after, fmt::format("event {}", n));
-      });
-  });
-  // The work: one traversal per arrive event.
-  std::vector<std::uint64_t> work(model.robots(), 0);
-  for (const TraceEvent& e : trace.events)
-    if (e.event.kind == EventKind::arrive) ++work[e.event.robot];
-  std::uint64_t total = 0;
-  for (std::uint64_t w : work) total += w;
-  if (o.json) {
-    nlohmann::json j = {{"reading", model.rules().variant_name()}, {"complete", replay.complete},
-                        {"lasso", replay.lasso}, {"events", replay.events}, {"work", work}, {"total_work", total}};
-    std::cout << j.dump() << '\n';
-  } else {
-    std::cout << fmt::format("{}: {} after {} events; work (edge traversals) per robot: {}, total {}; 2e = {}\n",
-                             model.rules().variant_name(),
-                             replay.lasso      ? "a lasso"
-                             : replay.complete ? "every robot has terminated or crashed"
-                                               : "not finished",
-                             replay.events, fmt::join(work, " "), total, 2 * model.graph().edge_count());
-  }
-  return finish(o, trace, replay);
 }
 
 int run_replay(const ReplayOptions& o) {
@@ -95,41 +63,59 @@ int run_replay(const ReplayOptions& o) {
   // replay prints no table and leaves no drawing; the second prints and draws
   // each line as it is replayed. Neither keeps a world but the current one.
   replay_trace(model, trace, o.trace);
-  if (model.rules().async) return replay_events(o, model, trace);
-  const bool table = !o.json && !o.no_table;
-  if (table) print_step_table_header(std::cout, model);
-  EdgeUsage usage(model);
-  std::uint64_t moves = 0, steps = 0;
-  std::uint32_t last_time = 0;
-  Replay replay = replay_trace(
+  const bool async = model.rules().async;
+  const bool table = o.json != "-" && !o.no_table;
+  if (table) async ? print_event_table_header(std::cout) : print_step_table_header(std::cout, model);
+  auto draw = [&](const std::string& name, const std::uint8_t* world, const std::string& title) {
+    write_file_atomically(fmt::format("{}/{}.dot", o.dot_dir, name),
+                          [&](std::ostream& out) { write_world_dot(out, model, world, title); });
+  };
+  std::uint64_t steps = 0, events = 0;
+  const RunRecord run = replay_run(
       model, trace, o.trace,
       [&](const StepRecord& record, const std::uint8_t* world) {
-        moves += usage.add(record);
+        // No clock (erase-finished): the rows are numbered by their step lines.
+        StepRecord numbered = record;
+        if (!model.rules().timed()) numbered.time = static_cast<std::uint32_t>(steps);
+        if (table) print_step_table_row(std::cout, model, numbered, world);
+        if (!o.dot_dir.empty()) draw(fmt::format("step-{:05}", steps), world, fmt::format("t = {}", steps));
         ++steps;
-        last_time = record.time;
-        if (table && !model.rules().timed()) {
-          // No clock (erase-finished): the rows are numbered by their step lines.
-          StepRecord numbered = record;
-          numbered.time = static_cast<std::uint32_t>(steps - 1);
-          print_step_table_row(std::cout, model, numbered, world);
-        } else if (table) {
-          print_step_table_row(std::cout, model, record, world);
-        }
-        if (!o.dot_dir.empty())
-          write_file_atomically(fmt::format("{}/step-{:05}.dot", o.dot_dir, steps - 1), [&](std::ostream& out) {
-            write_world_dot(out, model, world, fmt::format("t = {}", steps - 1));
-          });
       },
-      [&](const Event& fault, const std::uint8_t*, const std::uint8_t*) {
-        if (table) print_fault_row(std::cout, static_cast<std::uint32_t>(steps), fault);
+      [&](const Event& e, const std::uint8_t* before, const std::uint8_t* after) {
+        ++events;
+        if (!async) {
+          if (table) print_fault_row(std::cout, static_cast<std::uint32_t>(steps), e);
+          return;
+        }
+        if (table) print_event_table_row(std::cout, model, events, e, before, after);
+        if (!o.dot_dir.empty()) draw(fmt::format("event-{:05}", events), after, fmt::format("event {}", events));
       });
-  RunSummary summary = summarize(model, replay.last.data(), usage, moves, steps > 0 ? steps - 1 : 0);
-  if (o.json)
-    std::cout << summary_json(model, summary, trace.header.policy) << '\n';
-  else
-    print_summary(std::cout, model, summary);
-  (void)last_time;
-  return finish(o, trace, replay);
+  std::uint64_t total = 0;
+  for (std::uint64_t w : run.work) total += w;
+  if (!o.json.empty())
+    write_file_atomically(o.json, [&](std::ostream& out) {
+      if (!async) {
+        out << summary_json(model, run.summary, trace.header.policy) << '\n';
+        return;
+      }
+      out << nlohmann::json{{"reading", model.rules().variant_name()}, {"complete", run.complete},
+                            {"lasso", run.lasso},      {"events", run.events},
+                            {"work", run.work},        {"total_work", total}}
+                 .dump()
+          << '\n';
+    });
+  if (o.json != "-") {
+    if (async)
+      std::cout << fmt::format("{}: {} after {} events; work (edge traversals) per robot: {}, total {}; 2e = {}\n",
+                               model.rules().variant_name(),
+                               run.lasso      ? "a lasso"
+                               : run.complete ? "every robot has terminated or crashed"
+                                              : "not finished",
+                               run.events, fmt::join(run.work, " "), total, 2 * model.graph().edge_count());
+    else
+      print_summary(std::cout, model, run.summary);
+  }
+  return finish(o, trace, run);
 }
 }  // namespace
 
@@ -144,13 +130,14 @@ void register_replay(CLI::App& app) {
       "and summary as simulate. Version 2: under async one event per line (choose, arrive, crash,\n"
       "erase), each checked against the rules; under the synchronous readings with faults, crash and\n"
       "erase lines between steps; a lasso's loop ({\"loop\": true} where it begins) must return to\n"
-      "the world where it began.\n"
-      "Exit status: 0 the trace replays to termination (or is a lasso whose loop closes), 2 it does\n"
-      "not replay (the line, robot and rule are named), 3 it ends before every robot has terminated.");
+      "the world where it began.");
+  cmd->footer(exit_status({{0, "the trace replays to termination, or is a lasso whose loop closes"},
+                           {2, "it does not replay (the line, robot and rule are named), or bad usage"},
+                           {3, "it ends before every robot has terminated (or crashed)"}}));
   cmd->add_option("trace", o->trace, "The trace file")->required()->type_name("TRACE");
   cmd->add_option("--dot-dir", o->dot_dir, "Write one Graphviz DOT drawing per time step into DIR")
       ->type_name("DIR");
-  cmd->add_flag("--json", o->json, "Print only the summary, as one JSON object");
+  add_json_option(*cmd, o->json, "the summary (with '-' it is all that is printed)");
   cmd->add_flag("--no-table", o->no_table, "Do not print the step table");
   cmd->callback([o] { throw CommandResult{run_replay(*o)}; });
 }

@@ -166,8 +166,6 @@ void run_verify(const VerifyOptions& o) {
     write_file_atomically(o.json_out, [&](std::ostream& out) { out << j.dump(2) << '\n'; });
   if (!o.junit_out.empty())
     write_file_atomically(o.junit_out, [&](std::ostream& out) { checker::write_junit(out, report, labels); });
-  if (!o.html_out.empty())
-    write_file_atomically(o.html_out, [&](std::ostream& out) { out << html::report_page({{j, "mrdfs verify"}, {}, "mrdfs verify"}); });
   if (!o.long_run.write_baseline.empty()) write_baseline(o.long_run.write_baseline, report, j);
   bool baseline_differs = false;
   if (baseline) {
@@ -185,6 +183,12 @@ void run_verify(const VerifyOptions& o) {
     if (!o.counterexamples_dir.empty())
       write_counterexample(o.counterexamples_dir, t.id, *t.smallest);
   }
+  // After the traces, and never failing for a counterexample it cannot draw
+  // (keep_going: the page names it instead).
+  if (!o.html_out.empty())
+    write_file_atomically(o.html_out, [&](std::ostream& out) {
+      out << html::report_page({{j, "mrdfs verify"}, {}, "mrdfs verify", true});
+    });
   // With a baseline, its findings are known: only a difference fails the run.
   if (baseline ? baseline_differs : any_fails) throw CommandResult{1};
   if (!report.complete) {
@@ -207,11 +211,15 @@ void register_verify(CLI::App& app) {
   for (const RuleVariant& v : rule_variants()) variant_help_text += fmt::format("\n  {:<15} {}", v.name, v.summary);
   cmd->add_option("spec", o->specs,
                   "Instance specs (mrdfs help instances); default: trees:e=1..8 graphs:n=2..5");
-  cmd->add_option("--robots", o->robots, "Robot counts: K, A..B or a comma-separated list")->capture_default_str();
+  add_robots_option(*cmd, o->robots, "Robot counts: K, A..B or a comma-separated list")->capture_default_str();
   cmd->add_option("--variant", o->variants, variant_help_text)->capture_default_str();
   cmd->add_option("--claims", o->claims, claim_help)->capture_default_str();
   cmd->add_option("--jobs", o->jobs, "Worker threads (default: the number of cores)");
-  cmd->add_option("--json", o->json_out, "Write the JSON report (docs/report-format.md) to this file");
+  add_json_option(*cmd, o->json_out, "the report (docs/report-format.md)");
+  cmd->footer(exit_status({{0, "every claim checked holds (with --baseline: every row agrees with it)"},
+                           {1, "a counterexample (with --baseline: a difference from it)"},
+                           {2, "bad usage or input (the message names what and where)"},
+                           {3, "incomplete: a limit or a signal stopped the sweep; the partial report is written"}}));
   cmd->add_option("--reductions", o->reductions, "Reductions: 'none' or a comma-separated list of robot-symmetry, automorphisms, partial-order (async only; "
                   "execution counts are then not counted)")->capture_default_str();
   cmd->add_option("--max-states", o->max_states, "Stop a search after this many states (0: no limit)");
