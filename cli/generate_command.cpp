@@ -96,13 +96,7 @@ void write_instance(std::ostream& out, const generators::Instance& instance, con
 void run_generate(const GenerateOptions& options) {
   generators::InstanceSource source = generators::InstanceSource::parse(options.specs);
   if (options.count) {
-    std::optional<std::uint64_t> count = source.count();
-    if (!count) {
-      std::uint64_t streamed = 0;
-      for (generators::Instance instance; source.next(instance);) ++streamed;
-      count = streamed;
-    }
-    std::cout << *count << '\n';
+    std::cout << source.exact_count() << '\n';  // exact, of any size (trees:e=47 passes 2^64)
     return;
   }
   const std::string extension = options.format == "graph6" ? "g6" : options.format;

@@ -37,6 +37,52 @@ std::size_t vertex_number(const std::string& id, const std::string& what, const 
   return value;
 }
 
+// The deepest nesting of braces (subgraphs) read: Boost's parser descends
+// recursively, one call per level, and 30,000 levels overflow the stack.
+constexpr std::size_t kMaxDotNesting = 256;
+
+// Throws InputError naming the line if braces nest deeper than
+// kMaxDotNesting, outside strings ("..." and <...> HTML strings) and
+// comments (C and C++ style, and lines starting with '#').
+void check_nesting(const std::string& text, const std::string& source) {
+  std::size_t depth = 0, line = 1, html = 0;
+  bool quoted = false, line_start = true;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    const bool at_start = line_start;
+    line_start = c == '\n' || (line_start && (c == ' ' || c == '\t'));
+    if (c == '\n') ++line;
+    if (quoted) {
+      if (c == '\\' && i + 1 < text.size()) {
+        if (text[++i] == '\n') ++line;
+      } else if (c == '"') {
+        quoted = false;
+      }
+    } else if (html > 0) {
+      if (c == '<') ++html;
+      if (c == '>') --html;
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == '<') {
+      html = 1;
+    } else if (c == '#' && at_start) {
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+    } else if (c == '/' && i + 1 < text.size() && text[i + 1] == '/') {
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+    } else if (c == '/' && i + 1 < text.size() && text[i + 1] == '*') {
+      for (i += 2; i < text.size() && !(text[i] == '*' && i + 1 < text.size() && text[i + 1] == '/'); ++i)
+        if (text[i] == '\n') ++line;
+      ++i;
+    } else if (c == '{') {
+      if (++depth > kMaxDotNesting)
+        throw InputError(source + ":" + std::to_string(line) + ": braces nested more than " +
+                         std::to_string(kMaxDotNesting) + " deep (expected a graph, not a tower of subgraphs)");
+    } else if (c == '}' && depth > 0) {
+      --depth;
+    }
+  }
+}
+
 std::string without_trailing_newline(std::string text) {
   while (!text.empty() && text.back() == '\n') text.pop_back();
   return text;
@@ -46,6 +92,7 @@ std::string without_trailing_newline(std::string text) {
 
 Graph read_dot(std::istream& in, const std::string& source) {
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  check_nesting(text, source);
   ParsedGraph parsed;
   std::string root_attribute;
   boost::dynamic_properties properties(boost::ignore_other_properties);

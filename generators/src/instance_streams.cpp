@@ -14,6 +14,8 @@
 
 namespace mrdfs::generators {
 
+using BigCount = boost::multiprecision::cpp_int;
+
 namespace {
 
 // Trees level by level: for e = first..last, Beyer–Hedetniemi order within e.
@@ -30,11 +32,11 @@ class TreeStream : public SpecStream {
     return true;
   }
   bool skip() override { return step(); }
-  std::optional<std::uint64_t> count() const override {
-    std::optional<std::uint64_t> total = 0;
+  std::vector<InstanceClassCount> classes() const override {
+    std::vector<InstanceClassCount> out;
     for (std::uint64_t e = edges_.first; e <= edges_.last; ++e)
-      total = add_counts(total, rooted_tree_count(static_cast<std::size_t>(e)));
-    return total;
+      out.push_back({"trees", static_cast<std::size_t>(e), exact_rooted_tree_count(static_cast<std::size_t>(e))});
+    return out;
   }
 
  private:
@@ -77,11 +79,11 @@ class GraphStream : public SpecStream {
     return true;
   }
   bool skip() override { return step(); }
-  std::optional<std::uint64_t> count() const override {
-    std::optional<std::uint64_t> total = 0;
+  std::vector<InstanceClassCount> classes() const override {
+    std::vector<InstanceClassCount> out;
     for (std::uint64_t n = vertices_.first; n <= vertices_.last; ++n)
-      total = add_counts(total, rooted_graph_count(static_cast<std::size_t>(n), filter_));
-    return total;
+      out.push_back({"graphs", static_cast<std::size_t>(n), rooted_graph_count(static_cast<std::size_t>(n), filter_)});
+    return out;
   }
 
  private:
@@ -140,10 +142,14 @@ class FamilyStream : public SpecStream {
     return true;
   }
   bool skip() override { return step(); }
-  std::optional<std::uint64_t> count() const override {
-    const std::uint64_t seeds = seeds_.size();
-    if (seeds == 0 || tuples_.size() > UINT64_MAX / seeds) return std::nullopt;
-    return tuples_.size() * seeds;
+  std::vector<InstanceClassCount> classes() const override {
+    std::vector<InstanceClassCount> out;  // the tuples are sorted by size
+    for (const std::vector<std::uint64_t>& tuple : tuples_) {
+      const auto size = static_cast<std::size_t>(family_.size(tuple));
+      if (out.empty() || out.back().size != size) out.push_back({std::string(family_.name), size, 0});
+      out.back().count += seed_count();
+    }
+    return out;
   }
 
  private:
@@ -164,6 +170,7 @@ class FamilyStream : public SpecStream {
     return true;
   }
   bool has_seed() const { return seed_parameter_ < family_.parameters.size(); }
+  BigCount seed_count() const { return BigCount(seeds_.last) - seeds_.first + 1; }
   void set_seed(std::uint64_t seed) {
     if (has_seed()) tuples_[tuple_][seed_parameter_] = seed;
   }
@@ -186,7 +193,9 @@ class FileStream : public SpecStream {
     return true;
   }
   bool skip() override { return !std::exchange(done_, true); }
-  std::optional<std::uint64_t> count() const override { return 1; }
+  std::vector<InstanceClassCount> classes() const override {
+    return {{instance_.family, instance_.size, 1}};
+  }
 
  private:
   Instance instance_;
@@ -199,7 +208,15 @@ class IndexStream : public SpecStream {
       : all_(std::move(all)), index_(index) {}
   bool next(Instance& out) override { return reach() && all_->next(out); }
   bool skip() override { return reach() && all_->skip(); }
-  std::optional<std::uint64_t> count() const override { return 1; }
+  // The class of the one instance chosen.
+  std::vector<InstanceClassCount> classes() const override {
+    BigCount before = 0;
+    for (InstanceClassCount& c : all_->classes()) {
+      if (index_ < before + c.count) return {{c.family, c.size, 1}};
+      before += c.count;
+    }
+    return {};
+  }
 
  private:
   // Skips to the chosen position once; afterwards nothing more comes.
@@ -220,9 +237,10 @@ constexpr std::uint64_t kMaxTuples = 1'000'000;
 
 }  // namespace
 
-std::optional<std::uint64_t> add_counts(std::optional<std::uint64_t> a, std::optional<std::uint64_t> b) {
-  if (!a || !b || *a > UINT64_MAX - *b) return std::nullopt;
-  return *a + *b;
+BigCount SpecStream::count() const {
+  BigCount total = 0;
+  for (const InstanceClassCount& c : classes()) total += c.count;
+  return total;
 }
 
 std::unique_ptr<SpecStream> open_trees(const ParsedSpec& spec) {
@@ -302,12 +320,12 @@ std::unique_ptr<SpecStream> open_file(const ParsedSpec& spec) {
 
 std::unique_ptr<SpecStream> select_index(std::unique_ptr<SpecStream> all, std::uint64_t index,
                                          const std::string& spec) {
-  const std::optional<std::uint64_t> count = all->count();
-  if (count && index >= *count)
+  const BigCount count = all->count();
+  if (index >= count)
     spec_error(spec, "index " + std::to_string(index) + " is past the end: the rest of the spec names " +
-                         std::to_string(*count) + " instance" + (*count == 1 ? "" : "s"),
-               *count == 0 ? std::string("a spec that names some instance")
-                           : "index in 0.." + std::to_string(*count - 1));
+                         count.str() + " instance" + (count == 1 ? "" : "s"),
+               count == 0 ? std::string("a spec that names some instance")
+                          : "index in 0.." + BigCount(count - 1).str());
   return std::make_unique<IndexStream>(std::move(all), index);
 }
 

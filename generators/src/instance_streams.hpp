@@ -2,9 +2,11 @@
 // streams of each kind of family. Private to the generators.
 #pragma once
 
+#include <boost/multiprecision/cpp_int.hpp>
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "family_table.hpp"
 #include "mrdfs/generators/instances.hpp"
@@ -18,13 +20,12 @@ class SpecStream {
   virtual bool next(Instance& out) = 0;
   // Passes over the next instance without building its graph; false at the end.
   virtual bool skip() = 0;
-  // Returns the number of instances still to come from a fresh stream, or
-  // nullopt if it exceeds 2^64-1.
-  virtual std::optional<std::uint64_t> count() const = 0;
+  // Returns the instances a fresh stream delivers, by family and size, in
+  // the order they come, with their exact numbers.
+  virtual std::vector<InstanceClassCount> classes() const = 0;
+  // Returns the number of instances a fresh stream delivers, exactly.
+  boost::multiprecision::cpp_int count() const;
 };
-
-// Returns a + b, or nullopt if either is unknown or the sum exceeds 2^64-1.
-std::optional<std::uint64_t> add_counts(std::optional<std::uint64_t> a, std::optional<std::uint64_t> b);
 
 // Every rooted tree with e edges for each e of the spec (rooted_trees.hpp).
 std::unique_ptr<SpecStream> open_trees(const ParsedSpec& spec);

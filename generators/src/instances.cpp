@@ -2,6 +2,8 @@
 // spec that must name exactly one graph (docs/instances.md).
 #include "mrdfs/generators/instances.hpp"
 
+#include <limits>
+
 #include "instance_streams.hpp"
 #include "mrdfs/model/errors.hpp"
 
@@ -29,10 +31,23 @@ bool InstanceSource::next(Instance& out) {
   return false;
 }
 
-std::optional<std::uint64_t> InstanceSource::count() const {
-  std::optional<std::uint64_t> total = 0;
-  for (const auto& stream : streams_) total = add_counts(total, stream->count());
+boost::multiprecision::cpp_int InstanceSource::exact_count() const {
+  boost::multiprecision::cpp_int total = 0;
+  for (const auto& stream : streams_) total += stream->count();
   return total;
+}
+
+std::vector<InstanceClassCount> InstanceSource::classes() const {
+  std::vector<InstanceClassCount> out;
+  for (const auto& stream : streams_)
+    for (InstanceClassCount& c : stream->classes()) out.push_back(std::move(c));
+  return out;
+}
+
+std::optional<std::uint64_t> InstanceSource::count() const {
+  const boost::multiprecision::cpp_int total = exact_count();
+  if (total > std::numeric_limits<std::uint64_t>::max()) return std::nullopt;
+  return static_cast<std::uint64_t>(total);
 }
 
 Graph single_instance(const std::string& spec) {

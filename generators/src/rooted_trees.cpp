@@ -3,6 +3,8 @@
 // and their number by the recurrence of OEIS A000081 (Cayley; Otter 1948).
 #include "mrdfs/generators/rooted_trees.hpp"
 
+#include <limits>
+#include <mutex>
 #include <string>
 
 #include "mrdfs/generators/port_conventions.hpp"
@@ -40,35 +42,31 @@ Graph RootedTreeEnumerator::tree() const {
   return rooted_tree_from_parents(parent, 0, "trees:e=" + std::to_string(edges()));
 }
 
-namespace {
-
-__extension__ typedef unsigned __int128 Wide;
-
-// A000081(1..m) for every m whose value fits in 64 bits. With a(n) = 0 for
-// n = 0: n·a(n+1) = sum over k = 1..n of (sum over d | k of d·a(d)) · a(n-k+1).
-// While a(n) < 2^64 every term is below n·a(n+1) < 2^74, so 128 bits suffice.
-std::vector<std::uint64_t> a000081_table() {
-  std::vector<std::uint64_t> a{0, 1};
-  std::vector<Wide> divisor_sum{0, 1};  // divisor_sum[k] = sum over d | k of d·a(d)
-  for (std::size_t n = 1;; ++n) {
-    Wide total = 0;
-    for (std::size_t k = 1; k <= n; ++k) total += divisor_sum[k] * a[n - k + 1];
-    const Wide next = total / n;
-    if (next > static_cast<Wide>(UINT64_MAX)) return a;
-    a.push_back(static_cast<std::uint64_t>(next));
-    Wide sum = 0;
-    for (std::size_t d = 1; d <= n + 1; ++d)
-      if ((n + 1) % d == 0) sum += static_cast<Wide>(d) * a[d];
-    divisor_sum.push_back(sum);
-  }
+std::optional<std::uint64_t> rooted_tree_count(std::size_t edges) {
+  const boost::multiprecision::cpp_int count = exact_rooted_tree_count(edges);
+  if (count > std::numeric_limits<std::uint64_t>::max()) return std::nullopt;
+  return static_cast<std::uint64_t>(count);
 }
 
-}  // namespace
-
-std::optional<std::uint64_t> rooted_tree_count(std::size_t edges) {
-  static const std::vector<std::uint64_t> table = a000081_table();
-  if (edges + 1 >= table.size()) return std::nullopt;
-  return table[edges + 1];
+boost::multiprecision::cpp_int exact_rooted_tree_count(std::size_t edges) {
+  using Big = boost::multiprecision::cpp_int;
+  // A000081(1..m), extended as asked and kept. With a(n) = 0 for n = 0:
+  // n·a(n+1) = sum over k = 1..n of (sum over d | k of d·a(d)) · a(n-k+1).
+  static std::mutex mutex;
+  static std::vector<Big> a{0, 1};
+  static std::vector<Big> divisor_sum{0, 1};  // divisor_sum[k] = sum over d | k of d·a(d)
+  std::lock_guard<std::mutex> lock(mutex);
+  while (a.size() <= edges + 1) {
+    const std::size_t n = a.size() - 1;
+    Big total = 0;
+    for (std::size_t k = 1; k <= n; ++k) total += divisor_sum[k] * a[n - k + 1];
+    a.push_back(total / n);
+    Big sum = 0;
+    for (std::size_t d = 1; d <= n + 1; ++d)
+      if ((n + 1) % d == 0) sum += d * a[d];
+    divisor_sum.push_back(std::move(sum));
+  }
+  return a[edges + 1];
 }
 
 }  // namespace mrdfs::generators

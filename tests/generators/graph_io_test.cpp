@@ -157,6 +157,28 @@ TEST_F(GraphFileTest, BadDotNamesTheFileAndWhatWasWrong) {
               HasSubstr("root.dot: root 'x' is not a vertex number"));
 }
 
+// Issue 20, defect 9: 30,000 nested braces overflowed the stack in Boost's
+// recursive parser; /dev/zero was read until memory ran out.
+TEST_F(GraphFileTest, DeepNestingAndEndlessFilesAreRefused) {
+  const std::string deep = write("deep.dot", "graph {\n" + std::string(30000, '{') + "0 -- 1" + std::string(30000, '}') + "}");
+  EXPECT_THAT(error_of(deep), HasSubstr(deep + ":2: braces nested more than 256 deep"));
+  // 256 levels, and braces in strings and comments, are read.
+  const std::string shallow = write("shallow.dot", "graph { label=\"{{{\";\n# {{{\n /* {{{ */ // {{{\n" +
+                                                       std::string(255, '{') + " 0 -- 1 " + std::string(255, '}') + "}");
+  EXPECT_THAT(error_of(shallow), HasSubstr("Wanted left brace"));  // Boost's own word on anonymous braces
+  EXPECT_EQ(read_graph_file(write("sub.dot", "graph { label=\"}\"; subgraph { subgraph { 0 -- 1 } } 1 -- 2 }")).edge_count(), 2u);
+  EXPECT_EQ(error_of("/dev/zero"), "/dev/zero: more than 64 MiB (is it the file meant?)");
+  EXPECT_THAT(error_of(::testing::TempDir()), HasSubstr(": is a directory, not a file"));
+  EXPECT_THAT([] {
+    try {
+      read_text_file("/dev/zero", 1000, "--baseline zero");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  }(), HasSubstr("--baseline zero: more than 1000 bytes"));
+}
+
 TEST_F(GraphFileTest, BadEdgeListsNameTheLine) {
   EXPECT_EQ(error_of(write("word.edges", "0 1\n1 x\n")),
             write("word.edges", "0 1\n1 x\n") +
@@ -175,7 +197,7 @@ TEST_F(GraphFileTest, BadEdgeListsNameTheLine) {
               HasSubstr("sparse.edges: the graph is disconnected: the vertices are 0..999999 (the largest number "
                         "used), which needs at least 999999 edges, and the file has 1"));
   EXPECT_THAT(error_of(write("noroot.edges", "root 5\n0 1\n")), HasSubstr("noroot.edges: root 5 is not a vertex"));
-  EXPECT_THAT(error_of(::testing::TempDir() + "/missing.edges"), HasSubstr("missing.edges: cannot open the graph file"));
+  EXPECT_THAT(error_of(::testing::TempDir() + "/missing.edges"), HasSubstr("missing.edges: cannot read the file (No such file or directory)"));
   EXPECT_THAT(error_of(write("bad.g6", "B!\n")), HasSubstr("bad.g6:1: not graph6: byte '!'"));
   EXPECT_THAT(error_of(write("short.g6", "C~~\n")), HasSubstr("short.g6:1: not graph6: 2 bytes of adjacency for 4 vertices (expected 1)"));
 }

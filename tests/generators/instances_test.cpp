@@ -15,6 +15,7 @@
 
 #include "mrdfs/generators/families.hpp"
 #include "mrdfs/generators/instances.hpp"
+#include "mrdfs/generators/rooted_trees.hpp"
 #include "mrdfs/model/errors.hpp"
 
 namespace mrdfs::generators {
@@ -168,6 +169,33 @@ TEST(InstanceLanguage, CountsAddUpOverSpecs) {
   EXPECT_EQ(InstanceSource::parse({"random-tree:e=3,seed=0..18446744073709551615"}).count(), std::nullopt);
   EXPECT_EQ(InstanceSource::parse({"trees:e=200"}).count(), std::nullopt);
   EXPECT_EQ(InstanceSource::parse({"trees:e=12,index=5"}).count(), 1u);
+}
+
+// Issue 20, defect 9: counts past 2^64 are exact (`mrdfs generate --count`
+// enumerated them, and hung), and so is the count of each family and size.
+TEST(InstanceLanguage, CountsArePreciseOfAnySize) {
+  using Big = boost::multiprecision::cpp_int;
+  EXPECT_EQ(InstanceSource::parse({"trees:e=47"}).exact_count(), Big("51842285219378800562"));  // OEIS A000081(48)
+  EXPECT_EQ(InstanceSource::parse({"trees:e=46"}).count(), 18103111141539779470u);         // A000081(47)
+  EXPECT_EQ(InstanceSource::parse({"random-tree:e=3,seed=0..18446744073709551615"}).exact_count(),
+            Big(1) << 64);
+  EXPECT_EQ(exact_rooted_tree_count(253).str().size(), 116u);
+  EXPECT_EQ(exact_rooted_tree_count(253).str().substr(0, 10), "3858939796");
+  EXPECT_EQ(InstanceSource::parse({"trees:e=1..3", "graphs:n=4", "trees:e=200"}).exact_count(),
+            Big(7 + 11) + exact_rooted_tree_count(200));
+}
+
+TEST(InstanceLanguage, ClassesCountEachFamilyAndSizeInFeedOrder) {
+  const std::vector<InstanceClassCount> classes =
+      InstanceSource::parse({"trees:e=2..3", "path:n=2..3", "graphs:n=3", "wide:e=5..6,radius=3,seed=1..4",
+                             "trees:e=5,index=3", "star:n=4,index=0"})
+          .classes();
+  std::vector<std::tuple<std::string, std::size_t, std::string>> got;
+  for (const InstanceClassCount& c : classes) got.emplace_back(c.family, c.size, c.count.str());
+  const std::vector<std::tuple<std::string, std::size_t, std::string>> expected{
+      {"trees", 2, "2"}, {"trees", 3, "4"}, {"path", 2, "1"}, {"path", 3, "1"}, {"graphs", 3, "3"},
+      {"wide", 5, "4"},  {"wide", 6, "4"},  {"trees", 5, "1"}, {"star", 4, "1"}};
+  EXPECT_EQ(got, expected);
 }
 
 TEST(InstanceLanguage, SourcesAreMovableInTheMiddleOfAStream) {

@@ -20,9 +20,22 @@
 
 namespace mrdfs::generators {
 
+// The largest graph file read_graph_file reads: far more than a graph of
+// kMaxInstanceVertices vertices takes in any of the formats.
+inline constexpr std::size_t kMaxGraphFileBytes = std::size_t{64} << 20;
+
 // Reads the graph in `path`: DOT if the name ends in .dot or .gv, graph6 if it
-// ends in .g6, an edge list otherwise. Throws InputError naming path and line.
+// ends in .g6, an edge list otherwise. Throws InputError naming path and line,
+// or naming the path if it holds more than kMaxGraphFileBytes (/dev/zero).
 Graph read_graph_file(const std::string& path);
+
+// Returns the contents of the file at `path`, read up to `limit` bytes: a
+// file with more is refused, so that /dev/zero or an endless FIFO ends with
+// an error, not with the memory exhausted. Throws InputError naming `what`
+// ("--baseline FILE") if the file cannot be read, is a directory, holds more
+// than `limit` bytes, or a signal interrupts the reading (SIGINT, SIGTERM,
+// caught by the long runs: the read ends rather than wait on).
+std::string read_text_file(const std::string& path, std::size_t limit, const std::string& what);
 
 // Reads a DOT `graph` whose node ids are 0..n-1; `source` names it in errors.
 Graph read_dot(std::istream& in, const std::string& source);

@@ -8,6 +8,7 @@
 // it, so a counterexample found on it can be replayed with single_instance.
 #pragma once
 
+#include <boost/multiprecision/cpp_int.hpp>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -30,6 +31,13 @@ struct Instance {
 
 class SpecStream;
 
+// The instances of one family and size that specs name (InstanceSource::classes).
+struct InstanceClassCount {
+  std::string family;  // as Instance::family
+  std::size_t size = 0;
+  boost::multiprecision::cpp_int count;
+};
+
 // Streams the instances of several specs. Movable, not copyable; use it from
 // one thread at a time.
 class InstanceSource {
@@ -45,10 +53,16 @@ class InstanceSource {
   // Stores the next instance in `out`; returns false at the end. Throws
   // std::runtime_error only if nauty's geng cannot run.
   bool next(Instance& out);
-  // Returns how many instances the specs describe in all, however many next()
-  // has delivered (graphs are counted by enumerating them), or nullopt if the
-  // number exceeds 2^64-1.
+  // Returns how many instances the specs describe in all, exactly, however
+  // many next() has delivered (graphs are counted by enumerating them; trees
+  // by OEIS A000081's recurrence, beyond 2^64 from 47 edges).
+  boost::multiprecision::cpp_int exact_count() const;
+  // Returns the same, or nullopt if the number exceeds 2^64-1.
   std::optional<std::uint64_t> count() const;
+  // Returns the instances by family and size, in the order they come (the
+  // same family and size may come more than once, from several specs), with
+  // their exact numbers; they add up to exact_count().
+  std::vector<InstanceClassCount> classes() const;
 
  private:
   InstanceSource();

@@ -14,6 +14,7 @@
 // The number of trees is OEIS A000081(e+1).
 #pragma once
 
+#include <boost/multiprecision/cpp_int.hpp>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -42,7 +43,11 @@ class RootedTreeEnumerator {
 };
 
 // Returns the number of rooted unlabelled trees with `edges` edges,
-// OEIS A000081(edges+1), or nullopt if it exceeds 2^64-1.
+// OEIS A000081(edges+1), exactly (for e = 253, the most the language allows,
+// a number of 116 digits).
+boost::multiprecision::cpp_int exact_rooted_tree_count(std::size_t edges);
+
+// Returns the same, or nullopt if it exceeds 2^64-1.
 std::optional<std::uint64_t> rooted_tree_count(std::size_t edges);
 
 }  // namespace mrdfs::generators
