@@ -19,6 +19,7 @@ add_library(mrdfs_checker
   src/count.cpp
   src/pool.cpp
   src/sweep.cpp
+  src/estimate.cpp
   src/report.cpp
   src/report_reader.cpp
   src/checkpoint.cpp

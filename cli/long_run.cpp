@@ -23,9 +23,10 @@ struct sigaction previous_int, previous_term;
 extern "C" void on_stop_signal(int signal) {
   stop_requested.store(true);
   // write(2) is async-signal-safe; fmt and iostreams are not.
-  const char* text = signal == SIGINT
-                         ? "\nmrdfs: SIGINT: stopping; the partial report follows (again to quit at once)\n"
-                         : "\nmrdfs: SIGTERM: stopping; the partial report follows (again to quit at once)\n";
+  // No promise of a report: under mpirun a rank killed is followed by
+  // SIGTERM, then SIGKILL before rank 0 may have written one.
+  const char* text = signal == SIGINT ? "\nmrdfs: SIGINT: stopping the searches (again to quit at once)\n"
+                                      : "\nmrdfs: SIGTERM: stopping the searches (again to quit at once)\n";
   [[maybe_unused]] ssize_t written = write(STDERR_FILENO, text, std::strlen(text));
 }
 
@@ -71,31 +72,27 @@ std::string bytes(std::uint64_t b) {
   return fmt::format("{:.0f} MiB", x / (1024.0 * 1024));
 }
 
-// Returns seconds as "1:02:03" or "2:03".
-std::string duration(double seconds) {
-  const auto s = static_cast<std::uint64_t>(seconds + 0.5);
-  if (s >= 3600) return fmt::format("{}:{:02}:{:02}", s / 3600, s / 60 % 60, s % 60);
-  return fmt::format("{}:{:02}", s / 60, s % 60);
-}
-
 }  // namespace
 
 std::string ProgressLine::format(const std::string& command, const std::string& items_name,
                                  const std::string& work_name, std::uint64_t items, std::optional<std::uint64_t> total,
-                                 double items_per_second, double work_per_second, std::uint64_t memory,
-                                 double elapsed) {
-  std::string line = fmt::format("{}: {} ", command, duration(elapsed));
+                                 double work_per_second, std::uint64_t memory, double elapsed, const std::string& eta) {
+  std::string line = fmt::format("{}: {} ", command, checker::duration_text(elapsed));
   if (total && *total > 0)
     line += fmt::format("{}/{} {} ({:.1f}%)", items, *total, items_name,
                         100.0 * static_cast<double>(items) / static_cast<double>(*total));
   else
     line += fmt::format("{} {}", items, items_name);
   line += fmt::format(", {} {}/s, RSS {}", amount(work_per_second), work_name, bytes(memory));
-  if (total && items < *total && items_per_second > 0)
-    line += ", ETA " + duration(static_cast<double>(*total - items) / items_per_second);
-  else if (total && items < *total)
-    line += ", ETA ?";
+  if (!eta.empty()) line += ", " + eta;
   return line;
+}
+
+std::string ProgressLine::eta_by_items(std::uint64_t items, std::optional<std::uint64_t> total,
+                                       double items_per_second) {
+  if (!total || items >= *total) return "";
+  if (!(items_per_second > 0)) return "ETA ?";
+  return "ETA " + checker::duration_text(static_cast<double>(*total - items) / items_per_second);
 }
 
 ProgressLine::ProgressLine(std::string command, std::string items, std::string work,
@@ -120,6 +117,16 @@ void ProgressLine::update(std::uint64_t items, std::uint64_t work) {
   work_ = work;
 }
 
+void ProgressLine::set_estimate(checker::SweepEstimate estimate) {
+  std::lock_guard<std::mutex> lock(estimate_mutex_);
+  estimate_ = std::move(estimate);
+}
+
+void ProgressLine::finished(const std::string& family, std::size_t size, std::uint64_t states) {
+  std::lock_guard<std::mutex> lock(estimate_mutex_);
+  if (estimate_) estimate_->add(family, size, 1, states);
+}
+
 void ProgressLine::finish() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -139,8 +146,13 @@ void ProgressLine::print() {
   const std::uint64_t items = items_;
   const double rate = elapsed > 0 ? static_cast<double>(items - initial_items_) / elapsed : 0;
   const double work_rate = elapsed > 0 ? static_cast<double>(work_.load()) / elapsed : 0;
-  const std::string line = format(command_, items_name_, work_name_, items, total_, rate, work_rate,
-                                  resident_memory() + other_memory_.load(), elapsed);
+  std::string eta;
+  {
+    std::lock_guard<std::mutex> lock(estimate_mutex_);
+    eta = estimate_ ? estimate_->eta_text(work_rate) : eta_by_items(items, total_, rate);
+  }
+  const std::string line = format(command_, items_name_, work_name_, items, total_, work_rate,
+                                  resident_memory() + other_memory_.load(), elapsed, eta);
   if (terminal_)
     std::cerr << "\r" << line << "\033[K" << std::flush;
   else

@@ -62,6 +62,18 @@ int main(int argc, char** argv) {
   mrdfs::cli::register_merge(app);
   register_help(app);
   try {
+    // The first word that is not an option names the command: one that is
+    // none is named (CLI11 would only say that a subcommand is required).
+    if (argc > 1 && argv[1][0] != '-') {
+      std::string names;
+      bool known = false;
+      for (const CLI::App* command : app.get_subcommands({})) {
+        names += (names.empty() ? "" : ", ") + command->get_name();
+        known = known || command->check_name(argv[1]);
+      }
+      if (!known)
+        throw mrdfs::InputError(std::string("'") + argv[1] + "' is not a command (expected one of " + names + ")");
+    }
     app.parse(argc, argv);
   } catch (const mrdfs::cli::CommandResult& result) {
     return result.exit_code;

@@ -22,6 +22,7 @@
 #include "mrdfs/checker/report.hpp"
 #include "mrdfs/checker/report_reader.hpp"
 #include "mrdfs/model/errors.hpp"
+#include "options.hpp"
 #include "output.hpp"
 
 namespace mrdfs::cli {
@@ -33,9 +34,7 @@ struct MergeOptions {
 };
 
 checker::ReadReport read_shard(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot read the file");
-  checker::ReadReport r = checker::read_report(in, path);
+  checker::ReadReport r = checker::read_report_text(read_json_text("", path), path);
   if (r.done) throw InputError(path + ": a checkpoint, not a report (continue it with mrdfs verify --resume)");
   if (r.report.mode != "exhaustive")
     throw InputError(fmt::format("{}: a {} report; merge reads the reports of mrdfs verify", path, r.report.mode));
@@ -43,6 +42,7 @@ checker::ReadReport read_shard(const std::string& path) {
 }
 
 void run_merge(const MergeOptions& o) {
+  if (!o.json_out.empty()) check_output("--json", o.json_out);
   std::vector<checker::ReadReport> shards;
   for (const std::string& path : o.reports) shards.push_back(read_shard(path));
   const checker::ReadReport& first = shards.front();
@@ -73,6 +73,15 @@ void run_merge(const MergeOptions& o) {
   for (std::size_t s = 1; s < shards.size(); ++s) checker::merge_reports(merged, shards[s].report);
   merged.shard_index = 0;
   merged.shard_count = 1;
+  // The instances of the whole sweep: those of each shard that reached all
+  // of its own, and the count of each that did not, where it has one.
+  merged.sweep_instances = 0;
+  for (const checker::ReadReport& shard : shards) {
+    const std::optional<std::uint64_t> part =
+        shard.report.all_instances_reached ? std::optional(shard.report.instances) : shard.report.sweep_instances;
+    merged.sweep_instances = part ? std::optional(*merged.sweep_instances + *part) : std::nullopt;
+    if (!merged.sweep_instances) break;
+  }
 
   const std::vector<checker::ClaimLabel> labels = first.labels();
   checker::print_claims_table(std::cout, merged, labels);

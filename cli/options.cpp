@@ -7,8 +7,11 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <memory>
+#include <thread>
 
 #include "mrdfs/generators/instances.hpp"
 #include "mrdfs/model/errors.hpp"
@@ -86,11 +89,37 @@ std::pair<std::size_t, std::size_t> parse_robot_range(const std::string& text) {
   return {robots.front(), robots.back()};
 }
 
-std::optional<std::chrono::steady_clock::time_point> deadline_after(double seconds) {
-  if (seconds < 0) throw InputError(fmt::format("--time-limit {}: expected seconds >= 0", seconds));
+double parse_seconds(const std::string& option, std::string_view text) {
+  double value = 0;
+  auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  const bool whole = !text.empty() && end == text.data() + text.size();
+  // Out of range without a minus sign is too large (1e400), not too small
+  // (1e-400, refused below): longer than any clock counts.
+  if (whole && error == std::errc::result_out_of_range && text.find('-') == std::string_view::npos)
+    return std::numeric_limits<double>::infinity();
+  if (!whole || error != std::errc() || std::isnan(value) || value < 0)
+    throw InputError(fmt::format("{} {}: expected a number of seconds >= 0, or inf", option, text));
+  return value;
+}
+
+std::size_t parse_jobs(std::string_view text) {
+  const std::uint64_t jobs = parse_count("--jobs", text);
+  if (jobs > checker::kMaxJobs)
+    throw InputError(fmt::format("--jobs {}: at most {} worker threads (0: one per core)", text, checker::kMaxJobs));
+  if (jobs != 0) return static_cast<std::size_t>(jobs);
+  return std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, checker::kMaxJobs);
+}
+
+std::optional<std::chrono::steady_clock::time_point> deadline_after(const std::string& text) {
+  const double seconds = parse_seconds("--time-limit", text);
   if (seconds == 0) return std::nullopt;
-  return std::chrono::steady_clock::now() +
-         std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point now = Clock::now();
+  // The limit in the clock's ticks, if it fits before the clock's end.
+  const double ticks = std::chrono::duration<double, Clock::period>(std::chrono::duration<double>(seconds)).count();
+  const double room = static_cast<double>((Clock::time_point::max() - now).count());
+  if (!(ticks < room)) return std::nullopt;
+  return now + Clock::duration(static_cast<Clock::rep>(ticks));
 }
 
 checker::InstanceFeed instance_feed(const std::vector<std::string>& specs) {
@@ -108,11 +137,14 @@ checker::InstanceFeed instance_feed(const std::vector<std::string>& specs) {
   };
 }
 
+std::string read_json_text(const std::string& option, const std::string& path) {
+  return generators::read_text_file(path, kMaxJsonFileBytes, option.empty() ? path : option + " " + path);
+}
+
 nlohmann::json read_json_file(const std::string& option, const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("{} {}: cannot read the file", option, path));
+  const std::string text = read_json_text(option, path);
   try {
-    return nlohmann::json::parse(in);
+    return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(fmt::format("{} {}: not JSON ({})", option, path, e.what()));
   }
@@ -134,7 +166,11 @@ std::vector<Rules> parse_variants(const std::string& text, const std::string& op
                                    "by '+')",
                                    option, text, why, names));
     }
-    out.push_back(*rules);
+    // A variant named twice (or in another spelling: crash:1+async is
+    // async+crash:1) is searched once, as --robots drops repeats.
+    if (std::none_of(out.begin(), out.end(),
+                     [&](const Rules& r) { return r.variant_name() == rules->variant_name(); }))
+      out.push_back(*rules);
     if (comma == std::string_view::npos) break;
     rest.remove_prefix(comma + 1);
   }

@@ -40,21 +40,42 @@ std::vector<std::size_t> parse_robots(const std::string& text);
 // k from A to B); throws InputError otherwise.
 std::pair<std::size_t, std::size_t> parse_robot_range(const std::string& text);
 
-// Returns the deadline `seconds` from now for --time-limit (nullopt for 0, no
-// limit); throws InputError if seconds < 0.
-std::optional<std::chrono::steady_clock::time_point> deadline_after(double seconds);
+// Parses a number of seconds given to `option`: a decimal number >= 0, or
+// "inf" (returned as infinity, as is a number too large for a double, e.g.
+// 1e400); throws InputError naming both for anything else (nan, a negative
+// number, text).
+double parse_seconds(const std::string& option, std::string_view text);
+
+// Parses --jobs: 0 (the default: one thread per core, at most
+// checker::kMaxJobs) or 1..kMaxJobs; throws InputError naming the text.
+std::size_t parse_jobs(std::string_view text);
+
+// Returns the deadline `seconds` (parse_seconds) from now for --time-limit:
+// nullopt for 0 and for a limit that the clock cannot reach (infinity, or
+// past the steady clock's range of about 292 years), which is no limit;
+// throws InputError for what parse_seconds refuses.
+std::optional<std::chrono::steady_clock::time_point> deadline_after(const std::string& seconds);
 
 // Returns a feed of the instances of the specs (the instance language), for
 // the checker's sweeps; throws InputError on a bad spec.
 checker::InstanceFeed instance_feed(const std::vector<std::string>& specs);
 
+// The largest report, checkpoint or other JSON file read (a report of the
+// largest sweeps takes a few MiB): a larger file, or /dev/zero, is refused.
+inline constexpr std::size_t kMaxJsonFileBytes = std::size_t{256} << 20;
+
+// Returns the text of a JSON file given to `option` (at most
+// kMaxJsonFileBytes); throws InputError naming the option and the file.
+std::string read_json_text(const std::string& option, const std::string& path);
+
 // Reads a JSON file given to `option`; throws InputError naming the option,
-// the file, and whether it is unreadable or not JSON.
+// the file, and whether it is unreadable, too large or not JSON.
 nlohmann::json read_json_file(const std::string& option, const std::string& path);
 
 // Parses --variant (or the option named `option`): a comma-separated list of
-// rule variants ('+' joins flags); throws InputError naming the option, the
-// unknown one and listing the known ones.
+// rule variants ('+' joins flags), in the order given, without repeats (a
+// variant named twice, in any spelling, is kept once); throws InputError
+// naming the option, the unknown one and listing the known ones.
 std::vector<Rules> parse_variants(const std::string& text, const std::string& option = "--variant");
 
 }  // namespace mrdfs::cli

@@ -45,10 +45,10 @@ struct SampleCommandOptions {
   std::string seed;
   std::string variants = "canonical";
   std::string claims = "all";
-  std::size_t jobs = 0;
+  std::string jobs = "0";
   std::string json_out;
-  double time_limit = 0;
-  std::uint64_t max_steps = 0;
+  std::string time_limit = "0";
+  std::string max_steps = "0";
   std::string counterexamples_dir;
   bool progress = false;
 };
@@ -105,10 +105,11 @@ void run_sample(const SampleCommandOptions& o) {
   } else {
     options.seed = parse_count("--seed", o.seed);
   }
-  options.max_steps = o.max_steps;
+  options.max_steps = parse_count("--max-steps", o.max_steps);
   options.deadline = deadline_after(o.time_limit);
-  options.jobs = o.jobs != 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  options.jobs = parse_jobs(o.jobs);
   if (!o.counterexamples_dir.empty()) make_directory(o.counterexamples_dir);
+  if (!o.json_out.empty()) check_output("--json", o.json_out);
 
   checker::InstanceFeed feed = instance_feed(o.specs);
   // SIGINT and SIGTERM stop the drawing; the runs drawn so far are reported.
@@ -131,6 +132,7 @@ void run_sample(const SampleCommandOptions& o) {
             << std::flush;  // the seed reproduces the runs even if this one is killed
   checker::SampleResult result = checker::sample(feed, props, options);
   if (progress) progress->finish();
+  if (!result.report.all_instances_reached) result.report.sweep_instances = shard_instance_count(o.specs, 0, 1);
   const checker::SweepReport& report = result.report;
 
   checker::print_claims_table(std::cout, report, labels);
@@ -211,9 +213,9 @@ void register_sample(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "Seed of the runs (default: random, printed)")->type_name("S");
   cmd->add_option("--variant", o->variants, variant_help_text)->capture_default_str();
   cmd->add_option("--claims", o->claims, claim_help)->capture_default_str();
-  cmd->add_option("--jobs", o->jobs, "Worker threads (default: the number of cores)");
+  cmd->add_option("--jobs", o->jobs, fmt::format("Worker threads, 1 to {} (default 0: one per core)", checker::kMaxJobs));
   cmd->add_option("--json", o->json_out, "Write the JSON report (docs/report-format.md, mode \"sampled\") to FILE");
-  cmd->add_option("--time-limit", o->time_limit, "Stop drawing runs after this many seconds (0: no limit)");
+  cmd->add_option("--time-limit", o->time_limit, "Stop drawing runs after this many seconds (0 or inf: no limit)");
   cmd->add_option("--max-steps", o->max_steps, "Cut a run off after this many steps (default 8e + 64)");
   cmd->add_option("--counterexamples", o->counterexamples_dir,
                   "Write each failing claim's smallest failing run as a trace (with its announcements,\n"

@@ -7,9 +7,12 @@
 
 #include <fstream>
 #include <iostream>
+#include <limits>
+#include <map>
 
 #include "long_run.hpp"
 #include "mrdfs/checker/checkpoint.hpp"
+#include "mrdfs/checker/estimate.hpp"
 #include "mrdfs/checker/report_reader.hpp"
 #include "mrdfs/generators/instances.hpp"
 #include "mrdfs/model/errors.hpp"
@@ -30,7 +33,7 @@ void add_long_run_options(CLI::App& command, LongRunOptions& o) {
                      "report is the one an uninterrupted run writes. Keeps checkpointing into the same\n"
                      "file unless --checkpoint names another");
   command.add_option("--checkpoint-interval", o.checkpoint_interval,
-                     "Seconds between checkpoints (0: after every instance)")
+                     "Seconds between checkpoints (0: after every instance; inf: at the start and the end only)")
       ->capture_default_str();
   command.add_flag("--progress", o.progress,
                    "Report progress on stderr (instances done and in all, states/s, memory, ETA) as plain\n"
@@ -43,20 +46,56 @@ void add_long_run_options(CLI::App& command, LongRunOptions& o) {
                      "split between them by state hash and exchanged once per layer (one instance too\n"
                      "large for one machine; timed readings only). Without mpirun both are the same")
       ->capture_default_str();
+  command.add_option("--rank-timeout", o.rank_timeout,
+                     "Under mpirun: seconds a rank holding instances may send nothing (it sends a heartbeat\n"
+                     "every 0.25 s) before rank 0 gives up on it, stops the sweep and writes the partial\n"
+                     "report without its instances (inf: wait for ever)")
+      ->capture_default_str();
 }
+
+namespace {
+
+using Big = boost::multiprecision::cpp_int;
+
+// Returns how many positions p < end of the feed have p % N == i.
+Big in_shard(const Big& end, std::size_t shard_index, std::size_t shard_count) {
+  return end > shard_index ? Big((end - shard_index - 1) / shard_count + 1) : Big(0);
+}
+
+}  // namespace
 
 std::optional<std::uint64_t> shard_instance_count(const std::vector<std::string>& specs, std::size_t shard_index,
                                                   std::size_t shard_count) {
-  std::optional<std::uint64_t> all = generators::InstanceSource::parse(specs).count();
-  if (!all) return std::nullopt;
-  // Positions p < all with p % N == i.
-  return *all > shard_index ? (*all - shard_index - 1) / shard_count + 1 : 0;
+  const Big count = in_shard(generators::InstanceSource::parse(specs).exact_count(), shard_index, shard_count);
+  if (count > std::numeric_limits<std::uint64_t>::max()) return std::nullopt;
+  return static_cast<std::uint64_t>(count);
+}
+
+std::optional<std::vector<checker::InstanceClass>> shard_instance_classes(const std::vector<std::string>& specs,
+                                                                          std::size_t shard_index,
+                                                                          std::size_t shard_count) {
+  std::vector<checker::InstanceClass> out;
+  Big start = 0;  // the feed position of the class's first instance
+  for (const generators::InstanceClassCount& c : generators::InstanceSource::parse(specs).classes()) {
+    const Big count = in_shard(start + c.count, shard_index, shard_count) - in_shard(start, shard_index, shard_count);
+    start += c.count;
+    if (count > std::numeric_limits<std::uint64_t>::max()) return std::nullopt;
+    out.push_back({c.family, c.size, static_cast<std::uint64_t>(count)});
+  }
+  return out;
 }
 
 namespace {
 
 #ifdef MRDFS_HAVE_MPI
 using Session = checker::mpi::Session;
+
+// The MPI session of the run, created by the first sweep under mpirun and
+// finalised when the program ends.
+std::optional<Session>& mpi_session() {
+  static std::optional<Session> session;
+  return session;
+}
 #else
 struct Session {};
 #endif
@@ -65,9 +104,7 @@ struct Session {};
 checker::SweepCheckpoint read_resume(const std::string& path, std::span<const checker::Property* const> properties,
                                      const checker::SweepOptions& options, const std::vector<std::string>& specs) {
   const std::string source = "--resume " + path;
-  std::ifstream in(path);
-  if (!in) throw InputError(source + ": cannot read the file");
-  checker::ReadReport read = checker::read_report(in, source);
+  checker::ReadReport read = checker::read_report_text(read_json_text("--resume", path), source);
   std::vector<std::string> differences =
       checker::settings_differences(read.report, checker::empty_report(properties, options), read.specs, specs,
                                     "the checkpoint", "this run");
@@ -85,6 +122,16 @@ checker::SweepCheckpoint read_resume(const std::string& path, std::span<const ch
 checker::SweepReport run_here(const std::vector<std::string>& specs, std::span<const checker::Property* const> properties,
                               const std::vector<checker::ClaimLabel>& labels, checker::SweepOptions options,
                               const LongRunOptions& o, [[maybe_unused]] const Session* session, bool writer = true) {
+  const std::string checkpoint = writer ? (o.checkpoint.empty() ? o.resume : o.checkpoint) : std::string();
+  if (writer) {
+    // Every output is checked before the work whose results it would hold.
+    std::vector<std::pair<std::string, std::string>> outputs = o.outputs;
+    outputs.emplace_back(o.checkpoint.empty() ? "--resume" : "--checkpoint", checkpoint);
+    outputs.emplace_back("--write-baseline", o.write_baseline);
+    for (const auto& [option, path] : outputs)
+      if (!path.empty()) check_output(option, path);
+    check_distinct_outputs(outputs);
+  }
   std::optional<checker::SweepCheckpoint> resumed;
   if (!o.resume.empty()) {
     resumed = read_resume(o.resume, properties, options, specs);
@@ -92,7 +139,6 @@ checker::SweepReport run_here(const std::vector<std::string>& specs, std::span<c
     if (writer)
       std::cerr << fmt::format("verify: resuming {}: {} instances done\n", o.resume, resumed->finished.instances);
   }
-  const std::string checkpoint = writer ? (o.checkpoint.empty() ? o.resume : o.checkpoint) : std::string();
   if (!checkpoint.empty()) {
     auto write = [checkpoint, labels, specs](const checker::SweepCheckpoint& c) {
       const nlohmann::json j = checker::checkpoint_json(c, labels, specs);
@@ -102,29 +148,54 @@ checker::SweepReport run_here(const std::vector<std::string>& specs, std::span<c
     // search, and a run killed at any time leaves a checkpoint to resume.
     write(resumed ? *resumed : checker::SweepCheckpoint{checker::empty_report(properties, options), {}});
     options.checkpoint = write;
-    options.checkpoint_interval = std::chrono::duration<double>(o.checkpoint_interval);
+    options.checkpoint_interval = std::chrono::duration<double>(parse_seconds("--checkpoint-interval", o.checkpoint_interval));
   }
 
   std::optional<ProgressLine> progress;
   const bool terminal = isatty(STDERR_FILENO) != 0;
   if (writer && (o.progress || terminal)) {
-    progress.emplace("verify", "instances", "states",
-                     shard_instance_count(specs, options.shard_index, options.shard_count),
-                     resumed ? resumed->finished.instances : 0, terminal);
-    options.progress = [&progress](std::uint64_t instances, std::uint64_t states) {
-      progress->update(instances, states);
+    // The time left by states, class by class (checker/estimate.hpp).
+    std::optional<std::vector<checker::InstanceClass>> classes =
+        shard_instance_classes(specs, options.shard_index, options.shard_count);
+    std::optional<std::uint64_t> total;
+    if (classes) {
+      total = 0;
+      for (const checker::InstanceClass& c : *classes) *total += c.count;
+    }
+    progress.emplace("verify", "instances", "states", total, resumed ? resumed->finished.instances : 0, terminal);
+    if (classes) {
+      checker::SweepEstimate estimate(*classes);
+      if (resumed) {
+        // Each instance of a class has a search in every row of the class
+        // that applies to all (the most instances); their states add up.
+        std::map<std::pair<std::string, std::size_t>, std::pair<std::uint64_t, std::uint64_t>> done;
+        for (const auto& [key, row] : resumed->finished.rows) {
+          auto& [instances, states] = done[{key.family, key.size}];
+          instances = std::max(instances, row.instances);
+          states += row.states;
+        }
+        for (const auto& [key, counts] : done) estimate.add(key.first, key.second, counts.first, counts.second);
+      }
+      progress->set_estimate(std::move(estimate));
+    }
+    options.progress = [&progress](const checker::SweepProgress& p) {
+      progress->update(p.instances, p.states);
+      progress->finished(p.family, p.size, p.instance_states);
     };
   }
 #ifdef MRDFS_HAVE_MPI
   if (session != nullptr)
-    options.coordinate = checker::mpi::coordinator(*session, labels, specs, [&progress](std::uint64_t bytes) {
-      if (progress) progress->set_other_memory(bytes);
-    });
+    options.coordinate = checker::mpi::coordinator(
+        *session, labels, specs, [&progress](std::uint64_t bytes) { if (progress) progress->set_other_memory(bytes); },
+        std::chrono::duration<double>(parse_seconds("--rank-timeout", o.rank_timeout)));
 #endif
 
   checker::InstanceFeed feed = instance_feed(specs);
   checker::SweepReport report = checker::sweep(feed, properties, options);
   if (progress) progress->finish();
+  // A sweep cut short says how much of it was reached.
+  if (!report.all_instances_reached)
+    report.sweep_instances = shard_instance_count(specs, options.shard_index, options.shard_count);
   if (!checkpoint.empty() && !report.complete)
     std::cerr << fmt::format("verify: the finished instances are in {}; continue with the same command and "
                              "--resume {}\n",
@@ -138,8 +209,10 @@ std::optional<checker::SweepReport> run_long_sweep(const std::vector<std::string
                                                    std::span<const checker::Property* const> properties,
                                                    const std::vector<checker::ClaimLabel>& labels,
                                                    checker::SweepOptions options, const LongRunOptions& o) {
-  if (o.checkpoint_interval < 0)
-    throw InputError(fmt::format("--checkpoint-interval {}: expected seconds >= 0", o.checkpoint_interval));
+  // Refused before anything starts.
+  parse_seconds("--checkpoint-interval", o.checkpoint_interval);
+  const double rank_timeout = parse_seconds("--rank-timeout", o.rank_timeout);
+  if (rank_timeout == 0) throw InputError("--rank-timeout 0: expected seconds > 0, or inf");
   if (o.distribute != "instances" && o.distribute != "states")
     throw InputError(fmt::format("--distribute {}: expected 'instances' or 'states'", o.distribute));
   if (o.distribute == "states")
@@ -154,13 +227,14 @@ std::optional<checker::SweepReport> run_long_sweep(const std::vector<std::string
   // MPI is finalised when the program ends, after rank 0 has written its
   // report: under mpirun a signal is followed by SIGKILL a second later, and
   // MPI_Finalize waits for every rank.
-  static std::optional<Session> session;
+  std::optional<Session>& session = mpi_session();
   if (checker::mpi::launched() && !session) session.emplace();
   if (session && session->size() > 1) {
     options.ranks = static_cast<std::size_t>(session->size());
     try {
       if (o.distribute == "states") {
-        const std::unique_ptr<checker::Exchange> exchange = checker::mpi::layer_exchange(*session);
+        const std::unique_ptr<checker::Exchange> exchange =
+            checker::mpi::layer_exchange(*session, std::chrono::duration<double>(rank_timeout));
         options.exchange = exchange.get();
         if (session->rank() != 0) {
           run_here(specs, properties, labels, options, o, nullptr, false);
@@ -177,6 +251,12 @@ std::optional<checker::SweepReport> run_long_sweep(const std::vector<std::string
       // The other ranks would wait for this one forever: end them all.
       std::cerr << "mrdfs: error: " << e.what() << '\n' << std::flush;
       session->abort(2);
+    } catch (const checker::mpi::RankLost& e) {
+      // The searches split between the ranks cannot go on without one:
+      // incomplete, with the last checkpoint to resume from.
+      std::cerr << "mrdfs: " << e.what() << "; no report is written (resume from the last --checkpoint)\n"
+                << std::flush;
+      session->abort(3);
     } catch (const std::exception& e) {
       std::cerr << "mrdfs: internal error (please report it): " << e.what() << '\n' << std::flush;
       session->abort(4);
@@ -184,6 +264,12 @@ std::optional<checker::SweepReport> run_long_sweep(const std::vector<std::string
   }
 #endif
   return run_here(specs, properties, labels, options, o, nullptr);
+}
+
+void end_long_sweep([[maybe_unused]] int exit_code) {
+#ifdef MRDFS_HAVE_MPI
+  if (const std::optional<Session>& session = mpi_session()) session->end(exit_code);
+#endif
 }
 
 void write_baseline(const std::string& path, const checker::SweepReport& report, nlohmann::json j) {

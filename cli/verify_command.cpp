@@ -47,11 +47,11 @@ struct VerifyOptions {
   std::string robots = "1..3";
   std::string variants = "canonical";
   std::string claims = "all";
-  std::size_t jobs = 0;
+  std::string jobs = "0";
   std::string json_out;
   std::string reductions = "robot-symmetry,automorphisms,partial-order";
-  std::uint64_t max_states = 0;
-  double time_limit = 0;
+  std::string max_states = "0";
+  std::string time_limit = "0";
   std::string counterexamples_dir;
   std::string shard = "0/1";
   std::string junit_out;
@@ -64,9 +64,9 @@ struct VerifyOptions {
 // Reads the rows of a JSON report written by --json, or throws InputError
 // naming the file, where in it and what was wrong.
 std::map<checker::RowKey, checker::Row> read_baseline(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("--baseline " + path + ": cannot read the file");
-  return checker::read_report(in, "--baseline " + path, checker::ReportParts::rows).report.rows;
+  return checker::read_report_text(read_json_text("--baseline", path), "--baseline " + path,
+                                   checker::ReportParts::rows)
+      .report.rows;
 }
 
 // Writes one counterexample as DIR/<claim>.trace.jsonl (trace format v1 for
@@ -126,16 +126,19 @@ void run_verify(const VerifyOptions& o) {
                                    rules.variant_name(), o.robots, rules.crash, rules.crash + 1));
   }
   std::optional<checker::Reductions> reductions = checker::parse_reductions(o.reductions);
-  if (!reductions) {
+  // An empty list, or an empty name in one, is a slip, not "none".
+  const bool empty_name = o.reductions.empty() || o.reductions.front() == ',' || o.reductions.back() == ',' ||
+                          o.reductions.find(",,") != std::string::npos;
+  if (!reductions || empty_name) {
     std::string names;
     for (std::string_view n : checker::reduction_names()) names += (names.empty() ? "" : ", ") + std::string(n);
-    throw InputError(fmt::format("--reductions {}: expected 'none' or a comma-separated list of {}", o.reductions,
+    throw InputError(fmt::format("--reductions '{}': expected 'none' or a comma-separated list of {}", o.reductions,
                                  names));
   }
   options.reductions = *reductions;
-  options.max_states = o.max_states;
+  options.max_states = parse_count("--max-states", o.max_states);
   options.deadline = deadline_after(o.time_limit);
-  options.jobs = o.jobs != 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  options.jobs = parse_jobs(o.jobs);
   {
     std::size_t slash = o.shard.find('/');
     if (slash == std::string::npos) throw InputError("--shard " + o.shard + ": expected i/N with 0 <= i < N");
@@ -151,7 +154,9 @@ void run_verify(const VerifyOptions& o) {
 
   // Signals, checkpoints, progress and MPI ranks (sweep_runner.hpp); only one
   // process goes on to write the report.
-  std::optional<checker::SweepReport> ran = run_long_sweep(specs, props, labels, options, o.long_run);
+  LongRunOptions long_run = o.long_run;
+  long_run.outputs = {{"--json", o.json_out}, {"--junit", o.junit_out}, {"--html", o.html_out}};
+  std::optional<checker::SweepReport> ran = run_long_sweep(specs, props, labels, options, long_run);
   if (!ran) throw CommandResult{0};
   const checker::SweepReport& report = *ran;
 
@@ -185,13 +190,17 @@ void run_verify(const VerifyOptions& o) {
     if (!o.counterexamples_dir.empty())
       write_counterexample(o.counterexamples_dir, t.id, *t.smallest);
   }
-  // With a baseline, its findings are known: only a difference fails the run.
-  if (baseline ? baseline_differs : any_fails) throw CommandResult{1};
-  if (!report.complete) {
+  // With a baseline, its findings are known: only a difference fails the
+  // run. A counterexample outranks incomplete: it stands however the run ended.
+  int code = 0;
+  if (!report.complete)
     std::cout << "incomplete: stopped by " << report.stopped_by << "; the verdicts above cover what was searched\n";
-    throw CommandResult{3};
-  }
-  throw CommandResult{0};
+  if (baseline ? baseline_differs : any_fails)
+    code = 1;
+  else if (!report.complete)
+    code = 3;
+  end_long_sweep(code);
+  throw CommandResult{code};
 }
 
 }  // namespace
@@ -210,12 +219,12 @@ void register_verify(CLI::App& app) {
   cmd->add_option("--robots", o->robots, "Robot counts: K, A..B or a comma-separated list")->capture_default_str();
   cmd->add_option("--variant", o->variants, variant_help_text)->capture_default_str();
   cmd->add_option("--claims", o->claims, claim_help)->capture_default_str();
-  cmd->add_option("--jobs", o->jobs, "Worker threads (default: the number of cores)");
+  cmd->add_option("--jobs", o->jobs, fmt::format("Worker threads, 1 to {} (default 0: one per core)", checker::kMaxJobs));
   cmd->add_option("--json", o->json_out, "Write the JSON report (docs/report-format.md) to this file");
   cmd->add_option("--reductions", o->reductions, "Reductions: 'none' or a comma-separated list of robot-symmetry, automorphisms, partial-order (async only; "
                   "execution counts are then not counted)")->capture_default_str();
   cmd->add_option("--max-states", o->max_states, "Stop a search after this many states (0: no limit)");
-  cmd->add_option("--time-limit", o->time_limit, "Stop the sweep after this many seconds (0: no limit)");
+  cmd->add_option("--time-limit", o->time_limit, "Stop the sweep after this many seconds (0 or inf: no limit)");
   cmd->add_option("--counterexamples", o->counterexamples_dir,
                   "Write each failing claim's smallest counterexample into this directory: CLAIM.trace.jsonl\n"
                   "(replay it with mrdfs replay) and CLAIM.dot, the violating world drawn (dot -Tsvg)");

@@ -6,6 +6,7 @@
 //                result {position, memory, report}  (one instance's report,
 //                        as report_json writes it; asks for one more instance)
 //                error {message, input}
+//                heartbeat {}  (nothing else sent for kHeartbeatInterval)
 //   0 -> worker: work {position, family, size, name, graph}
 //                no-work {}  (nothing more will come)
 //                stop {}     (stop the searches in progress)
@@ -13,7 +14,9 @@
 // completes), so that two ranks sending large messages to each other at once
 // cannot block each other; both sides poll with MPI_Iprobe and sleep briefly
 // when idle, since OpenMPI's blocking receive spins and would take a core
-// from the searches on a machine shared by ranks.
+// from the searches on a machine shared by ranks. MPI errors are returned,
+// not fatal (a send to a rank that died must not end rank 0 before it
+// writes its report): a failed send counts as done.
 #include "mrdfs/checker/distributed.hpp"
 
 #include <mpi.h>
@@ -22,6 +25,7 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <cstdio>
 #include <cstdlib>
 #include <deque>
 #include <exception>
@@ -39,7 +43,9 @@ using nlohmann::json;
 
 namespace {
 
-enum Tag : int { kRequest = 1, kWork, kNoWork, kResult, kError, kStop };
+enum Tag : int { kRequest = 1, kWork, kNoWork, kResult, kError, kStop, kHeartbeat };
+
+using Clock = std::chrono::steady_clock;
 
 // Waits between polls while nothing arrives: from 50 us, doubling up to 2 ms,
 // and back to 50 us as soon as something does. Each rank keeps instances in
@@ -64,6 +70,7 @@ class Outbox {
 
   void send(const json& message, int to, int tag) {
     Pending& p = pending_.emplace_back();
+    p.to = to;
     p.bytes = json::to_cbor(message);
     MRDFS_INVARIANT(p.bytes.size() <= static_cast<std::size_t>(std::numeric_limits<int>::max()),
                     "an MPI message above 2 GiB");
@@ -82,9 +89,20 @@ class Outbox {
     for (Pending& p : pending_) MPI_Wait(&p.request, MPI_STATUS_IGNORE);
     pending_.clear();
   }
+  // Stops waiting for the messages to a rank that no longer answers: they
+  // may never complete, so their buffers are kept for the rest of the run.
+  void abandon(int rank) {
+    static std::list<Pending> kept;
+    for (auto it = pending_.begin(); it != pending_.end();) {
+      const auto next = std::next(it);
+      if (it->to == rank) kept.splice(kept.end(), pending_, it);
+      it = next;
+    }
+  }
 
  private:
   struct Pending {
+    int to = 0;
     std::vector<std::uint8_t> bytes;
     MPI_Request request{};
   };
@@ -141,6 +159,7 @@ Session::Session() {
   MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
   if (provided < MPI_THREAD_FUNNELED) {
     std::fprintf(stderr, "mrdfs: error: this MPI does not let worker threads run beside MPI (MPI_THREAD_FUNNELED)\n");
     MPI_Abort(MPI_COMM_WORLD, 2);
@@ -154,23 +173,48 @@ void Session::abort(int code) const {
   std::abort();  // MPI_Abort does not return
 }
 
+void Session::end(int code) const {
+  if (!lost_) return;
+  std::fflush(stdout);
+  std::fflush(stderr);
+  abort(code);
+}
+
 namespace {
 
-// Waits for MPI requests by polling (Idle, above).
-void wait_polling(std::vector<MPI_Request>& requests) {
+// Waits for MPI requests by polling (Idle, above); throws RankLost after
+// `timeout`, naming the ranks of the requests still open (`ranks`, parallel
+// to the requests; empty for a collective, which names none).
+void wait_polling(std::vector<MPI_Request>& requests, std::chrono::duration<double> timeout,
+                  const std::vector<std::size_t>& ranks = {}) {
   Idle idle;
+  const Clock::time_point start = Clock::now();
   while (true) {
     int done = 0;
     MPI_Testall(static_cast<int>(requests.size()), requests.data(), &done, MPI_STATUSES_IGNORE);
     if (done) return;
+    if (Clock::now() - start > timeout) {
+      std::string open;
+      for (std::size_t i = 0; i < requests.size() && i < ranks.size(); ++i) {
+        int complete = 0;
+        MPI_Test(&requests[i], &complete, MPI_STATUS_IGNORE);
+        if (!complete && open.find(fmt::format(" {},", ranks[i])) == std::string::npos)
+          open += fmt::format(" {},", ranks[i]);
+      }
+      if (!open.empty()) open = " (still to answer: rank" + open.substr(0, open.size() - 1) + ")";
+      throw RankLost(fmt::format("no answer from the other ranks in a layer exchange for {:.0f} s{}: a rank "
+                                 "stopped, hung, or its node was lost (--rank-timeout)",
+                                 timeout.count(), open));
+    }
     idle.wait();
   }
 }
 
 class LayerExchange final : public Exchange {
  public:
-  explicit LayerExchange(const Session& session)
-      : rank_(static_cast<std::size_t>(session.rank())), ranks_(static_cast<std::size_t>(session.size())) {
+  LayerExchange(const Session& session, std::chrono::duration<double> timeout)
+      : rank_(static_cast<std::size_t>(session.rank())), ranks_(static_cast<std::size_t>(session.size())),
+        timeout_(timeout) {
     MPI_Comm_dup(MPI_COMM_WORLD, &comm_);
   }
   ~LayerExchange() override { MPI_Comm_free(&comm_); }
@@ -183,23 +227,28 @@ class LayerExchange final : public Exchange {
     for (std::size_t r = 0; r < ranks_; ++r) send[r] = r == rank_ ? 0 : outgoing[r].size();
     std::vector<MPI_Request> requests(1);
     MPI_Ialltoall(send.data(), 1, MPI_UINT64_T, receive.data(), 1, MPI_UINT64_T, comm_, &requests[0]);
-    wait_polling(requests);
+    wait_polling(requests, timeout_);
     std::vector<Bytes> incoming(ranks_);
     incoming[rank_] = std::move(outgoing[rank_]);
     requests.clear();
+    std::vector<std::size_t> peers;  // the rank of each request
     // Messages of at most kPiece bytes; those between two ranks arrive in order.
     constexpr std::uint64_t kPiece = std::uint64_t{1} << 30;
     for (std::size_t r = 0; r < ranks_; ++r) {
       if (r == rank_) continue;
       incoming[r].resize(receive[r]);
-      for (std::uint64_t at = 0; at < receive[r]; at += kPiece)
+      for (std::uint64_t at = 0; at < receive[r]; at += kPiece) {
         MPI_Irecv(incoming[r].data() + at, static_cast<int>(std::min(kPiece, receive[r] - at)), MPI_BYTE,
                   static_cast<int>(r), 0, comm_, &requests.emplace_back());
-      for (std::uint64_t at = 0; at < send[r]; at += kPiece)
+        peers.push_back(r);
+      }
+      for (std::uint64_t at = 0; at < send[r]; at += kPiece) {
         MPI_Isend(outgoing[r].data() + at, static_cast<int>(std::min(kPiece, send[r] - at)), MPI_BYTE,
                   static_cast<int>(r), 0, comm_, &requests.emplace_back());
+        peers.push_back(r);
+      }
     }
-    wait_polling(requests);
+    wait_polling(requests, timeout_, peers);
     return incoming;
   }
 
@@ -209,7 +258,7 @@ class LayerExchange final : public Exchange {
     std::vector<int> sizes(ranks_), starts(ranks_);
     std::vector<MPI_Request> requests(1);
     MPI_Iallgather(&size, 1, MPI_INT, sizes.data(), 1, MPI_INT, comm_, &requests[0]);
-    wait_polling(requests);
+    wait_polling(requests, timeout_);
     std::size_t total = 0;
     for (std::size_t r = 0; r < ranks_; ++r) {
       starts[r] = static_cast<int>(total);
@@ -219,7 +268,7 @@ class LayerExchange final : public Exchange {
     Bytes all(total);
     MPI_Iallgatherv(mine.data(), size, MPI_BYTE, all.data(), sizes.data(), starts.data(), MPI_BYTE, comm_,
                     &requests[0]);
-    wait_polling(requests);
+    wait_polling(requests, timeout_);
     std::vector<Bytes> out(ranks_);
     for (std::size_t r = 0; r < ranks_; ++r)
       out[r].assign(all.begin() + starts[r], all.begin() + starts[r] + sizes[r]);
@@ -228,31 +277,39 @@ class LayerExchange final : public Exchange {
 
  private:
   std::size_t rank_, ranks_;
+  std::chrono::duration<double> timeout_;
   MPI_Comm comm_{};
 };
 
 }  // namespace
 
-std::unique_ptr<Exchange> layer_exchange(const Session& session) { return std::make_unique<LayerExchange>(session); }
+std::unique_ptr<Exchange> layer_exchange(const Session& session, std::chrono::duration<double> rank_timeout) {
+  return std::make_unique<LayerExchange>(session, rank_timeout);
+}
 
 std::function<void(SweepDispatch&)> coordinator(const Session& session, std::vector<ClaimLabel> labels,
                                                 std::vector<std::string> specs,
-                                                std::function<void(std::uint64_t)> memory) {
-  const int size = session.size();
-  return [size, labels = std::move(labels), specs = std::move(specs), memory = std::move(memory)](SweepDispatch& d) {
+                                                std::function<void(std::uint64_t)> memory,
+                                                std::chrono::duration<double> rank_timeout) {
+  return [&session, labels = std::move(labels), specs = std::move(specs), memory = std::move(memory),
+          rank_timeout](SweepDispatch& d) {
+    const int size = session.size();
     struct Worker {
       std::uint64_t outstanding = 0;  // instances sent, reports not yet back
       bool told_done = false;
+      bool lost = false;              // silent too long: given up
       std::uint64_t memory = 0;
+      Clock::time_point heard;        // when it last sent anything
     };
     std::vector<Worker> workers(static_cast<std::size_t>(size));
+    for (Worker& w : workers) w.heard = Clock::now();
     Outbox outbox;
     Idle idle;
     bool stop_sent = false;
     // Hands `to` one more instance, or tells it there are none.
     auto hand = [&](int to) {
       Worker& w = workers[static_cast<std::size_t>(to)];
-      if (w.told_done) return;
+      if (w.told_done || w.lost) return;
       SweepInstance instance;
       std::uint64_t position = 0;
       if (d.take(instance, position)) {
@@ -263,18 +320,40 @@ std::function<void(SweepDispatch&)> coordinator(const Session& session, std::vec
         w.told_done = true;
       }
     };
+    auto owes = [](const Worker& w) { return !w.lost && (!w.told_done || w.outstanding > 0); };
     auto finished = [&] {
-      for (int r = 1; r < size; ++r) {
-        const Worker& w = workers[static_cast<std::size_t>(r)];
-        if (!w.told_done || w.outstanding > 0) return false;
-      }
+      for (int r = 1; r < size; ++r)
+        if (owes(workers[static_cast<std::size_t>(r)])) return false;
       return true;
+    };
+    // Gives up on a rank that holds instances and has been silent too long
+    // (distributed.hpp): once stopping, a live rank answers at once.
+    auto give_up_on_silent = [&] {
+      const Clock::time_point now = Clock::now();
+      const std::chrono::duration<double> patience =
+          stop_sent ? std::min<std::chrono::duration<double>>(rank_timeout, kStopPatience) : rank_timeout;
+      for (int r = 1; r < size; ++r) {
+        Worker& w = workers[static_cast<std::size_t>(r)];
+        if (!owes(w) || now - w.heard <= patience) continue;
+        w.lost = true;
+        session.mark_lost();
+        outbox.abandon(r);
+        std::fprintf(stderr,
+                     "mrdfs: rank %d has not answered for %.0f s (stopped, hung, or its node was lost): the %llu "
+                     "instance%s it holds %s left out of the report, and the sweep stops\n",
+                     r, std::chrono::duration<double>(now - w.heard).count(),
+                     static_cast<unsigned long long>(w.outstanding), w.outstanding == 1 ? "" : "s",
+                     w.outstanding == 1 ? "is" : "are");
+        d.abandon("rank-lost");
+      }
     };
     while (!finished()) {
       if (!stop_sent && d.stopping()) {
-        for (int r = 1; r < size; ++r) outbox.send(json::object(), r, kStop);
+        for (int r = 1; r < size; ++r)
+          if (!workers[static_cast<std::size_t>(r)].lost) outbox.send(json::object(), r, kStop);
         stop_sent = true;
       }
+      give_up_on_silent();
       MPI_Status status;
       std::optional<json> m = poll(status);
       if (!m) {
@@ -285,6 +364,8 @@ std::function<void(SweepDispatch&)> coordinator(const Session& session, std::vec
       idle.reset();
       const int from = status.MPI_SOURCE;
       Worker& w = workers[static_cast<std::size_t>(from)];
+      if (w.lost) continue;  // too late: its instances are counted as not reached
+      w.heard = Clock::now();
       switch (status.MPI_TAG) {
         case kRequest:
           for (std::uint64_t i = 0, n = m->at("count").get<std::uint64_t>(); i < n; ++i) hand(from);
@@ -302,12 +383,21 @@ std::function<void(SweepDispatch&)> coordinator(const Session& session, std::vec
           hand(from);
           break;
         }
+        case kHeartbeat: break;
         case kError: {
           const std::string message = fmt::format("rank {}: {}", from, m->at("message").get<std::string>());
           if (m->at("input").get<bool>()) throw InputError(message);
           throw std::runtime_error(message);
         }
         default: MRDFS_UNREACHABLE("a message of unknown kind reached rank 0");
+      }
+    }
+    // The ranks that answered are told there is no more; the lost ones are not waited for.
+    for (int r = 1; r < size; ++r) {
+      Worker& w = workers[static_cast<std::size_t>(r)];
+      if (!w.lost && !w.told_done) {
+        outbox.send(json::object(), r, kNoWork);
+        w.told_done = true;
       }
     }
     outbox.wait_all();
@@ -362,10 +452,15 @@ void serve(const Session& session, std::span<const Property* const> properties, 
   Outbox outbox;
   Idle idle;
   outbox.send({{"count", 2 * jobs}}, 0, kRequest);
+  Clock::time_point sent = Clock::now();  // the last message to rank 0
   std::uint64_t in_flight = 0;
   bool no_more = false;
   while (!(no_more && in_flight == 0)) {
     bool busy = false;
+    if (Clock::now() - sent >= kHeartbeatInterval) {
+      outbox.send(json::object(), 0, kHeartbeat);
+      sent = Clock::now();
+    }
     if (options.stop && options.stop->load()) stop = true;
     MPI_Status status;
     if (std::optional<json> m = poll(status)) {
@@ -394,6 +489,7 @@ void serve(const Session& session, std::span<const Property* const> properties, 
     for (auto& [tag, message] : ready) {
       if (tag == kResult) message["memory"] = memory ? memory() : 0;
       outbox.send(message, 0, tag);
+      sent = Clock::now();
       --in_flight;
       busy = true;
     }

@@ -62,7 +62,7 @@ void print_claims_table(std::ostream& out, const SweepReport& report, const std:
   for (std::size_t c = 0; c < report.claims.size(); ++c) {
     const ClaimTotals& t = report.claims[c];
     cells.push_back({t.id, std::string(labels.at(c).scope), std::to_string(t.instances), to_string(t.executions),
-                     std::string(verdict_name(t.verdict())),
+                     claim_verdict_text(report, t),
                      t.smallest ? counterexample_summary(*t.smallest) : std::string("-")});
   }
   print_cells(out, cells, {2, 3});
@@ -93,11 +93,24 @@ std::string xml_escape(std::string_view text) {
   return out;
 }
 
+namespace {
+
+// Returns why a claim's verdict is unknown, for JUnit's skipped message.
+std::string unknown_reason(const SweepReport& report, const ClaimTotals& t) {
+  const std::string stopped = report.stopped_by.empty() ? std::string() : " (stopped by " + report.stopped_by + ")";
+  if (t.verdict() != Verdict::unknown)
+    return fmt::format("incomplete{}: {}, the rest not searched", stopped, reached_verdict_text(report, t));
+  return fmt::format("incomplete{}: undecided on {} of {} searches", stopped, t.unknown, t.instances);
+}
+
+}  // namespace
+
 void write_junit(std::ostream& out, const SweepReport& report, const std::vector<ClaimLabel>& labels) {
   std::size_t failures = 0, skipped = 0;
   for (const ClaimTotals& t : report.claims) {
-    if (t.verdict() == Verdict::fails) ++failures;
-    if (t.verdict() == Verdict::not_applicable || t.verdict() == Verdict::unknown) ++skipped;
+    const Verdict verdict = claim_verdict(report, t);
+    if (verdict == Verdict::fails) ++failures;
+    if (verdict == Verdict::not_applicable || verdict == Verdict::unknown) ++skipped;
   }
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   out << fmt::format("<testsuites><testsuite name=\"mrdfs verify\" tests=\"{}\" failures=\"{}\" skipped=\"{}\" "
@@ -107,14 +120,19 @@ void write_junit(std::ostream& out, const SweepReport& report, const std::vector
     const ClaimTotals& t = report.claims[c];
     out << fmt::format("  <testcase classname=\"claims.{}\" name=\"{}\">", xml_escape(labels.at(c).scope),
                        xml_escape(t.id));
-    switch (t.verdict()) {
+    switch (claim_verdict(report, t)) {
       case Verdict::fails:
-        out << fmt::format("<failure message=\"{}\">{}</failure>",
-                           xml_escape(counterexample_summary(*t.smallest)),
-                           xml_escape(t.smallest->counterexample.explanation));
+        // An existential claim fails with no witness, and so no counterexample.
+        if (t.smallest)
+          out << fmt::format("<failure message=\"{}\">{}</failure>", xml_escape(counterexample_summary(*t.smallest)),
+                             xml_escape(t.smallest->counterexample.explanation));
+        else
+          out << "<failure message=\"no run confirms the claim\"/>";
         break;
       case Verdict::not_applicable: out << "<skipped message=\"not applicable to any instance\"/>"; break;
-      case Verdict::unknown: out << "<skipped message=\"incomplete: a limit was hit\"/>"; break;
+      case Verdict::unknown:
+        out << fmt::format("<skipped message=\"{}\"/>", xml_escape(unknown_reason(report, t)));
+        break;
       case Verdict::holds: break;
     }
     out << "</testcase>\n";
@@ -261,6 +279,11 @@ nlohmann::json report_json(const SweepReport& report, const std::vector<ClaimLab
   j["shard"] = fmt::format("{}/{}", report.shard_index, report.shard_count);
   j["complete"] = report.complete;
   if (!report.complete) j["stopped_by"] = report.stopped_by;
+  // Written only for a sweep cut short, so that complete reports keep their bytes.
+  if (!report.all_instances_reached) {
+    j["all_instances_reached"] = false;
+    if (report.sweep_instances) j["sweep_instances"] = *report.sweep_instances;
+  }
   j["instances"] = report.instances;
   j["searches"] = report.searches;
   j["executions"] = to_string(report.executions);
@@ -276,7 +299,10 @@ nlohmann::json report_json(const SweepReport& report, const std::vector<ClaimLab
     cj["id"] = t.id;
     cj["scope"] = std::string(labels.at(c).scope);
     cj["statement"] = std::string(labels.at(c).statement);
-    cj["verdict"] = std::string(verdict_name(t.verdict()));
+    cj["verdict"] = std::string(verdict_name(claim_verdict(report, t)));
+    // What the searches made found, where the instances not reached leave
+    // the claim unknown.
+    if (claim_verdict(report, t) != t.verdict()) cj["verdict_on_reached"] = std::string(verdict_name(t.verdict()));
     // An existential claim (some run ...) holds where a witness was found;
     // its smallest counterexample is then the smallest witness.
     if (t.quantifier == Quantifier::existential) cj["quantifier"] = "existential";

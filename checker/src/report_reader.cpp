@@ -43,6 +43,26 @@ std::string child(const std::string& path, std::string_view key) {
 
 std::string child(const std::string& path, std::size_t index) { return path + "/" + std::to_string(index); }
 
+// Appends j as compact JSON to `out` until `out` holds `limit` characters;
+// the depth it goes to is bounded by `limit` too (each level adds one).
+void preview(const json& j, std::string& out, std::size_t limit) {
+  if (out.size() >= limit) return;
+  if (!j.is_structured()) {
+    out += j.dump(-1, ' ', true, json::error_handler_t::replace);
+    return;
+  }
+  const bool object = j.is_object();
+  out += object ? '{' : '[';
+  bool first = true;
+  for (auto it = j.begin(); it != j.end() && out.size() < limit; ++it) {
+    if (!first) out += ',';
+    first = false;
+    if (object) out += json(it.key()).dump(-1, ' ', true, json::error_handler_t::replace) + ":";
+    preview(*it, out, limit);
+  }
+  out += object ? '}' : ']';
+}
+
 // Reading with messages that name the file and the JSON path.
 class Reader {
  public:
@@ -171,9 +191,12 @@ class Reader {
     return Graph::from_edges(n, std::move(edges), static_cast<Vertex>(root), fmt::format("{}: at {}", file_, path));
   }
 
-  // Returns a description of what j is, for messages.
+  // Returns a description of what j is, for messages: its type and its
+  // first 40 characters, never more (a value nested 10^5 deep is not
+  // written out to be cut: dump() recurses as deep as the value goes).
   static std::string kind(const json& j) {
-    std::string text = j.dump(-1, ' ', true, json::error_handler_t::replace);
+    std::string text;
+    preview(j, text, 41);
     if (text.size() > 40) text = text.substr(0, 37) + "...";
     return std::string(j.type_name()) + " " + text;
   }
@@ -318,7 +341,20 @@ class ReportReader {
     } else if (j_.contains("stopped_by")) {
       r_.fail("/stopped_by", "a complete report names no limit");
     }
+    if (j_.contains("all_instances_reached")) {
+      if (r_.boolean_field(j_, "", "all_instances_reached"))
+        r_.fail("/all_instances_reached", "expected false (the key is left out when every instance was reached)");
+      if (report.complete && !j_.contains("checkpoint"))
+        r_.fail("/all_instances_reached", "a complete report reached every instance");
+      report.all_instances_reached = false;
+      if (j_.contains("sweep_instances")) report.sweep_instances = r_.natural_field(j_, "", "sweep_instances");
+    } else if (j_.contains("sweep_instances")) {
+      r_.fail("/sweep_instances", "only a report with \"all_instances_reached\": false counts the sweep's instances");
+    }
     report.instances = r_.natural_field(j_, "", "instances");
+    if (report.sweep_instances && *report.sweep_instances < report.instances)
+      r_.fail("/sweep_instances", fmt::format("{} is fewer than the {} instances taken", *report.sweep_instances,
+                                              report.instances));
     report.searches = r_.natural_field(j_, "", "searches");
     report.executions = r_.count_field(j_, "", "executions");
     report.states = r_.natural_field(j_, "", "states");
@@ -359,10 +395,22 @@ class ReportReader {
         r_.fail(path, fmt::format("holds + fails + unknown = {} + {} + {}, but instances = {}", t.holds, t.fails,
                                   t.unknown, t.instances));
       const std::string verdict = r_.string_field(cj, path, "verdict", "a verdict");
-      if (verdict != verdict_name(t.verdict()))
-        r_.fail(child(path, "verdict"), fmt::format("\"{}\" does not follow from holds {}, fails {}, unknown {} "
-                                                    "(expected \"{}\")",
-                                                    verdict, t.holds, t.fails, t.unknown, verdict_name(t.verdict())));
+      const Verdict expected = claim_verdict(out_.report, t);
+      if (verdict != verdict_name(expected))
+        r_.fail(child(path, "verdict"),
+                fmt::format("\"{}\" does not follow from holds {}, fails {}, unknown {}{} (expected \"{}\")", verdict,
+                            t.holds, t.fails, t.unknown,
+                            out_.report.all_instances_reached ? "" : " on a sweep that did not reach every instance",
+                            verdict_name(expected)));
+      if (expected != t.verdict()) {
+        const std::string on_reached = r_.string_field(cj, path, "verdict_on_reached", "the verdict on the instances reached");
+        if (on_reached != verdict_name(t.verdict()))
+          r_.fail(child(path, "verdict_on_reached"),
+                  fmt::format("\"{}\" does not follow from holds {}, fails {}, unknown {} (expected \"{}\")",
+                              on_reached, t.holds, t.fails, t.unknown, verdict_name(t.verdict())));
+      } else if (cj.contains("verdict_on_reached")) {
+        r_.fail(child(path, "verdict_on_reached"), "expected only where it differs from \"verdict\"");
+      }
       const json& found = r_.field(cj, path, "smallest_counterexample", "a counterexample or null");
       const std::string at = child(path, "smallest_counterexample");
       if (t.quantifier == Quantifier::universal && found.is_null() != (t.fails == 0))

@@ -142,13 +142,16 @@ class Sampler {
   bool take(std::shared_ptr<InstanceWork>& item, std::uint64_t& unit) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (stop_ || error_) return false;
+    // Stopped before the end: runs not drawn (SweepReport::all_instances_reached).
     if (options_.stop && options_.stop->load()) {
       mark_incomplete(result_.report, "interrupted");
+      result_.report.all_instances_reached = false;
       stop_ = true;
       return false;
     }
     if (options_.deadline && std::chrono::steady_clock::now() > *options_.deadline) {
       mark_incomplete(result_.report, "time-limit");
+      result_.report.all_instances_reached = false;
       stop_ = true;
       return false;
     }

@@ -5,6 +5,8 @@
 // at a time, so that a slow disk does not stall the workers.
 #include "mrdfs/checker/sweep.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <exception>
 #include <mutex>
@@ -29,6 +31,35 @@ Verdict ClaimTotals::verdict() const {
   if (unknown > 0) return Verdict::unknown;
   if (holds > 0) return Verdict::holds;
   return Verdict::not_applicable;
+}
+
+Verdict claim_verdict(const SweepReport& report, const ClaimTotals& totals) {
+  const Verdict searched = totals.verdict();
+  if (report.all_instances_reached) return searched;
+  // What an instance not reached could change: a claim that holds
+  // (universal) or has no witness yet (existential), or one that applied to
+  // no instance reached.
+  const bool overturnable = searched == Verdict::not_applicable ||
+                            (totals.quantifier == Quantifier::universal ? searched == Verdict::holds
+                                                                        : searched == Verdict::fails);
+  return overturnable ? Verdict::unknown : searched;
+}
+
+std::string reached_verdict_text(const SweepReport& report, const ClaimTotals& totals) {
+  const Verdict searched = totals.verdict();
+  const std::string found = searched == Verdict::holds             ? "holds on"
+                            : searched == Verdict::not_applicable ? "not applicable to"
+                            : searched == Verdict::fails          ? "no witness in"
+                                                                  : "unknown on";
+  if (report.sweep_instances)
+    return fmt::format("{} {} of {} instances", found, report.instances, *report.sweep_instances);
+  return fmt::format("{} the {} instances reached", found, report.instances);
+}
+
+std::string claim_verdict_text(const SweepReport& report, const ClaimTotals& totals) {
+  const Verdict verdict = claim_verdict(report, totals);
+  if (verdict == totals.verdict()) return std::string(verdict_name(verdict));
+  return "unknown (" + reached_verdict_text(report, totals) + ")";
 }
 
 namespace {
@@ -194,6 +225,7 @@ void merge_reports(SweepReport& total, const SweepReport& part) {
   total.executions += part.executions;
   total.states += part.states;
   total.seconds += part.seconds;
+  total.all_instances_reached = total.all_instances_reached && part.all_instances_reached;
   if (!part.complete) mark_incomplete(total, part.stopped_by);
 }
 
@@ -233,12 +265,11 @@ class Sweep final : public SweepDispatch {
       done_ = options.resume->done;
       restored_ = finished_.instances;
     }
-    last_checkpoint_ = std::chrono::steady_clock::now();
+    earlier_ = finished_.seconds;
+    start_ = last_checkpoint_ = std::chrono::steady_clock::now();
   }
 
   SweepReport run() {
-    const auto start = std::chrono::steady_clock::now();
-    const double earlier = finished_.seconds;  // of the runs resumed
     const std::size_t jobs = std::max<std::size_t>(1, options_.jobs);
     // One search per worker; a worker whose feed is empty helps the others'
     // large layers (pool.hpp). A coordinator of other processes runs on this
@@ -261,39 +292,32 @@ class Sweep final : public SweepDispatch {
     SweepReport report = std::move(finished_);
     for (const SweepReport& part : unfinished_) merge_reports(report, part);
     for (const std::string& why : stop_reasons_) mark_incomplete(report, why);
-    report.seconds = earlier + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    report.all_instances_reached = reached_all();
+    report.seconds = seconds();
     return report;
   }
 
   bool take(SweepInstance& instance, std::uint64_t& position) override {
     std::lock_guard<std::mutex> lock(mutex_);
-    while (true) {
-      if (stop_ || error_ || exhausted_) return false;
-      std::string why;
-      if (options_.stop && options_.stop->load())
-        why = "interrupted";
-      else if (options_.deadline && std::chrono::steady_clock::now() > *options_.deadline)
-        why = "time-limit";
-      // Ranks searching together stop together, for the reasons any of them has.
-      if (options_.exchange) {
-        bool any = false;
-        for (const Bytes& b :
-             options_.exchange->all_gather(std::span(reinterpret_cast<const std::uint8_t*>(why.data()), why.size())))
-          if (!b.empty()) any = true, stop(std::string(b.begin(), b.end()));
-        if (any) return false;
-      } else if (!why.empty()) {
-        return stop(why);
-      }
-      if (!feed_(instance)) {
-        exhausted_ = true;
-        return false;
-      }
-      const std::uint64_t p = next_position_++;
-      if (p % options_.shard_count != options_.shard_index) continue;
-      if (done_.contains(p / options_.shard_count)) continue;
-      position = p;
-      return true;
+    if (stop_ || error_ || exhausted_) return false;
+    std::string why;
+    if (options_.stop && options_.stop->load())
+      why = "interrupted";
+    else if (options_.deadline && std::chrono::steady_clock::now() > *options_.deadline)
+      why = "time-limit";
+    // Ranks searching together stop together, for the reasons any of them has.
+    if (options_.exchange) {
+      bool any = false;
+      for (const Bytes& b :
+           options_.exchange->all_gather(std::span(reinterpret_cast<const std::uint8_t*>(why.data()), why.size())))
+        if (!b.empty()) any = true, stop(std::string(b.begin(), b.end()));
+      if (any) return false;
+    } else if (!why.empty()) {
+      return stop(why);
     }
+    if (!next_to_search(instance, position)) return false;
+    ++taken_;
+    return true;
   }
 
   void finish(std::uint64_t position, SweepReport part) override {
@@ -302,6 +326,13 @@ class Sweep final : public SweepDispatch {
       std::lock_guard<std::mutex> lock(mutex_);
       states_ += part.states;
       ++instances_;
+      // Every row of one instance has its family and size.
+      SweepProgress progress;
+      progress.instance_states = part.states;
+      if (!part.rows.empty()) {
+        progress.family = part.rows.begin()->first.family;
+        progress.size = part.rows.begin()->first.size;
+      }
       if (repeatable(part)) {
         merge_reports(finished_, part);
         done_.insert(position / options_.shard_count);
@@ -311,7 +342,11 @@ class Sweep final : public SweepDispatch {
         stop_ = true;
         unfinished_.push_back(std::move(part));
       }
-      if (options_.progress) options_.progress(restored_ + instances_, states_);
+      if (options_.progress) {
+        progress.instances = restored_ + instances_;
+        progress.states = states_;
+        options_.progress(progress);
+      }
       const auto now = std::chrono::steady_clock::now();
       if (options_.checkpoint && now - last_checkpoint_ >= options_.checkpoint_interval) {
         last_checkpoint_ = now;
@@ -321,6 +356,11 @@ class Sweep final : public SweepDispatch {
     if (due) write_checkpoint(false);
   }
 
+  void abandon(const std::string& why) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop(why);
+  }
+
   bool stopping() const override {
     std::lock_guard<std::mutex> lock(mutex_);
     return stop_ || error_ || (options_.stop && options_.stop->load());
@@ -328,10 +368,41 @@ class Sweep final : public SweepDispatch {
 
  private:
   // Stops handing out instances because of `why`; returns false for take().
+  // Looks ahead in the feed once, under the lock, so that a sweep stopped
+  // after its last instance still knows it reached them all.
   bool stop(const std::string& why) {
     stop_reasons_.insert(why);
+    if (!stop_) {
+      SweepInstance next;
+      std::uint64_t position = 0;
+      next_to_search(next, position);
+    }
     stop_ = true;
     return false;
+  }
+
+  // Takes the next instance of the feed that is in the shard and not done
+  // (under the lock); false, and exhausted_, at the end of the feed.
+  bool next_to_search(SweepInstance& instance, std::uint64_t& position) {
+    while (!exhausted_) {
+      if (!feed_(instance)) {
+        exhausted_ = true;
+        break;
+      }
+      const std::uint64_t p = next_position_++;
+      if (p % options_.shard_count != options_.shard_index) continue;
+      if (done_.contains(p / options_.shard_count)) continue;
+      position = p;
+      return true;
+    }
+    return false;
+  }
+
+  // Returns true iff every instance of the shard was taken and came back
+  // (SweepReport::all_instances_reached).
+  bool reached_all() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return exhausted_ && taken_ == instances_;
   }
 
   void fail(std::exception_ptr error) {
@@ -367,8 +438,17 @@ class Sweep final : public SweepDispatch {
       std::lock_guard<std::mutex> lock(mutex_);
       copy.finished = finished_;
       copy.done = done_;
+      // The finished instances are the whole sweep only at its end, when
+      // none was cut short.
+      copy.finished.all_instances_reached = final && exhausted_ && taken_ == instances_ && unfinished_.empty();
     }
+    copy.finished.seconds = seconds();
     options_.checkpoint(copy);
+  }
+
+  // Returns the wall-clock time of this run and of the runs it resumes.
+  double seconds() const {
+    return earlier_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   }
 
   const InstanceFeed& feed_;
@@ -384,7 +464,9 @@ class Sweep final : public SweepDispatch {
   std::uint64_t next_position_ = 0;
   std::uint64_t restored_ = 0;                // instances done by the runs resumed
   std::uint64_t instances_ = 0, states_ = 0;  // merged in this run, finished or not
-  std::chrono::steady_clock::time_point last_checkpoint_;
+  std::uint64_t taken_ = 0;                   // handed out in this run
+  std::chrono::steady_clock::time_point start_, last_checkpoint_;
+  double earlier_ = 0;  // seconds of the runs resumed
   bool stop_ = false, exhausted_ = false;
   std::exception_ptr error_;
 };

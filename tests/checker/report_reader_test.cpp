@@ -139,6 +139,65 @@ TEST(ReportReader, BadJsonAndMissingKeysAreNamed) {
   EXPECT_NE(refusal(j).find("at /rows/2/sum_max_time: missing"), std::string::npos) << refusal(j);
 }
 
+// Issue 20, defect 9: JSON nested 100,000 deep is refused with a message of
+// its first characters, not written out whole (which recursed as deep and
+// overflowed the stack).
+TEST(ReportReader, DeeplyNestedJsonIsRefusedWithAShortMessage) {
+  const std::size_t depth = 100000;
+  const std::string nested = std::string(depth, '[') + std::string(depth, ']');
+  for (const std::string& text : {nested, "{\"version\": " + nested + "}", "{\"version\": 1, \"mode\": " + nested + "}"}) {
+    try {
+      read_report_text(text, "deep.json");
+      FAIL() << "no error";
+    } catch (const InputError& e) {
+      const std::string message = e.what();
+      EXPECT_LT(message.size(), 200u) << message.substr(0, 300);
+      EXPECT_NE(message.find("deep.json: at /"), std::string::npos) << message.substr(0, 300);
+      EXPECT_NE(message.find("array [[[[[[[["), std::string::npos) << message.substr(0, 300);
+    }
+  }
+}
+
+// A report of a sweep cut short (all_instances_reached false) must say
+// "unknown" where its searches say "holds", and keep what they say.
+TEST(ReportReader, AStoppedSweepsVerdictsMustFollowFromIt) {
+  const Swept& s = swept();
+  SweepReport cut = s.report;
+  cut.all_instances_reached = false;
+  mark_incomplete(cut, "time-limit");
+  cut.sweep_instances = cut.instances + 5;
+  const json j = report_json(cut, s.labels, {"test"});
+  EXPECT_EQ(refusal(j), "");
+  json k = j;
+  for (json& c : k["claims"])
+    if (c.contains("verdict_on_reached")) {
+      c["verdict"] = c["verdict_on_reached"];
+      c.erase("verdict_on_reached");
+      break;
+    }
+  expect(k, "does not follow from holds");
+  expect(k, "on a sweep that did not reach every instance");
+  k = j;
+  for (json& c : k["claims"])
+    if (c.contains("verdict_on_reached")) {
+      c.erase("verdict_on_reached");
+      break;
+    }
+  expect(k, "verdict_on_reached: missing");
+  k = j;
+  k["all_instances_reached"] = true;
+  expect(k, "at /all_instances_reached: expected false");
+  k = j;
+  k["sweep_instances"] = 1;
+  expect(k, "at /sweep_instances: 1 is fewer than the");
+  k = s.j;
+  k["sweep_instances"] = 100;
+  expect(k, "at /sweep_instances: only a report with");
+  k = s.j;
+  k["claims"][0]["verdict_on_reached"] = "holds";
+  expect(k, "/verdict_on_reached: expected only where it differs");
+}
+
 TEST(ReportReader, ValuesOfTheWrongTypeOrRangeAreNamed) {
   const Swept& s = swept();
   json j = s.j;

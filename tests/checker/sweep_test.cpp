@@ -9,7 +9,10 @@
 
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "instances.hpp"
+#include "mrdfs/checker/estimate.hpp"
 #include "mrdfs/checker/checkpoint.hpp"
 #include "mrdfs/checker/report.hpp"
 #include "mrdfs/checker/report_reader.hpp"
@@ -147,7 +150,90 @@ TEST(Sweep, LimitsMakeTheReportIncomplete) {
   EXPECT_EQ(none.instances, 0u);
   nlohmann::json j = report_json(none, s.labels, {});
   EXPECT_EQ(j["complete"], false);
-  EXPECT_EQ(j["claims"][0]["verdict"], "not applicable");
+  // Nothing reached: no claim is known not to apply either.
+  EXPECT_FALSE(none.all_instances_reached);
+  EXPECT_EQ(j["all_instances_reached"], false);
+  EXPECT_EQ(j["claims"][0]["verdict"], "unknown");
+  EXPECT_EQ(j["claims"][0]["verdict_on_reached"], "not applicable");
+  // A state limit reaches every instance: its searches are the unknowns.
+  EXPECT_TRUE(r.all_instances_reached);
+  EXPECT_EQ(claim_verdict(r, totals_of(r, "lemma1")), Verdict::unknown);
+  EXPECT_GT(totals_of(r, "lemma1").unknown, 0u);
+}
+
+// A sweep stopped after some instances (issue 20, defect 5): a claim that
+// held on every instance reached is unknown in the table, the JSON and the
+// JUnit file, never "holds"; a counterexample found stands.
+TEST(Sweep, AClaimHoldingOnTheInstancesReachedOfAStoppedSweepIsUnknown) {
+  AllClaims s;
+  std::vector<SweepInstance> all = instances();
+  std::atomic<bool> stop{false};
+  SweepOptions o;
+  o.stop = &stop;
+  o.progress = [&](const SweepProgress& p) {
+    if (p.instances >= 20) stop = true;  // among the trees: graphs are never reached
+  };
+  SweepReport r = sweep(feed_of(all), s.props, o);
+  ASSERT_FALSE(r.all_instances_reached);
+  EXPECT_LT(r.instances, all.size());
+  r.sweep_instances = all.size();
+  const ClaimTotals& theorem1 = totals_of(r, "theorem1");
+  ASSERT_EQ(theorem1.verdict(), Verdict::holds);  // on what was searched
+  EXPECT_EQ(theorem1.unknown, 0u);
+  EXPECT_EQ(claim_verdict(r, theorem1), Verdict::unknown);
+  EXPECT_EQ(claim_verdict_text(r, theorem1), fmt::format("unknown (holds on {} of {} instances)", r.instances, all.size()));
+  const ClaimTotals& lemma3 = totals_of(r, "lemma3-statement");
+  EXPECT_EQ(claim_verdict(r, lemma3), Verdict::fails);  // its counterexample is on a tree of 2 edges
+  // A claim that applied to nothing reached is unknown too: the rest might be its.
+  const ClaimTotals& crashes = totals_of(r, "crash-tolerance");
+  ASSERT_EQ(crashes.verdict(), Verdict::not_applicable);
+  EXPECT_EQ(claim_verdict(r, crashes), Verdict::unknown);
+
+  std::ostringstream table;
+  print_claims_table(table, r, s.labels);
+  EXPECT_NE(table.str().find("| unknown (holds on "), std::string::npos) << table.str();
+  EXPECT_EQ(table.str().find("| holds "), std::string::npos) << table.str();
+
+  const nlohmann::json j = report_json(r, s.labels, {"test"});
+  EXPECT_EQ(j["all_instances_reached"], false);
+  EXPECT_EQ(j["sweep_instances"], all.size());
+  for (const nlohmann::json& c : j["claims"]) {
+    EXPECT_NE(c["verdict"], "holds") << c["id"];
+    if (c["id"] == "theorem1") {
+      EXPECT_EQ(c["verdict_on_reached"], "holds");
+    }
+  }
+  // Read back, the same verdicts.
+  const ReadReport read = read_report(j, "stopped");
+  EXPECT_FALSE(read.report.all_instances_reached);
+  EXPECT_EQ(read.report.sweep_instances, all.size());
+  EXPECT_EQ(report_json(read.report, read.labels(), read.specs), j);
+
+  std::ostringstream junit;
+  write_junit(junit, r, s.labels);
+  const std::string xml = junit.str();
+  const std::size_t at = xml.find("name=\"theorem1\">");
+  ASSERT_NE(at, std::string::npos) << xml;
+  const std::string expected = fmt::format(
+      "name=\"theorem1\"><skipped message=\"incomplete (stopped by interrupted): holds on {} of {} instances, the "
+      "rest not searched\"/>",
+      r.instances, all.size());
+  EXPECT_EQ(xml.substr(at, expected.size()), expected);
+  EXPECT_EQ(xml.find("\"></testcase>"), std::string::npos) << xml;  // no claim passes
+}
+
+TEST(Sweep, ASweepStoppedAfterItsLastInstanceReachedThemAll) {
+  AllClaims s;
+  std::vector<SweepInstance> all = instances();
+  std::atomic<bool> stop{false};
+  SweepOptions o;
+  o.stop = &stop;
+  o.progress = [&](const SweepProgress& p) {
+    if (p.instances == all.size()) stop = true;
+  };
+  const SweepReport r = sweep(feed_of(all), s.props, o);
+  EXPECT_TRUE(r.all_instances_reached);
+  EXPECT_EQ(claim_verdict(r, totals_of(r, "theorem1")), Verdict::holds);
 }
 
 TEST(Sweep, JsonRowsAndTable) {
@@ -300,8 +386,8 @@ std::pair<SweepReport, SweepReport> stop_and_resume(const std::vector<SweepInsta
   o.stop = &stop;
   o.checkpoint_interval = std::chrono::duration<double>(0);
   o.checkpoint = [&](const SweepCheckpoint& c) { last = checkpoint_json(c, s.labels, {"test"}); };
-  o.progress = [&](std::uint64_t instances, std::uint64_t) {
-    if (instances >= after) stop = true;
+  o.progress = [&](const SweepProgress& p) {
+    if (p.instances >= after) stop = true;
   };
   SweepReport stopped = sweep(feed_of(all), s.props, o);
   EXPECT_TRUE(last.has_value());
@@ -345,6 +431,44 @@ TEST(Sweep, AShardResumesToo) {
   const nlohmann::json whole = without_timings(sweep(feed_of(all), s.props, o), s.labels);
   auto [stopped, resumed] = stop_and_resume(all, s, o, 20);
   EXPECT_EQ(without_timings(resumed, s.labels), whole);
+}
+
+// The time left of a sweep is a lower bound by states (estimate.hpp), or
+// unknown, never a guess by instances.
+TEST(SweepEstimate, BoundsTheStatesLeftFromWhatWasMeasured) {
+  SweepEstimate e({{"trees", 1, 1}, {"trees", 2, 2}, {"trees", 3, 4}, {"graphs", 3, 2}});
+  EXPECT_EQ(e.left().unknown, "trees of size 1: nothing of its family measured yet");
+  EXPECT_EQ(e.eta_text(100), "ETA unknown (trees of size 1: nothing of its family measured yet)");
+  e.add("trees", 1, 1, 10);
+  e.add("trees", 2, 1, 30);
+  // graphs have no measure: unknown, whatever the trees say.
+  EXPECT_FALSE(e.left().states);
+  EXPECT_EQ(e.left().unknown, "graphs of size 3: nothing of its family measured yet");
+  e.add("graphs", 3, 1, 5);
+  // trees of size 2: one left at its own mean 30 (a); size 3: four left at
+  // the mean of size 2 (b); graphs of size 3: one at 5.
+  ASSERT_TRUE(e.left().states);
+  EXPECT_DOUBLE_EQ(*e.left().states, 30 + 4 * 30 + 5);
+  EXPECT_EQ(e.eta_text(1), "ETA > 2:35");
+  EXPECT_EQ(e.eta_text(0), "ETA unknown (no search has finished yet)");
+  e.add("trees", 3, 2, 1000);  // size 3 begun: its own mean now, 500
+  EXPECT_DOUBLE_EQ(*e.left().states, 30 + 2 * 500 + 5);
+  e.add("trees", 2, 1, 30);
+  e.add("trees", 3, 2, 2000);
+  e.add("graphs", 3, 1, 7);
+  EXPECT_EQ(e.eta_text(1), "");  // nothing left
+  EXPECT_EQ(e.eta_text(1e-12), "");
+}
+
+TEST(SweepEstimate, ClassesOfOneFamilyAndSizeAddUp) {
+  // Two specs of the same trees: one class of 3 + 1.
+  SweepEstimate e({{"trees", 2, 3}, {"path", 4, 1}, {"trees", 2, 1}});
+  e.add("trees", 2, 2, 40);
+  e.add("path", 4, 1, 9);
+  EXPECT_DOUBLE_EQ(*e.left().states, 2 * 20);
+  EXPECT_EQ(e.eta_text(10), "ETA > 0:04");
+  EXPECT_EQ(duration_text(3723), "1:02:03");
+  EXPECT_EQ(duration_text(1e300), "a very long time");
 }
 
 }  // namespace

@@ -7,9 +7,12 @@ bad input, and that no half-written file is left behind.
 import json
 import os
 import shlex
+import signal
+import stat
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 MRDFS = os.environ.get("MRDFS", "mrdfs")
@@ -588,6 +591,296 @@ class Help(unittest.TestCase):
         self.assertEqual(run("help", "variants").returncode, 0)
         self.assertEqual(run("help", "exit-codes").returncode, 0)
         self.assertEqual(run("help", "nonsense").returncode, 2)
+
+
+# A small sweep that finishes at once: every rooted tree up to 3 edges, k = 1.
+SMALL = ["verify", "trees:e=1..3", "--robots", "1", "--claims", "lemma1,theorem1"]
+
+
+def dead_pid():
+    """A process id that no running process has (that of a process that has ended)."""
+    p = subprocess.Popen(["true"])
+    p.wait()
+    return p.pid
+
+
+class OutputFiles(unittest.TestCase):
+    """Issue 20, defects 6 and 11: what an output path names decides how it is written,
+    and every output is checked before the sweep."""
+
+    def assertReport(self, path):
+        with open(path) as f:
+            report = json.load(f)
+        self.assertEqual(report["instances"], 7)
+        self.assertTrue(report["complete"])
+
+    def test_a_symlink_keeps_its_place_and_its_target_gets_the_report(self):
+        with tempfile.TemporaryDirectory() as d:
+            target = os.path.join(d, "target.json")
+            with open(target, "w") as f:
+                f.write("old\n")
+            os.chmod(target, 0o640)
+            os.symlink("target.json", os.path.join(d, "link.json"))
+            os.makedirs(os.path.join(d, "sub"))
+            os.symlink("../link.json", os.path.join(d, "sub", "chain.json"))  # a link to a link
+            r = run(*SMALL, "--json", os.path.join(d, "sub", "chain.json"))
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertTrue(os.path.islink(os.path.join(d, "link.json")))
+            self.assertTrue(os.path.islink(os.path.join(d, "sub", "chain.json")))
+            self.assertReport(target)
+            self.assertEqual(os.stat(target).st_mode & 0o777, 0o640)  # the permissions stay
+            self.assertEqual(sorted(os.listdir(d)), ["link.json", "sub", "target.json"])
+            # A link to a file not there yet: the file is made where it points.
+            os.symlink("made.json", os.path.join(d, "dangling.json"))
+            r = run(*SMALL, "--junit", os.path.join(d, "dangling.json"))
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertTrue(os.path.islink(os.path.join(d, "dangling.json")))
+            with open(os.path.join(d, "made.json")) as f:
+                self.assertIn("<testsuites>", f.read())
+
+    def test_a_fifo_is_written_through_to_its_reader(self):
+        with tempfile.TemporaryDirectory() as d:
+            fifo = os.path.join(d, "fifo")
+            os.mkfifo(fifo)
+            process = subprocess.Popen([MRDFS, *SMALL, "--json", fifo], stdout=subprocess.PIPE,
+                                       stderr=subprocess.PIPE, text=True)
+            with open(fifo) as f:  # the reader the report goes to
+                received = f.read()
+            stdout, stderr = process.communicate(timeout=120)
+            self.assertEqual(process.returncode, 0, stderr)
+            self.assertEqual(json.loads(received)["instances"], 7)
+            self.assertTrue(stat.S_ISFIFO(os.lstat(fifo).st_mode))
+            self.assertEqual(os.listdir(d), ["fifo"])
+
+    def test_a_character_device_stays_a_device(self):
+        with tempfile.TemporaryDirectory() as d:
+            null = os.path.join(d, "null")
+            try:
+                os.mknod(null, 0o666 | stat.S_IFCHR, os.makedev(1, 3))  # what /dev/null is
+            except PermissionError:
+                self.skipTest("making a device node needs root")
+            for option in ("--json", "--junit", "--html", "--write-baseline"):
+                r = run(*SMALL, option, null)
+                self.assertEqual(r.returncode, 0, r.stderr)
+                self.assertTrue(stat.S_ISCHR(os.lstat(null).st_mode), option)
+            r = run(*SMALL, "--checkpoint", null)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertTrue(stat.S_ISCHR(os.lstat(null).st_mode))
+            self.assertEqual(os.listdir(d), ["null"])
+        self.assertTrue(stat.S_ISCHR(os.stat("/dev/null").st_mode))
+
+    def test_dev_stdout_writes_to_standard_output_in_order(self):
+        r = run(*SMALL, "--json", "/dev/stdout")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertTrue(r.stdout.startswith("claim "), r.stdout[:80])
+        report = json.loads(r.stdout[r.stdout.index("\n{") + 1:])
+        self.assertEqual(report["instances"], 7)
+        # Standard output redirected to a file: the file keeps the table and gets the report after it.
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "out.txt")
+            with open(out, "w") as f:
+                inode = os.fstat(f.fileno()).st_ino
+                code = subprocess.run([MRDFS, *SMALL, "--json", "/dev/stdout"], stdout=f, timeout=120).returncode
+            self.assertEqual(code, 0)
+            self.assertEqual(os.stat(out).st_ino, inode)
+            with open(out) as f:
+                text = f.read()
+            self.assertTrue(text.startswith("claim "), text[:80])
+            self.assertEqual(json.loads(text[text.index("\n{") + 1:])["instances"], 7)
+            self.assertTrue(os.path.islink("/dev/stdout") or stat.S_ISCHR(os.stat("/dev/stdout").st_mode))
+
+    def test_an_unwritable_output_is_refused_before_the_sweep(self):
+        with tempfile.TemporaryDirectory() as d:
+            missing = os.path.join(d, "no", "such", "dir", "out")
+            for option in ("--json", "--junit", "--html", "--write-baseline", "--checkpoint"):
+                r = run(*SMALL, option, missing)
+                self.assertEqual(r.returncode, 2, option + r.stdout + r.stderr)
+                self.assertIn(f"{option} {missing}: cannot write here", r.stderr)
+                self.assertEqual(r.stdout, "", option)  # nothing searched
+            r = run(*SMALL, "--json", d)
+            self.assertEqual(r.returncode, 2)
+            self.assertIn(f"--json {d}: is a directory", r.stderr)
+            self.assertEqual(r.stdout, "")
+            r = run("sample", "trees:e=2", "--runs", "1", "--json", missing)
+            self.assertEqual(r.returncode, 2)
+            self.assertIn(f"--json {missing}: cannot write here", r.stderr)
+            r = run("merge", "x.json", "--json", missing)
+            self.assertEqual(r.returncode, 2)
+            self.assertIn(f"--json {missing}: cannot write here", r.stderr)
+
+    def test_two_outputs_in_one_file_are_bad_usage(self):
+        with tempfile.TemporaryDirectory() as d:
+            f = os.path.join(d, "f.json")
+            os.symlink("f.json", os.path.join(d, "alias.json"))
+            for first, second, path in (("--json", "--checkpoint", f), ("--json", "--junit", f),
+                                        ("--html", "--write-baseline", f),
+                                        ("--json", "--junit", os.path.join(d, "alias.json"))):
+                r = run(*SMALL, first, f, second, path)
+                self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+                self.assertIn(f"{first} {f} and {second} {path} name the same file", r.stderr)
+                self.assertEqual(r.stdout, "")
+                self.assertFalse(os.path.exists(f))
+            # --resume F keeps checkpointing into F: a report there would end the resume.
+            checkpoint = os.path.join(d, "c.json")
+            self.assertEqual(run(*SMALL, "--checkpoint", checkpoint).returncode, 0)
+            r = run(*SMALL, "--resume", checkpoint, "--json", checkpoint)
+            self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+            self.assertIn(f"--json {checkpoint} and --resume {checkpoint} name the same file", r.stderr)
+            # Devices may take several outputs.
+            self.assertEqual(run(*SMALL, "--json", "/dev/null", "--junit", "/dev/null").returncode, 0)
+
+    def test_temporary_files_of_a_killed_run_are_removed_by_the_next(self):
+        with tempfile.TemporaryDirectory() as d:
+            report = os.path.join(d, "r.json")
+            stale = f"{report}.partial.{dead_pid()}"
+            alive = f"{report}.partial.{os.getpid()}"  # a running process's: left alone
+            other = os.path.join(d, "other.json.partial.1")
+            for path in (stale, alive, other):
+                with open(path, "w") as f:
+                    f.write("half a report")
+            r = run(*SMALL, "--json", report)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertReport(report)
+            self.assertEqual(sorted(os.listdir(d)), sorted(["r.json", os.path.basename(alive), "other.json.partial.1"]))
+
+
+class Limits(unittest.TestCase):
+    """Issue 20, defects 9 and 10: limits that must mean what they say, or be refused by name."""
+
+    def assertBad(self, r, *fragments):
+        self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+        self.assertEqual(r.stdout, "")
+        for fragment in fragments:
+            self.assertIn(fragment, r.stderr)
+
+    def test_time_limits_past_the_clock_are_no_limit(self):
+        for limit in ("inf", "1e10", "1e400", "0"):
+            r = run(*SMALL, "--time-limit", limit)
+            self.assertEqual(r.returncode, 0, limit + r.stdout + r.stderr)
+            self.assertNotIn("INCOMPLETE", r.stdout)
+
+    def test_time_limits_that_are_not_times_are_refused(self):
+        for limit in ("nan", "-1", "-inf", "ten", "1e-400", ""):
+            self.assertBad(run(*SMALL, "--time-limit", limit), f"--time-limit {limit}: expected a number of seconds")
+        self.assertBad(run("sample", "trees:e=2", "--runs", "1", "--time-limit", "nan"), "--time-limit nan")
+
+    def test_counts_that_wrap_around_are_refused(self):
+        self.assertBad(run(*SMALL, "--max-states", "-1"), "--max-states -1: expected a non-negative integer")
+        self.assertBad(run(*SMALL, "--max-states", "18446744073709551616"), "--max-states 18446744073709551616")
+        for jobs in ("256", "-1", "4294967296"):
+            self.assertBad(run(*SMALL, "--jobs", jobs), f"--jobs {jobs}")
+        self.assertBad(run(*SMALL, "--jobs", "256"), "--jobs 256: at most 255 worker threads")
+        self.assertBad(run("sample", "trees:e=2", "--runs", "1", "--jobs", "-1"), "--jobs -1")
+        r = run(*SMALL, "--jobs", "255")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("jobs: 255", r.stdout)
+
+    def test_other_limits_of_long_runs(self):
+        self.assertBad(run(*SMALL, "--checkpoint-interval", "nan"), "--checkpoint-interval nan")
+        self.assertBad(run(*SMALL, "--checkpoint-interval", "-2"), "--checkpoint-interval -2")
+        self.assertBad(run(*SMALL, "--rank-timeout", "0"), "--rank-timeout 0")
+        with tempfile.TemporaryDirectory() as d:
+            checkpoint = os.path.join(d, "c.json")
+            r = run(*SMALL, "--checkpoint", checkpoint, "--checkpoint-interval", "inf")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(checkpoint) as f:
+                self.assertEqual(json.load(f)["instances"], 7)  # at the end
+
+    def test_an_empty_reduction_list_is_not_none(self):
+        for text in ("", ",", "robot-symmetry,", ",automorphisms", "robot-symmetry,,automorphisms"):
+            self.assertBad(run(*SMALL, "--reductions", text), f"--reductions '{text}': expected 'none' or")
+
+    def test_a_variant_named_twice_is_searched_once(self):
+        with tempfile.TemporaryDirectory() as d:
+            one, two = os.path.join(d, "one.json"), os.path.join(d, "two.json")
+            self.assertEqual(run(*SMALL, "--variant", "async", "--json", one).returncode, 0)
+            r = run(*SMALL, "--variant", "async,async,async", "--json", two)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(one) as f, open(two) as g:
+                a, b = json.load(f), json.load(g)
+            self.assertEqual(b["variants"], ["async"])
+            self.assertEqual(b["searches"], a["searches"])
+            self.assertEqual(b["claims"], a["claims"])
+        r = run("verify", "trees:e=1", "--robots", "2", "--variant", "async+crash:1,crash:1+async", "--claims", "none")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("1 searches", r.stdout)
+
+
+class BadFiles(unittest.TestCase):
+    """Issue 20, defect 9: input that crashed or hung, each now exit 2 with the file named."""
+
+    def assertBad(self, r, *fragments):
+        self.assertEqual(r.returncode, 2, r.stdout + r.stderr[:2000])
+        self.assertLess(len(r.stderr), 2000, r.stderr[:2000])
+        for fragment in fragments:
+            self.assertIn(fragment, r.stderr)
+
+    def test_dot_nested_thirty_thousand_deep(self):
+        with tempfile.TemporaryDirectory() as d:
+            g = os.path.join(d, "deep.dot")
+            with open(g, "w") as f:
+                f.write("graph {\n" + "{" * 30000 + "0 -- 1" + "}" * 30000 + "\n}\n")
+            self.assertBad(run("verify", "file:" + g), f"{g}:2: braces nested more than 256 deep")
+            self.assertBad(run("simulate", "--graph", g, "--robots", "1"), "braces nested more than 256 deep")
+            # Braces in strings and comments are not nesting; a shallow subgraph reads.
+            with open(g, "w") as f:
+                f.write('graph { label="' + "{" * 1000 + '"; /* ' + "{" * 1000 + " */\n// {{{{\n"
+                        "subgraph { 0 -- 1 } 1 -- 2 }\n")
+            r = run("simulate", "--graph", g, "--robots", "1", "--json")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertEqual(json.loads(r.stdout)["edges"], 2)
+
+    def test_json_nested_a_hundred_thousand_deep(self):
+        with tempfile.TemporaryDirectory() as d:
+            deep = os.path.join(d, "deep.json")
+            with open(deep, "w") as f:
+                f.write('{"version": ' + "[" * 100000 + "]" * 100000 + "}")
+            self.assertBad(run(*SMALL, "--baseline", deep), f"--baseline {deep}: at /version: expected")
+            self.assertBad(run(*SMALL, "--resume", deep), f"--resume {deep}: at /version: expected")
+            self.assertBad(run("merge", deep), f"{deep}: at /version: expected")
+            with open(deep, "w") as f:
+                f.write("[" * 100000 + "]" * 100000)
+            self.assertBad(run("merge", deep), f"{deep}: at /: expected a report")
+
+    def test_endless_files_are_read_up_to_a_limit(self):
+        r = run("verify", "file:/dev/zero")
+        self.assertBad(r, "/dev/zero: more than 64 MiB")
+        with tempfile.TemporaryDirectory() as d:
+            g6 = os.path.join(d, "zero.g6")
+            os.symlink("/dev/zero", g6)
+            self.assertBad(run("verify", "file:" + g6), f"{g6}: more than 64 MiB")
+            self.assertBad(run("simulate", "--graph", g6, "--robots", "1"), f"{g6}: more than 64 MiB")
+            self.assertBad(run(*SMALL, "--baseline", "/dev/zero"), "--baseline /dev/zero: more than 256 MiB")
+
+    def test_sigterm_while_a_graph_file_is_read(self):
+        with tempfile.TemporaryDirectory() as d:
+            fifo = os.path.join(d, "graph.txt")
+            os.mkfifo(fifo)
+            process = subprocess.Popen([MRDFS, "verify", "file:" + fifo], stdout=subprocess.PIPE,
+                                       stderr=subprocess.PIPE, text=True)
+            with open(fifo, "w") as writer:  # opens once mrdfs reads, and never ends the file
+                writer.write("0 1\n")
+                writer.flush()
+                time.sleep(0.2)
+                process.send_signal(signal.SIGTERM)
+                stdout, stderr = process.communicate(timeout=60)
+            self.assertEqual(process.returncode, 2, stdout + stderr)
+            self.assertIn(f"{fifo}: reading stopped by a signal", stderr)
+            self.assertEqual(stdout, "")
+
+    def test_counts_past_two_to_the_64(self):
+        r = run("generate", "trees:e=47", "--count")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(r.stdout, "51842285219378800562\n")  # OEIS A000081(48)
+        r = run("generate", "trees:e=46", "--count")
+        self.assertEqual(r.stdout, "18103111141539779470\n")  # A000081(47), the last below 2^64
+        r = run("generate", "random-tree:e=3,seed=0..18446744073709551615", "--count")
+        self.assertEqual(r.stdout, "18446744073709551616\n")
+
+    def test_an_unknown_command_is_named(self):
+        r = run("nosuchcommand")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("nosuchcommand", r.stderr)
 
 
 if __name__ == "__main__":

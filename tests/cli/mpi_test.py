@@ -33,8 +33,8 @@ def mpirun(ranks, *args):
                           capture_output=True, text=True, timeout=300, env=ENV)
 
 
-def rank_0(mpirun_pid):
-    """The pid of rank 0 among mpirun's children (OpenMPI starts local ranks itself)."""
+def rank_0(mpirun_pid, rank=0):
+    """The pid of rank 0 (or another rank) among mpirun's children (OpenMPI starts local ranks itself)."""
     for pid in os.listdir("/proc"):
         if not pid.isdigit():
             continue
@@ -45,9 +45,9 @@ def rank_0(mpirun_pid):
                 environ = f.read().split(b"\0")
         except OSError:
             continue
-        if parent == mpirun_pid and b"OMPI_COMM_WORLD_RANK=0" in environ:
+        if parent == mpirun_pid and f"OMPI_COMM_WORLD_RANK={rank}".encode() in environ:
             return int(pid)
-    raise AssertionError("rank 0 not found")
+    raise AssertionError(f"rank {rank} not found")
 
 
 def table(stdout):
@@ -132,6 +132,62 @@ class Mpi(unittest.TestCase):
             self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
             self.assertEqual(report_text(final), report_text(reference))
 
+    def stop_a_rank(self, d, sig, *extra):
+        """Starts three ranks on a sweep, sends `sig` to rank 1 mid-way, and returns mpirun's
+        exit code, stdout and stderr, the checkpoint and the report's path."""
+        checkpoint, partial = os.path.join(d, "checkpoint.json"), os.path.join(d, "partial.json")
+        process = subprocess.Popen([MPIEXEC, "--oversubscribe", "--bind-to", "none", "-np", "3", MRDFS, *self.LONG,
+                                    "--json", partial, "--checkpoint", checkpoint, "--checkpoint-interval", "0",
+                                    *extra],
+                                   stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
+        self.assertTrue(wait_for_instances(process, checkpoint, 300), "the sweep ended before a rank was stopped")
+        rank_1 = rank_0(process.pid, 1)
+        os.kill(rank_1, sig)
+        try:
+            stdout, stderr = process.communicate(timeout=120)
+        finally:
+            try:
+                os.kill(rank_1, signal.SIGKILL)  # if it outlived mpirun, stopped
+            except OSError:
+                pass
+        return process.returncode, stdout, stderr, checkpoint, partial
+
+    LONG = ["verify", "trees:e=1..10", "--robots", "1..3", "--claims", "lemma1,theorem1,lemma4", "--jobs", "1"]
+
+    def test_a_rank_that_stops_answering_is_given_up_with_a_partial_report(self):
+        # Issue 20, defect 12: kill -STOP on a rank hung the job for ever.
+        with tempfile.TemporaryDirectory() as d:
+            code, stdout, stderr, checkpoint, partial = self.stop_a_rank(d, signal.SIGSTOP, "--rank-timeout", "2")
+            self.assertEqual(code, 3, stdout + stderr)
+            self.assertRegex(stderr, r"mrdfs: rank 1 has not answered for \d+ s \(stopped, hung, or its node was "
+                                     r"lost\): the \d+ instances? it holds (is|are) left out of the report")
+            # The other ranks' searches in progress were stopped too ("interrupted").
+            self.assertRegex(stdout, r"INCOMPLETE \(stopped by (interrupted,)?rank-lost\)")
+            with open(partial) as f:
+                report = json.load(f)
+            self.assertIn(report["stopped_by"], ("rank-lost", "interrupted,rank-lost"))
+            self.assertFalse(report["all_instances_reached"])
+            self.assertEqual({c["verdict"] for c in report["claims"]}, {"unknown"})
+            # The checkpoint holds what came back; the rest is searched on resume.
+            reference = os.path.join(d, "reference.json")
+            self.assertEqual(run(*self.LONG, "--json", reference).returncode, 0)
+            final = os.path.join(d, "final.json")
+            r = run(*self.LONG, "--resume", checkpoint, "--json", final)
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            self.assertEqual(report_text(final), report_text(reference))
+
+    def test_a_killed_rank_promises_no_report_it_cannot_write(self):
+        # Issue 20, defect 12: rank 0 said "the partial report follows" and was killed before it wrote one.
+        with tempfile.TemporaryDirectory() as d:
+            code, stdout, stderr, _, partial = self.stop_a_rank(d, signal.SIGKILL)
+            self.assertNotEqual(code, 0, stdout + stderr)
+            self.assertNotIn("report follows", stderr)
+            if os.path.exists(partial):  # written before mpirun's SIGKILL came, if it came
+                with open(partial) as f:
+                    report = json.load(f)
+                self.assertFalse(report["complete"])
+                self.assertNotIn("holds", {c["verdict"] for c in report["claims"]})
+
     def test_states_split_between_ranks_give_the_single_process_report(self):
         # --distribute states: every instance searched by all ranks together,
         # each layer split between them; large layers (the spider and the star)
@@ -187,6 +243,35 @@ class Mpi(unittest.TestCase):
                 report = json.load(f)
             self.assertEqual(report["stopped_by"], "interrupted")
             self.assertEqual(report["ranks"], 2)
+
+    def test_a_rank_that_stops_answering_ends_the_ranks_splitting_an_instance(self):
+        # --distribute states: the layer exchange waits at most --rank-timeout for every rank.
+        args = ["verify", "star:n=12", "--robots", "4", "--reductions", "robot-symmetry", "--claims", "theorem1",
+                "--jobs", "1", "--distribute", "states", "--rank-timeout", "2"]
+        process = subprocess.Popen([MPIEXEC, "--oversubscribe", "--bind-to", "none", "-np", "2", MRDFS, *args],
+                                   stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
+        rank_1 = None
+        for _ in range(200):
+            time.sleep(0.1)
+            try:
+                rank_1 = rank_0(process.pid, 1)
+                break
+            except AssertionError:
+                pass
+        self.assertIsNotNone(rank_1, "rank 1 did not start")
+        time.sleep(2)  # searching
+        os.kill(rank_1, signal.SIGSTOP)
+        try:
+            stdout, stderr = process.communicate(timeout=120)
+        finally:
+            try:
+                os.kill(rank_1, signal.SIGKILL)
+            except OSError:
+                pass
+        self.assertEqual(process.returncode, 3, stdout + stderr)
+        # The rank is named where the wait is for its messages (not in a collective, which names none).
+        self.assertRegex(stderr, r"no answer from the other ranks in a layer exchange for 2 s( \(still to answer: "
+                                 r"rank 1\))?: a rank stopped, hung, or its node was lost")
 
     def test_an_error_on_rank_0_ends_every_rank(self):
         with tempfile.TemporaryDirectory() as d:

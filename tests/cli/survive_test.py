@@ -97,14 +97,22 @@ class Survive(unittest.TestCase):
             with open(report) as f:
                 partial = json.load(f)
             self.assertEqual(partial["stopped_by"], "interrupted")
-            self.assertTrue(all(c["verdict"] in ("holds", "unknown") for c in partial["claims"]), partial["claims"])
+            self.assertFalse(partial["all_instances_reached"])
+            self.assertTrue(all(c["verdict"] == "unknown" for c in partial["claims"]), partial["claims"])
 
     def test_sigkill_leaves_a_checkpoint_that_resumes_to_the_full_report(self):
         with tempfile.TemporaryDirectory() as d:
             code, _, _, checkpoint, report = self.start_and_kill(d, signal.SIGKILL, after=300)
             self.assertEqual(code, -signal.SIGKILL)
             self.assertFalse(os.path.exists(report))  # killed: no report, and no half-written one
+            # The checkpoint counts the time of the run killed; the resumed report adds its own
+            # (docs/report-format.md: "seconds", the runs' sum).
+            with open(checkpoint) as f:
+                before = json.load(f)["seconds"]
+            self.assertGreater(before, 0)
             self.resume_and_compare(d, checkpoint, jobs="1")
+            with open(os.path.join(d, "final.json")) as f:
+                self.assertGreater(json.load(f)["seconds"], before)
 
     def test_a_checkpoint_of_another_sweep_is_refused(self):
         with tempfile.TemporaryDirectory() as d:
@@ -189,6 +197,84 @@ class Survive(unittest.TestCase):
             r = run("verify", "trees:e=1..6", "--max-states", "5", "--write-baseline", partial)
             self.assertFalse(os.path.exists(partial))
             self.assertIn("not written, the run is incomplete", r.stderr)
+
+
+class StoppedVerdicts(unittest.TestCase):
+    """Issue 20, defect 5: a sweep stopped before its end never says "holds" for a claim
+    on instances it did not reach: not in the table, the JSON or the JUnit file."""
+
+    # Theorem 3 is checked on trees with k = 2: those up to 5 edges are searched
+    # at once, the graphs (none a tree) take minutes, and the trees after them
+    # are never reached when the sweep stops after a second.
+    ARGS = ["verify", "trees:e=1..5", "graphs:n=7,nontree", "trees:e=6..8", "--robots", "2", "--claims",
+            "theorem3", "--jobs", "1"]
+
+    def check_stopped(self, d, stdout, reason):
+        report_path, junit_path = os.path.join(d, "r.json"), os.path.join(d, "t.xml")
+        line = [l for l in stdout.splitlines() if l.startswith("theorem3 ")][0]
+        self.assertRegex(line, r"\| unknown \(holds on \d+ of 4743 instances\) \|")  # 36 + 4258 + 449
+        self.assertIn(f"INCOMPLETE (stopped by {reason})", stdout)
+        with open(report_path) as f:
+            report = json.load(f)
+        self.assertFalse(report["all_instances_reached"])
+        self.assertEqual(report["sweep_instances"], 4743)
+        claim = report["claims"][0]
+        self.assertEqual((claim["verdict"], claim["verdict_on_reached"]), ("unknown", "holds"))
+        self.assertEqual(claim["unknown"], 0)  # every search of theorem3 made held
+        with open(junit_path) as f:
+            junit = f.read()
+        self.assertIn('name="theorem3"><skipped message="incomplete (stopped by ' + reason, junit)
+        self.assertIn('skipped="1"', junit)
+
+    def test_a_time_limit(self):
+        with tempfile.TemporaryDirectory() as d:
+            r = run(*self.ARGS, "--time-limit", "1", "--json", os.path.join(d, "r.json"), "--junit",
+                    os.path.join(d, "t.xml"))
+            self.assertEqual(r.returncode, 3, r.stdout + r.stderr)
+            self.check_stopped(d, r.stdout, "time-limit")
+
+    def test_a_signal(self):
+        with tempfile.TemporaryDirectory() as d:
+            checkpoint = os.path.join(d, "c.json")
+            process = subprocess.Popen([MRDFS, *self.ARGS, "--json", os.path.join(d, "r.json"), "--junit",
+                                        os.path.join(d, "t.xml"), "--checkpoint", checkpoint,
+                                        "--checkpoint-interval", "0"],
+                                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+            self.assertTrue(wait_for_instances(process, checkpoint, 50), "the sweep ended early")  # in the graphs
+            process.send_signal(signal.SIGINT)
+            stdout, stderr = process.communicate(timeout=120)
+            self.assertEqual(process.returncode, 3, stdout + stderr)
+            self.assertIn("SIGINT: stopping the searches", stderr)
+            self.check_stopped(d, stdout, "interrupted")
+            # The checkpoint is a part of the sweep, and says so too.
+            with open(checkpoint) as f:
+                part = json.load(f)
+            self.assertFalse(part["all_instances_reached"])
+            self.assertEqual(part["claims"][0]["verdict"], "unknown")
+
+    def test_a_state_limit_reaches_every_instance_and_its_cut_searches_are_unknown(self):
+        with tempfile.TemporaryDirectory() as d:
+            junit = os.path.join(d, "t.xml")
+            r = run("verify", "trees:e=1..6", "--robots", "2", "--claims", "theorem3", "--max-states", "3",
+                    "--junit", junit, "--json", os.path.join(d, "r.json"))
+            self.assertEqual(r.returncode, 3, r.stdout + r.stderr)
+            self.assertRegex(r.stdout, r"theorem3 +\| trees +\| +\d+ \| +\d+ \| unknown +\|")
+            with open(os.path.join(d, "r.json")) as f:
+                report = json.load(f)
+            self.assertNotIn("all_instances_reached", report)
+            self.assertEqual(report["claims"][0]["verdict"], "unknown")
+            self.assertGreater(report["claims"][0]["unknown"], 0)
+            with open(junit) as f:
+                self.assertIn('<skipped message="incomplete (stopped by max-states): undecided on', f.read())
+
+    def test_a_counterexample_outranks_incomplete(self):
+        # README, "Exit codes": a counterexample found stands however the run ended: exit 1, and
+        # the table still says the run is incomplete.
+        r = run("verify", "trees:e=1..6", "--robots", "1..2", "--claims", "lemma3-statement,theorem1",
+                "--max-states", "30")
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertIn("INCOMPLETE (stopped by max-states)", r.stdout)
+        self.assertIn("incomplete: stopped by max-states", r.stdout)
 
 
 class Merge(unittest.TestCase):

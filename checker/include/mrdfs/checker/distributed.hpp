@@ -21,11 +21,24 @@
 // Stopping: a signal or the deadline on any rank stops the sweep on rank 0
 // (a report cut short by either stops it, sweep.hpp), which tells every rank
 // to stop its searches; their cut-short reports still come back, so the
-// partial report covers every instance handed out.
+// partial report covers every instance handed out to a rank that answers.
+//
+// Ranks that stop answering: every serving rank sends rank 0 a heartbeat
+// (kHeartbeatInterval) besides its reports. A rank that holds instances and
+// has sent nothing for the rank time-out (`--rank-timeout`; after a stop, at
+// most kStopPatience) is lost: rank 0 names it on stderr, stops the sweep
+// ("rank-lost"), leaves its instances out (the report has not reached them)
+// and writes the partial report; the run must then end with Session::end,
+// which aborts the job, since MPI_Finalize would wait for the lost rank for
+// ever. With --distribute states a layer exchange that waits longer than the
+// time-out throws RankLost on every rank that waits.
 #pragma once
 
+#include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <functional>
+#include <stdexcept>
 #include <memory>
 #include <span>
 #include <string>
@@ -56,19 +69,41 @@ class Session {
   // Ends every rank with `code` (MPI_Abort): for an error on one rank that
   // the others would otherwise wait for forever.
   [[noreturn]] void abort(int code) const;
+  // Records that a rank stopped answering (the coordinator does).
+  void mark_lost() const { lost_ = true; }
+  bool lost() const { return lost_; }
+  // Ends the run with `code` once its output is written: returns if every
+  // rank answered (MPI_Finalize then ends them together), else flushes
+  // stdout and stderr and aborts the job with `code`.
+  void end(int code) const;
 
  private:
   int rank_ = 0, size_ = 1;
+  mutable std::atomic<bool> lost_{false};
+};
+
+// How often a serving rank tells rank 0 it is alive, and how long rank 0
+// waits for a silent rank once the sweep is stopping.
+inline constexpr std::chrono::milliseconds kHeartbeatInterval{250};
+inline constexpr std::chrono::seconds kStopPatience{2};
+
+// Thrown when the ranks of a layer exchange (--distribute states) have not
+// all answered within the rank time-out.
+class RankLost : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 // Returns the coordinator for rank 0's sweep (SweepOptions::coordinate).
 // `labels` and `specs` are those of the report (the other ranks send theirs
 // with the same); `memory` is called with the sum of the other ranks' latest
-// resident memory, in bytes, whenever one reports it (may be empty). The
+// resident memory, in bytes, whenever one reports it (may be empty). A rank
+// silent for `rank_timeout` while it holds instances is lost (above). The
 // coordinator rethrows an error another rank reports.
 std::function<void(SweepDispatch&)> coordinator(const Session& session, std::vector<ClaimLabel> labels,
                                                 std::vector<std::string> specs,
-                                                std::function<void(std::uint64_t)> memory);
+                                                std::function<void(std::uint64_t)> memory,
+                                                std::chrono::duration<double> rank_timeout);
 
 // Serves rank 0 on any other rank: searches each instance it is handed with
 // options.jobs threads (search_instance) and sends back its report, until
@@ -83,8 +118,10 @@ void serve(const Session& session, std::span<const Property* const> properties, 
 // `--distribute states`): point-to-point messages of at most 1 GiB on a
 // communicator of its own, and non-blocking gathers, each waited for by
 // polling with short sleeps (as above: a rank that waits for a slower one
-// leaves the core to it). Collective: every rank creates it, on the thread
-// that created the session, and only that thread may use it.
-std::unique_ptr<Exchange> layer_exchange(const Session& session);
+// leaves the core to it). A wait longer than `rank_timeout` throws RankLost,
+// naming the ranks still to answer where it can. Collective: every rank
+// creates it, on the thread that created the session, and only that thread
+// may use it.
+std::unique_ptr<Exchange> layer_exchange(const Session& session, std::chrono::duration<double> rank_timeout);
 
 }  // namespace mrdfs::checker::mpi

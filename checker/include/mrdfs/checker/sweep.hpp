@@ -39,6 +39,10 @@ namespace mrdfs::checker {
 class WorkerPool;
 class Exchange;
 
+// The most worker threads a sweep runs (SweepOptions::jobs): the worker pool
+// numbers its threads in a byte (pool.hpp).
+inline constexpr std::size_t kMaxJobs = 255;
+
 // One instance of the feed.
 struct SweepInstance {
   std::string family;  // "trees", "graphs" or a family name
@@ -77,6 +81,17 @@ struct TightnessEntry {
 struct SweepCheckpoint;
 class SweepDispatch;
 
+// What the progress of a sweep reports after each instance.
+struct SweepProgress {
+  std::uint64_t instances = 0;  // done in all (those of a resumed checkpoint included)
+  std::uint64_t states = 0;     // expanded in this run
+  // The instance just merged (finished or cut short): its row's family and
+  // size, and the states its searches expanded.
+  std::string family;
+  std::size_t size = 0;
+  std::uint64_t instance_states = 0;
+};
+
 struct SweepOptions {
   std::vector<std::size_t> robots{1, 2, 3};
   std::vector<Rules> variants{Rules{}};
@@ -89,10 +104,9 @@ struct SweepOptions {
   // Only instances whose position p in the feed has p % shard_count == shard_index.
   std::size_t shard_index = 0;
   std::size_t shard_count = 1;
-  // Called from a worker (under the sweep's lock) after each instance with
-  // the number of instances done (those of a resumed checkpoint included)
-  // and the states expanded in this run; may be empty.
-  std::function<void(std::uint64_t instances, std::uint64_t states)> progress;
+  // Called from a worker (under the sweep's lock) after each instance; may
+  // be empty.
+  std::function<void(const SweepProgress&)> progress;
   // Measures for the tightness table; empty: no table.
   std::vector<TightnessMeasure> tightness;
   // Stops the sweep once it becomes true (SIGINT, SIGTERM): searches in
@@ -169,10 +183,13 @@ struct ClaimTotals {
   Count executions = 0;            // over the searches where it applies
   std::optional<FoundCounterexample> smallest;
 
+  // The verdict over the searches counted here, and only those.
   // Universal: returns fails if any search failed, else unknown if any was
   // undecided, else holds if it applied anywhere, else not_applicable.
   // Existential: holds if any search found a witness, else unknown if any
   // was undecided, else fails if it applied anywhere, else not_applicable.
+  // The sweep's verdict, which also counts the instances it never reached,
+  // is claim_verdict(report, totals).
   Verdict verdict() const;
 };
 
@@ -185,6 +202,15 @@ struct SweepReport {
   std::uint64_t states = 0;
   bool complete = true;             // no limit was hit
   std::string stopped_by;           // "interrupted", "max-states", "time-limit", sorted, comma-separated
+  // False iff some instance of the sweep (this shard) was not searched at all:
+  // the sweep stopped (time limit, signal, ...) before the feed ended, or an
+  // instance handed out never came back. The instances of the feed it holds
+  // are then a part of the sweep, and a claim that held on every one of them
+  // is not known to hold (claim_verdict).
+  bool all_instances_reached = true;
+  // The instances of the whole sweep (this shard), where the generators can
+  // count them; set by the caller, for the report of a sweep cut short.
+  std::optional<std::uint64_t> sweep_instances;
   double seconds = 0;
   // "exhaustive" (every execution of every instance, `mrdfs verify`) or
   // "sampled" (random executions, `mrdfs sample`: a claim that holds there
@@ -202,6 +228,24 @@ struct SweepReport {
   std::size_t shard_index = 0, shard_count = 1;
 };
 
+// Returns the verdict of the sweep on a claim of the report: totals.verdict(),
+// except that a verdict the unsearched instances could overturn is unknown
+// when the sweep did not reach every instance (a universal claim that holds
+// on every search made, an existential one with no witness yet, a claim
+// that applied to no instance reached). A counterexample (universal) or a
+// witness (existential) stands however the sweep ended.
+Verdict claim_verdict(const SweepReport& report, const ClaimTotals& totals);
+
+// Returns the text of the claims table's verdict column: the verdict's name,
+// and for a verdict made unknown by instances never reached, what was found
+// on those reached, e.g. "unknown (holds on 878 of 7812 instances)".
+std::string claim_verdict_text(const SweepReport& report, const ClaimTotals& totals);
+
+// Returns what the searches made say of the claim, over the instances
+// reached: "holds on 878 of 7812 instances" (or "... the 878 instances
+// reached" where the sweep's size is not known).
+std::string reached_verdict_text(const SweepReport& report, const ClaimTotals& totals);
+
 // Marks the report incomplete, adding `why` ("max-states", "time-limit", ...)
 // to stopped_by once (the reasons kept sorted, so that the text does not
 // depend on which thread hit which limit first).
@@ -214,8 +258,9 @@ bool repeatable(const SweepReport& report);
 
 // Merges `part` into `total`: rows, claim totals and counts summed, the
 // smaller counterexample and the worse tightness entry kept, stopped_by
-// joined, seconds added. Requires both to check the same claims in the same
-// order with the same tightness measures.
+// joined, seconds added, all_instances_reached only if both reached theirs
+// (sweep_instances is left to the caller). Requires both to check the same
+// claims in the same order with the same tightness measures.
 void merge_reports(SweepReport& total, const SweepReport& part);
 
 // Returns a report of no instance with the claims and settings of the
@@ -244,6 +289,9 @@ class SweepDispatch {
   // Returns true once the sweep is stopping (a signal, the deadline, an error):
   // searches elsewhere should stop too.
   virtual bool stopping() const = 0;
+  // Stops the sweep for `why` (e.g. "rank-lost"), marking it incomplete; the
+  // instances taken whose reports never come back are not reached.
+  virtual void abandon(const std::string& why) = 0;
 };
 
 // Counts a claim's verdict on one search (or one sampled run) covering
