@@ -89,8 +89,7 @@ void run_merge(const MergeOptions& o) {
     const nlohmann::json j = checker::report_json(merged, labels, first.specs);
     write_file_atomically(o.json_out, [&](std::ostream& out) { out << j.dump(2) << '\n'; });
   }
-  for (const checker::ClaimTotals& t : merged.claims)
-    if (t.smallest) throw CommandResult{1};
+  if (checker::any_claim_fails(merged)) throw CommandResult{1};
   if (!merged.complete) {
     std::cout << "incomplete: stopped by " << merged.stopped_by
               << " in some shard; the verdicts above cover what was searched\n";

@@ -144,11 +144,9 @@ void run_sample(const SampleCommandOptions& o) {
   j["runs_per_combination"] = options.runs;
   if (!o.json_out.empty())
     write_file_atomically(o.json_out, [&](std::ostream& out) { out << j.dump(2) << '\n'; });
-  bool any_fails = false;
   for (std::size_t c = 0; c < report.claims.size(); ++c) {
     const checker::ClaimTotals& t = report.claims[c];
     if (!t.smallest) continue;
-    any_fails = true;
     const std::uint64_t seed = *result.counterexample_seeds[c];
     std::cout << fmt::format("{}: reproduce with mrdfs simulate --family '{}' --robots {} --variant {} --policy "
                              "random --seed {}\n",
@@ -156,7 +154,7 @@ void run_sample(const SampleCommandOptions& o) {
     if (!o.counterexamples_dir.empty())
       write_counterexample(o.counterexamples_dir + "/" + t.id + ".trace.jsonl", *t.smallest, seed);
   }
-  if (any_fails) throw CommandResult{1};
+  if (checker::any_claim_fails(report)) throw CommandResult{1};
   if (!report.complete) {
     std::cout << "incomplete: stopped by " << report.stopped_by << "; the verdicts above cover the runs drawn\n";
     throw CommandResult{3};

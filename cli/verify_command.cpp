@@ -183,13 +183,10 @@ void run_verify(const VerifyOptions& o) {
                                                  : std::to_string(differences.size()) + " differences");
     for (std::size_t i = 0; i < differences.size() && i < 20; ++i) std::cout << "  " << differences[i] << '\n';
   }
-  bool any_fails = false;
-  for (const checker::ClaimTotals& t : report.claims) {
-    if (!t.smallest) continue;
-    any_fails = true;
-    if (!o.counterexamples_dir.empty())
-      write_counterexample(o.counterexamples_dir, t.id, *t.smallest);
-  }
+  // Counterexamples, and the witnesses of existential claims.
+  for (const checker::ClaimTotals& t : report.claims)
+    if (t.smallest && !o.counterexamples_dir.empty()) write_counterexample(o.counterexamples_dir, t.id, *t.smallest);
+  const bool any_fails = checker::any_claim_fails(report);
   // With a baseline, its findings are known: only a difference fails the
   // run. A counterexample outranks incomplete: it stands however the run ended.
   int code = 0;

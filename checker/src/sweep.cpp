@@ -45,6 +45,11 @@ Verdict claim_verdict(const SweepReport& report, const ClaimTotals& totals) {
   return overturnable ? Verdict::unknown : searched;
 }
 
+bool any_claim_fails(const SweepReport& report) {
+  return std::any_of(report.claims.begin(), report.claims.end(),
+                     [&](const ClaimTotals& t) { return claim_verdict(report, t) == Verdict::fails; });
+}
+
 std::string reached_verdict_text(const SweepReport& report, const ClaimTotals& totals) {
   const Verdict searched = totals.verdict();
   const std::string found = searched == Verdict::holds             ? "holds on"
@@ -77,6 +82,8 @@ std::set<std::string> reasons_of(std::string_view text) {
 }
 
 }  // namespace
+
+std::string limit_name(std::string_view stopped_by) { return std::string(stopped_by.substr(0, stopped_by.find(':'))); }
 
 void mark_incomplete(SweepReport& report, const std::string& why) {
   report.complete = false;
@@ -151,7 +158,7 @@ void fold_search(SweepReport& report, const SweepInstance& instance, std::uint64
   ++report.searches;
   if (!r.complete) {
     ++row.incomplete;
-    mark_incomplete(report, r.stopped_by);
+    mark_incomplete(report, limit_name(r.stopped_by));
   }
   row.executions += r.summary.executions;
   row.states += r.summary.states;

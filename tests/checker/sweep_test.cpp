@@ -374,6 +374,16 @@ TEST(Sweep, LimitsAreNamedInOneOrder) {
   SweepReport states;
   mark_incomplete(states, "max-states");
   EXPECT_TRUE(repeatable(states));
+  // A search's reason with details is recorded by its name, which reads back
+  // (a report with the details could not be merged, resumed or sent by a rank).
+  EXPECT_EQ(limit_name("model-limit: departure counter of port 2 at vertex 0 would exceed 255"), "model-limit");
+  EXPECT_EQ(limit_name("max-states"), "max-states");
+  mark_incomplete(states, limit_name("model-limit: departure counter of port 2 at vertex 0 would exceed 255"));
+  EXPECT_EQ(states.stopped_by, "max-states,model-limit");
+  AllClaims s;
+  SweepReport limited = empty_report(s.props, SweepOptions{});
+  mark_incomplete(limited, limit_name("model-limit: departure counter of port 2 at vertex 0 would exceed 255"));
+  EXPECT_EQ(read_report(report_json(limited, s.labels, {}), "r.json").report.stopped_by, "model-limit");
 }
 
 // Stops a sweep after `after` instances (from the progress callback, as a

@@ -877,6 +877,20 @@ class BadFiles(unittest.TestCase):
         r = run("generate", "random-tree:e=3,seed=0..18446744073709551615", "--count")
         self.assertEqual(r.stdout, "18446744073709551616\n")
 
+    def test_an_existential_claim_confirmed_exits_0_and_one_without_witness_exits_1(self):
+        # A witness is not a counterexample: the exit code follows the verdict (README, "Exit codes").
+        with tempfile.TemporaryDirectory() as d:
+            junit = os.path.join(d, "t.xml")
+            r = run("verify", "trees:e=1..2", "--robots", "1", "--variant", "erase-finished:inf", "--claims",
+                    "erasure-nontermination", "--junit", junit)
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            self.assertIn("erasure-nontermination is confirmed by a run of", r.stdout)
+            r = run("verify", "trees:e=1..2", "--robots", "1", "--variant", "erase-finished:1", "--claims",
+                    "erasure-nontermination", "--junit", junit)
+            self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+            with open(junit) as f:  # a failure without a counterexample (it crashed JUnit's writer)
+                self.assertIn('<failure message="no run confirms the claim"/>', f.read())
+
     def test_an_unknown_command_is_named(self):
         r = run("nosuchcommand")
         self.assertEqual(r.returncode, 2)

@@ -236,6 +236,11 @@ struct SweepReport {
 // witness (existential) stands however the sweep ended.
 Verdict claim_verdict(const SweepReport& report, const ClaimTotals& totals);
 
+// Returns true iff the sweep's verdict on some claim is `fails` (exit code 1):
+// a counterexample to a universal claim, or no witness of an existential
+// one; a witness found (an existential claim that holds) is not.
+bool any_claim_fails(const SweepReport& report);
+
 // Returns the text of the claims table's verdict column: the verdict's name,
 // and for a verdict made unknown by instances never reached, what was found
 // on those reached, e.g. "unknown (holds on 878 of 7812 instances)".
@@ -245,6 +250,12 @@ std::string claim_verdict_text(const SweepReport& report, const ClaimTotals& tot
 // reached: "holds on 878 of 7812 instances" (or "... the 878 instances
 // reached" where the sweep's size is not known).
 std::string reached_verdict_text(const SweepReport& report, const ClaimTotals& totals);
+
+// Returns the name of the limit that stopped a search, as a report records
+// it: "model-limit: departure counter of port 2 at vertex 0 would exceed
+// 255" is "model-limit" (a report's stop reasons are names of letters and
+// '-', so that it can be read back, merged and resumed).
+std::string limit_name(std::string_view stopped_by);
 
 // Marks the report incomplete, adding `why` ("max-states", "time-limit", ...)
 // to stopped_by once (the reasons kept sorted, so that the text does not
