@@ -41,31 +41,25 @@ const SweepEstimate::Class* SweepEstimate::basis_of(const Class& c) const {
 
 SweepEstimate::Left SweepEstimate::left() const {
   Left out;
-  double states = 0;
   for (const Class& c : classes_) {
     if (c.done >= c.instances.count) continue;
-    const Class* basis = basis_of(c);
-    if (!basis) {
+    out.anything = true;
+    if (const Class* basis = basis_of(c))
+      out.states += static_cast<double>(c.instances.count - c.done) * (basis->states / static_cast<double>(basis->done));
+    else if (out.unknown.empty())
       out.unknown = fmt::format("{} of size {}: nothing of its family measured yet", c.instances.family,
                                 c.instances.size);
-      return out;
-    }
-    states += static_cast<double>(c.instances.count - c.done) * (basis->states / static_cast<double>(basis->done));
   }
-  out.states = states;
   return out;
 }
 
 std::string SweepEstimate::eta_text(double states_per_second) const {
   const Left l = left();
-  if (!l.states) return "ETA unknown (" + l.unknown + ")";
-  if (*l.states <= 0) {
-    for (const Class& c : classes_)
-      if (c.done < c.instances.count) return "ETA unknown (the instances measured took no states)";
-    return "";
-  }
-  if (!(states_per_second > 0)) return "ETA unknown (no search has finished yet)";
-  return "ETA > " + duration_text(*l.states / states_per_second);
+  if (!l.anything) return "";
+  if (!(states_per_second > 0) || !(l.states > 0))
+    return "ETA unknown (" + (l.unknown.empty() ? std::string("nothing measured takes time yet") : l.unknown) + ")";
+  const std::string bound = "ETA > " + duration_text(l.states / states_per_second);
+  return l.unknown.empty() ? bound : bound + " + unknown (" + l.unknown + ")";
 }
 
 std::string duration_text(double seconds) {

@@ -451,23 +451,24 @@ TEST(SweepEstimate, BoundsTheStatesLeftFromWhatWasMeasured) {
   EXPECT_EQ(e.eta_text(100), "ETA unknown (trees of size 1: nothing of its family measured yet)");
   e.add("trees", 1, 1, 10);
   e.add("trees", 2, 1, 30);
-  // graphs have no measure: unknown, whatever the trees say.
-  EXPECT_FALSE(e.left().states);
-  EXPECT_EQ(e.left().unknown, "graphs of size 3: nothing of its family measured yet");
-  e.add("graphs", 3, 1, 5);
   // trees of size 2: one left at its own mean 30 (a); size 3: four left at
-  // the mean of size 2 (b); graphs of size 3: one at 5.
-  ASSERT_TRUE(e.left().states);
-  EXPECT_DOUBLE_EQ(*e.left().states, 30 + 4 * 30 + 5);
+  // the mean of size 2 (b); graphs: no measure, so no bound.
+  EXPECT_DOUBLE_EQ(e.left().states, 30 + 4 * 30);
+  EXPECT_EQ(e.left().unknown, "graphs of size 3: nothing of its family measured yet");
+  EXPECT_EQ(e.eta_text(1), "ETA > 2:30 + unknown (graphs of size 3: nothing of its family measured yet)");
+  e.add("graphs", 3, 1, 5);
+  EXPECT_DOUBLE_EQ(e.left().states, 30 + 4 * 30 + 5);
+  EXPECT_EQ(e.left().unknown, "");
   EXPECT_EQ(e.eta_text(1), "ETA > 2:35");
-  EXPECT_EQ(e.eta_text(0), "ETA unknown (no search has finished yet)");
+  EXPECT_EQ(e.eta_text(0), "ETA unknown (nothing measured takes time yet)");
   e.add("trees", 3, 2, 1000);  // size 3 begun: its own mean now, 500
-  EXPECT_DOUBLE_EQ(*e.left().states, 30 + 2 * 500 + 5);
+  EXPECT_DOUBLE_EQ(e.left().states, 30 + 2 * 500 + 5);
   e.add("trees", 2, 1, 30);
   e.add("trees", 3, 2, 2000);
   e.add("graphs", 3, 1, 7);
+  EXPECT_FALSE(e.left().anything);
   EXPECT_EQ(e.eta_text(1), "");  // nothing left
-  EXPECT_EQ(e.eta_text(1e-12), "");
+  EXPECT_EQ(e.eta_text(0), "");
 }
 
 TEST(SweepEstimate, ClassesOfOneFamilyAndSizeAddUp) {
@@ -475,7 +476,7 @@ TEST(SweepEstimate, ClassesOfOneFamilyAndSizeAddUp) {
   SweepEstimate e({{"trees", 2, 3}, {"path", 4, 1}, {"trees", 2, 1}});
   e.add("trees", 2, 2, 40);
   e.add("path", 4, 1, 9);
-  EXPECT_DOUBLE_EQ(*e.left().states, 2 * 20);
+  EXPECT_DOUBLE_EQ(e.left().states, 2 * 20);
   EXPECT_EQ(e.eta_text(10), "ETA > 0:04");
   EXPECT_EQ(duration_text(3723), "1:02:03");
   EXPECT_EQ(duration_text(1e300), "a very long time");

@@ -25,7 +25,6 @@
 #pragma once
 
 #include <cstdint>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,16 +49,19 @@ class SweepEstimate {
   // checkpoint. A class not listed is ignored.
   void add(const std::string& family, std::size_t size, std::uint64_t instances, std::uint64_t states);
 
-  // At least this many states are left, by (a) and (b) above; or nullopt,
-  // with `unknown` saying why ("graphs of size 5: nothing smaller measured").
+  // What is left: at least `states` states in the classes (a) or (b) bound;
+  // `unknown` names the first class neither bounds ("graphs of size 5:
+  // nothing of its family measured yet"), empty if there is none.
   struct Left {
-    std::optional<double> states;
+    bool anything = false;  // some instance is left
+    double states = 0;
     std::string unknown;
   };
   Left left() const;
 
-  // Returns "ETA > 1:23" (the lower bound at `states_per_second`), "ETA
-  // unknown (WHY)", or "" when nothing is left.
+  // Returns "ETA > 1:23" (the lower bound at `states_per_second`), with
+  // " + unknown (WHY)" for the classes it cannot bound; "ETA unknown (WHY)"
+  // when it bounds nothing above zero; "" when nothing is left.
   std::string eta_text(double states_per_second) const;
 
  private:
