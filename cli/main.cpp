@@ -15,7 +15,9 @@ constexpr const char* kExitCodes =
     "  0  every checked claim holds, or the requested run finished\n"
     "  1  a counterexample was found, or certification failed\n"
     "  2  bad usage or bad input (the message names what and where)\n"
-    "  3  incomplete: a limit was hit; the partial report is still written\n";
+    "  3  incomplete: a limit was hit; the partial report is still written\n"
+    "verify, sample, merge: when several apply, 2 (refused before any work), then 1 (a\n"
+    "counterexample stands however the run ended), then 3.\n";
 
 void register_help(CLI::App& app) {
   auto topic = std::make_shared<std::string>();
