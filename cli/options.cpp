@@ -123,7 +123,10 @@ std::optional<std::chrono::steady_clock::time_point> deadline_after(const std::s
 }
 
 checker::InstanceFeed instance_feed(const std::vector<std::string>& specs) {
-  auto source = std::make_shared<generators::InstanceSource>(generators::InstanceSource::parse(specs));
+  return instance_feed(std::make_shared<generators::InstanceSource>(generators::InstanceSource::parse(specs)));
+}
+
+checker::InstanceFeed instance_feed(std::shared_ptr<generators::InstanceSource> source) {
   return [source](checker::SweepInstance& out) {
     generators::Instance instance{"", 0, "", Graph::from_edges(1, {})};
     if (!source->next(instance)) return false;

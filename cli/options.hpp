@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -14,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mrdfs/checker/sweep.hpp"
+#include "mrdfs/generators/instances.hpp"
 #include "mrdfs/model/rules.hpp"
 #include "mrdfs/model/world.hpp"
 
@@ -59,6 +61,9 @@ std::optional<std::chrono::steady_clock::time_point> deadline_after(const std::s
 // Returns a feed of the instances of the specs (the instance language), for
 // the checker's sweeps; throws InputError on a bad spec.
 checker::InstanceFeed instance_feed(const std::vector<std::string>& specs);
+// Returns a feed of the instances of a source parsed already (so that a
+// `file:` is read once: it may be a pipe).
+checker::InstanceFeed instance_feed(std::shared_ptr<generators::InstanceSource> source);
 
 // The largest report, checkpoint or other JSON file read (a report of the
 // largest sweeps takes a few MiB): a larger file, or /dev/zero, is refused.

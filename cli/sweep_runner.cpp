@@ -71,12 +71,12 @@ std::optional<std::uint64_t> shard_instance_count(const std::vector<std::string>
   return static_cast<std::uint64_t>(count);
 }
 
-std::optional<std::vector<checker::InstanceClass>> shard_instance_classes(const std::vector<std::string>& specs,
+std::optional<std::vector<checker::InstanceClass>> shard_instance_classes(const generators::InstanceSource& source,
                                                                           std::size_t shard_index,
                                                                           std::size_t shard_count) {
   std::vector<checker::InstanceClass> out;
   Big start = 0;  // the feed position of the class's first instance
-  for (const generators::InstanceClassCount& c : generators::InstanceSource::parse(specs).classes()) {
+  for (const generators::InstanceClassCount& c : source.classes()) {
     const Big count = in_shard(start + c.count, shard_index, shard_count) - in_shard(start, shard_index, shard_count);
     start += c.count;
     if (count > std::numeric_limits<std::uint64_t>::max()) return std::nullopt;
@@ -151,17 +151,25 @@ checker::SweepReport run_here(const std::vector<std::string>& specs, std::span<c
     options.checkpoint_interval = std::chrono::duration<double>(parse_seconds("--checkpoint-interval", o.checkpoint_interval));
   }
 
-  std::optional<ProgressLine> progress;
-  const bool terminal = isatty(STDERR_FILENO) != 0;
-  if (writer && (o.progress || terminal)) {
-    // The time left by states, class by class (checker/estimate.hpp).
-    std::optional<std::vector<checker::InstanceClass>> classes =
-        shard_instance_classes(specs, options.shard_index, options.shard_count);
-    std::optional<std::uint64_t> total;
+  // The sweep's instances, counted before it starts: for the progress line,
+  // and for a report cut short to say how much it reached, at once (under
+  // mpirun a SIGKILL follows a SIGTERM soon). Counting costs far less than
+  // searching what is counted (geng enumerates the graphs of 10 vertices in
+  // about a minute; their sweep takes days).
+  auto source = std::make_shared<generators::InstanceSource>(generators::InstanceSource::parse(specs));
+  std::optional<std::vector<checker::InstanceClass>> classes;
+  std::optional<std::uint64_t> total;
+  if (writer) {
+    classes = shard_instance_classes(*source, options.shard_index, options.shard_count);
     if (classes) {
       total = 0;
       for (const checker::InstanceClass& c : *classes) *total += c.count;
     }
+  }
+  std::optional<ProgressLine> progress;
+  const bool terminal = isatty(STDERR_FILENO) != 0;
+  if (writer && (o.progress || terminal)) {
+    // The time left by states, class by class (checker/estimate.hpp).
     progress.emplace("verify", "instances", "states", total, resumed ? resumed->finished.instances : 0, terminal);
     if (classes) {
       checker::SweepEstimate estimate(*classes);
@@ -190,12 +198,11 @@ checker::SweepReport run_here(const std::vector<std::string>& specs, std::span<c
         std::chrono::duration<double>(parse_seconds("--rank-timeout", o.rank_timeout)));
 #endif
 
-  checker::InstanceFeed feed = instance_feed(specs);
+  checker::InstanceFeed feed = instance_feed(source);
   checker::SweepReport report = checker::sweep(feed, properties, options);
   if (progress) progress->finish();
   // A sweep cut short says how much of it was reached.
-  if (!report.all_instances_reached)
-    report.sweep_instances = shard_instance_count(specs, options.shard_index, options.shard_count);
+  if (!report.all_instances_reached) report.sweep_instances = total;
   if (!checkpoint.empty() && !report.complete)
     std::cerr << fmt::format("verify: the finished instances are in {}; continue with the same command and "
                              "--resume {}\n",

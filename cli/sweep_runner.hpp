@@ -28,6 +28,7 @@
 #include "mrdfs/checker/estimate.hpp"
 #include "mrdfs/checker/report.hpp"
 #include "mrdfs/checker/sweep.hpp"
+#include "mrdfs/generators/instances.hpp"
 
 namespace mrdfs::cli {
 
@@ -78,9 +79,9 @@ void write_baseline(const std::string& path, const checker::SweepReport& report,
 std::optional<std::uint64_t> shard_instance_count(const std::vector<std::string>& specs, std::size_t shard_index,
                                                   std::size_t shard_count);
 
-// Returns the instances of the specs in shard i/N by family and size, in
+// Returns the instances of a source in shard i/N by family and size, in
 // feed order, or nullopt if a class has more than 2^64-1.
-std::optional<std::vector<checker::InstanceClass>> shard_instance_classes(const std::vector<std::string>& specs,
+std::optional<std::vector<checker::InstanceClass>> shard_instance_classes(const generators::InstanceSource& source,
                                                                           std::size_t shard_index,
                                                                           std::size_t shard_count);
 

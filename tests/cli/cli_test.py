@@ -868,6 +868,23 @@ class BadFiles(unittest.TestCase):
             self.assertIn(f"{fifo}: reading stopped by a signal", stderr)
             self.assertEqual(stdout, "")
 
+    def test_a_graph_from_a_pipe_is_read_once(self):
+        # file:<(mrdfs generate ...): the specs are parsed once for the count and the feed.
+        read, write = os.pipe()
+        os.write(write, b"0 1\n1 2\n")
+        os.close(write)
+        with tempfile.TemporaryDirectory() as d:
+            report = os.path.join(d, "r.json")
+            try:
+                r = subprocess.run([MRDFS, "verify", f"file:/dev/fd/{read}", "--robots", "1", "--claims", "lemma1",
+                                    "--progress", "--json", report], capture_output=True, text=True, timeout=120,
+                                   pass_fds=(read,))
+            finally:
+                os.close(read)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(report) as f:
+                self.assertEqual([(row["family"], row["size"]) for row in json.load(f)["rows"]], [("file", 2)])
+
     def test_counts_past_two_to_the_64(self):
         r = run("generate", "trees:e=47", "--count")
         self.assertEqual(r.returncode, 0, r.stderr)
