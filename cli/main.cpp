@@ -15,7 +15,9 @@ constexpr const char* kExitCodes =
     "  0  every checked claim holds, or the requested run finished\n"
     "  1  a counterexample was found, or certification failed\n"
     "  2  bad usage or bad input (the message names what and where)\n"
-    "  3  incomplete: a limit was hit; the partial report is still written\n";
+    "  3  incomplete: a limit was hit; the partial report is still written\n"
+    "verify, sample, merge: when several apply, 2 (refused before any work), then 1 (a\n"
+    "counterexample stands however the run ended), then 3.\n";
 
 void register_help(CLI::App& app) {
   auto topic = std::make_shared<std::string>();
@@ -66,6 +68,18 @@ int main(int argc, char** argv) {
   // and whose help gives their own codes.
   app.footer(kExitCodes);
   try {
+    // The first word that is not an option names the command: one that is
+    // none is named (CLI11 would only say that a subcommand is required).
+    if (argc > 1 && argv[1][0] != '-') {
+      std::string names;
+      bool known = false;
+      for (const CLI::App* command : app.get_subcommands({})) {
+        names += (names.empty() ? "" : ", ") + command->get_name();
+        known = known || command->check_name(argv[1]);
+      }
+      if (!known)
+        throw mrdfs::InputError(std::string("'") + argv[1] + "' is not a command (expected one of " + names + ")");
+    }
     app.parse(argc, argv);
   } catch (const mrdfs::cli::CommandResult& result) {
     return result.exit_code;
