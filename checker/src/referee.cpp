@@ -41,6 +41,47 @@ std::string describe_device(const Model& model, const std::uint8_t* w, Vertex v)
 
 std::string port_words(Port p) { return p == kNoPort ? "terminate" : "port " + std::to_string(p); }
 
+std::string_view covered_rule_name(CoveredRule rule) {
+  switch (rule) {
+    case CoveredRule::first_visit: return "first-visit";
+    case CoveredRule::return_: return "return";
+    case CoveredRule::bounce: return "bounce";
+    case CoveredRule::least_used: return "least-used";
+    case CoveredRule::tie: return "least-used-tie";
+    case CoveredRule::retreat: return "retreat";
+    case CoveredRule::terminate: return "terminate";
+  }
+  MRDFS_UNREACHABLE("unknown rule");
+}
+
+std::string covered_rule_line(CoveredRule rule, Algorithm algorithm) {
+  const bool tree = algorithm == Algorithm::tree;
+  switch (rule) {
+    case CoveredRule::first_visit: return tree ? "Algorithm 2 lines 3-4" : "Algorithm 1 lines 6-7";
+    case CoveredRule::return_: return tree ? "Algorithm 2 lines 6-7" : "Algorithm 1 lines 9-10";
+    case CoveredRule::bounce: return "Algorithm 1 lines 2-3";
+    case CoveredRule::least_used: return tree ? "Algorithm 2 lines 9-10" : "Algorithm 1 lines 12-13";
+    case CoveredRule::tie: return tree ? "Algorithm 2 line 10" : "Algorithm 1 line 13";
+    case CoveredRule::retreat: return tree ? "Algorithm 2 line 12" : "Algorithm 1 line 15";
+    case CoveredRule::terminate: return "SEMANTICS.md step 3";
+  }
+  MRDFS_UNREACHABLE("unknown rule");
+}
+
+std::string covered_rule_words(CoveredRule rule, Algorithm algorithm) {
+  const std::string line = covered_rule_line(rule, algorithm);
+  switch (rule) {
+    case CoveredRule::first_visit: return "first visit: the original entrance edge is marked (" + line + ")";
+    case CoveredRule::return_: return "return by the edge last left by: it is marked finished (" + line + ")";
+    case CoveredRule::bounce: return "bounce: straight back through the edge it came by (" + line + ")";
+    case CoveredRule::least_used: return "an eligible edge with the fewest departures (" + line + ")";
+    case CoveredRule::tie: return "a tie among least-used eligible edges (" + line + ")";
+    case CoveredRule::retreat: return "no eligible edge: back by the original entrance edge (" + line + ")";
+    case CoveredRule::terminate: return "no eligible edge at the root: terminate (" + line + ")";
+  }
+  MRDFS_UNREACHABLE("unknown rule");
+}
+
 namespace {
 
 std::string paper_line(const Model& m, int graph_line, int tree_line) {
@@ -82,7 +123,8 @@ std::string allowed_words(const Model& m, const std::uint8_t* w, Vertex v, const
 
 Referee::Referee(const Model& model)
     : model_(model), world_(model.genesis()), previous_(world_), state_(model.robots(), State::idle),
-      joint_move_(model.robots(), kNoPort), arrival_scratch_(model.robots()) {
+      joint_move_(model.robots(), kNoPort), arrival_scratch_(model.robots()),
+      ready_after_(model.robots(), Arrival::first_visit) {
   const std::size_t k = model.robots();
   record_.from.resize(k);
   record_.moved.resize(k);
@@ -100,6 +142,40 @@ void Referee::sync_previous() {
     MRDFS_INVARIANT(!violation, "a refereed step does not perform again");
   }
   previous_behind_ = copy_previous_ = false;
+}
+
+std::uint32_t Referee::now() const {
+  return static_cast<std::uint32_t>(model_.rules().async ? events_ : steps_);
+}
+
+std::string Referee::when() const {
+  return model_.rules().async ? fmt::format("event {}", now()) : fmt::format("t = {}", now());
+}
+
+std::string Referee::reworded(std::string sentence, RobotId r, Vertex v) const {
+  const std::string model_words = fmt::format("robot {} at vertex {} at t = {}", r, v, model_.layout().time(world()));
+  if (sentence.rfind(model_words, 0) == 0)
+    sentence.replace(0, model_words.size(), fmt::format("robot {} at vertex {} at {}", r, v, when()));
+  return sentence;
+}
+
+void Referee::cover(RobotId r, Port p, Arrival arrival) {
+  const std::uint8_t* w = world_.data();
+  if (arrival == Arrival::bounce) {
+    ++coverage_[CoveredRule::bounce];
+    return;
+  }
+  ++coverage_[arrival == Arrival::return_ ? CoveredRule::return_ : CoveredRule::first_visit];
+  switch (choice_kind(model_, w, r, p)) {
+    case Choice::explore: {
+      ++coverage_[CoveredRule::least_used];
+      Port allowed[256];
+      if (allowed_ports(model_, w, r, allowed) > 1) ++coverage_[CoveredRule::tie];
+      break;
+    }
+    case Choice::retreat: ++coverage_[CoveredRule::retreat]; break;
+    case Choice::terminate: ++coverage_[CoveredRule::terminate]; break;
+  }
 }
 
 void Referee::begin_step() {
@@ -166,7 +242,7 @@ std::optional<Departure> Referee::take(RobotId r, Port p) {
   std::uint8_t* w = world_.data();
   const Vertex v = L.vertex(w, r);
   auto depart = [&](std::string allowed, std::string rule, std::string message) {
-    return Departure{L.time(w), r, v, describe_device(model_, w, v), std::move(allowed), std::move(rule),
+    return Departure{now(), r, v, describe_device(model_, w, v), std::move(allowed), std::move(rule),
                      std::move(message)};
   };
   auto record = [&] {
@@ -179,10 +255,11 @@ std::optional<Departure> Referee::take(RobotId r, Port p) {
     if (p != back)
       return depart(port_words(back) + " (straight back)",
                     "a bounce goes straight back through the edge it came by (Algorithm 1 lines 2-3)",
-                    fmt::format("robot {} at vertex {} at t = {} bounced in through port {} (not the edge it "
+                    fmt::format("robot {} at vertex {} at {} bounced in through port {} (not the edge it "
                                 "last left by) and must go straight back through it, but {}",
-                                r, v, L.time(w), back,
+                                r, v, when(), back,
                                 p == kNoPort ? std::string("terminated") : "took port " + std::to_string(p)));
+    cover(r, p, Arrival::bounce);
     if (model_.rules().interleaved) record();
     state_[r] = State::decided;
     return std::nullopt;
@@ -190,8 +267,10 @@ std::optional<Departure> Referee::take(RobotId r, Port p) {
   if (std::optional<std::string> refusal = check_announcement(model_, w, r, p)) {
     Port allowed[256];
     const std::size_t n = allowed_ports(model_, w, r, allowed);
-    return depart(allowed_words(model_, w, v, allowed, n), rule_broken(model_, w, r, p, allowed), *refusal);
+    return depart(allowed_words(model_, w, v, allowed, n), rule_broken(model_, w, r, p, allowed),
+                  reworded(*refusal, r, v));
   }
+  cover(r, p, record_.arrival[r]);
   announce(model_, w, r, p);
   record();
   state_[r] = State::decided;
@@ -238,22 +317,49 @@ std::optional<Departure> Referee::event(const Event& e) {
     if (e.kind == EventKind::choose && has_robot && L.status(w, e.robot) == RobotStatus::ready) {
       Port allowed[256];
       const std::size_t n = allowed_ports(model_, w, e.robot, allowed);
-      return Departure{static_cast<std::uint32_t>(events_), e.robot, v, describe_device(model_, w, v),
-                       allowed_words(model_, w, v, allowed, n), rule_broken(model_, w, e.robot, e.port, allowed),
-                       *refusal};
+      return Departure{now(), e.robot, v, describe_device(model_, w, v), allowed_words(model_, w, v, allowed, n),
+                       rule_broken(model_, w, e.robot, e.port, allowed), reworded(*refusal, e.robot, v)};
     }
-    return Departure{static_cast<std::uint32_t>(events_), e.robot, v,
+    return Departure{now(), e.robot, v,
                      e.kind == EventKind::erase && v < g.vertex_count() ? describe_device(model_, w, v) : "", "",
                      event_rule(model_, e), *refusal};
   }
   event_arrival_ = Arrival::none;
   event_arrival_port_ = kNoPort;
-  if (e.kind == EventKind::arrive) event_arrival_port_ = g.target(v, L.next_port(w, e.robot)).back;
+  bool first_visit = false;
+  if (e.kind == EventKind::arrive) {
+    const PortTarget& target = g.target(v, L.next_port(w, e.robot));
+    event_arrival_port_ = target.back;
+    first_visit = L.entrance(w, e.robot, target.neighbour) == kNotVisited;
+  }
+  if (e.kind == EventKind::choose) cover(e.robot, e.port, ready_after_[e.robot]);
   apply_event(model_, w, e);
-  if (e.kind == EventKind::arrive)
-    event_arrival_ = L.status(w, e.robot) == RobotStatus::active ? Arrival::bounce : Arrival::first_visit;
+  if (e.kind == EventKind::arrive) {
+    event_arrival_ = L.status(w, e.robot) == RobotStatus::active ? Arrival::bounce
+                     : first_visit                               ? Arrival::first_visit
+                                                                 : Arrival::return_;
+    if (event_arrival_ != Arrival::bounce) ready_after_[e.robot] = event_arrival_;
+  }
   ++events_;
   return std::nullopt;
+}
+
+std::optional<Departure> Referee::bounce_answer(RobotId r, Port p) {
+  MRDFS_INVARIANT(model_.rules().async && event_arrival_ == Arrival::bounce, "a bounce answer follows a bounce");
+  const Port back = event_arrival_port_;
+  if (p == back) {
+    ++coverage_[CoveredRule::bounce];
+    return std::nullopt;
+  }
+  // The bounce was the last event: it is named by its own index.
+  const std::uint32_t index = now() - 1;
+  const Vertex v = model_.layout().vertex(world(), r);
+  return Departure{index, r, v, describe_device(model_, world(), v), port_words(back) + " (straight back)",
+                   "a bounce goes straight back through the edge it came by (Algorithm 1 lines 2-3)",
+                   fmt::format("robot {} at vertex {} at event {} bounced in through port {} (not the edge it last "
+                               "left by) and must go straight back through it, but {}",
+                               r, v, index, back,
+                               p == kNoPort ? std::string("terminated") : "took port " + std::to_string(p))};
 }
 
 std::optional<Departure> Referee::fault(const Event& e) {
@@ -263,7 +369,8 @@ std::optional<Departure> Referee::fault(const Event& e) {
   std::uint8_t* w = world_.data();
   const Vertex v = e.kind == EventKind::erase ? e.vertex : e.robot < model_.robots() ? L.vertex(w, e.robot) : 0;
   auto depart = [&](std::string message) {
-    return Departure{L.time(w), e.robot, v, "", "", event_rule(model_, e), std::move(message)};
+    return Departure{steps_ == 0 ? 0 : static_cast<std::uint32_t>(steps_ - 1), e.robot, v, "", "",
+                     event_rule(model_, e), std::move(message)};
   };
   const std::string what = e.kind == EventKind::crash ? fmt::format("robot {} cannot crash", e.robot)
                                                       : std::string("no erasure is possible");

@@ -22,10 +22,12 @@
 // monitored per step and for trying a step again in another order.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mrdfs/model/events.hpp"
@@ -37,7 +39,10 @@ namespace mrdfs {
 
 // The first decision at which an implementation departs from the model.
 struct Departure {
-  std::uint32_t time = 0;   // the time of the decision (the step's announcements happen at this time)
+  // Where: the time of the decision under a clock (the step's announcements
+  // happen at this time); the step's index under erase-finished (no clock: the
+  // trace's step lines count from t = 0); the event's index under async.
+  std::uint32_t time = 0;
   RobotId robot = 0;        // the culprit
   Vertex vertex = 0;        // where it decided
   std::string device;       // the device at `vertex` as the culprit saw it, in words (empty if none applies)
@@ -52,6 +57,37 @@ std::string describe_device(const Model& model, const std::uint8_t* world, Verte
 
 // Returns "port P" or "terminate".
 std::string port_words(Port p);
+
+// The rules of Algorithm 1 (Algorithm 2 on trees) a decision can exercise:
+// what certification's coverage counts (docs/certify.md, "Coverage").
+enum class CoveredRule : std::uint8_t {
+  first_visit,  // the decision after a first visit (Alg. 1 lines 6-7, Alg. 2 lines 3-4)
+  return_,      // the decision after a return by the edge last left by (Alg. 1 lines 9-10, Alg. 2 lines 6-7)
+  bounce,       // straight back through the edge it came by (Alg. 1 lines 2-3)
+  least_used,   // an eligible edge with the fewest departures (Alg. 1 lines 12-13, Alg. 2 lines 9-10)
+  tie,          // the same, with several least-used eligible edges to choose from (line 13 / 10)
+  retreat,      // no eligible edge: back by the original entrance edge (Alg. 1 line 15, Alg. 2 line 12)
+  terminate,    // no eligible edge at the root: terminate
+};
+inline constexpr std::size_t kCoveredRules = 7;
+
+// Returns the rule's short name ("first-visit", "return", "bounce",
+// "least-used", "least-used-tie", "retreat", "terminate").
+std::string_view covered_rule_name(CoveredRule rule);
+// Returns the rule in words with the paper's lines for `algorithm`.
+std::string covered_rule_words(CoveredRule rule, Algorithm algorithm);
+// Returns only the paper's lines ("Algorithm 1 lines 2-3"; SEMANTICS.md step 3 for terminate).
+std::string covered_rule_line(CoveredRule rule, Algorithm algorithm);
+
+// The number of decisions at which each rule was exercised.
+struct Coverage {
+  std::array<std::uint64_t, kCoveredRules> decisions{};
+  std::uint64_t& operator[](CoveredRule rule) { return decisions[static_cast<std::size_t>(rule)]; }
+  std::uint64_t operator[](CoveredRule rule) const { return decisions[static_cast<std::size_t>(rule)]; }
+  void add(const Coverage& other) {
+    for (std::size_t i = 0; i < kCoveredRules; ++i) decisions[i] += other.decisions[i];
+  }
+};
 
 class Referee {
  public:
@@ -118,6 +154,11 @@ class Referee {
   // bounce leaves the robot travelling back through that port).
   Port event_arrival_port() const { return event_arrival_port_; }
   Arrival event_arrival() const { return event_arrival_; }
+  // After an arrive event that was a bounce: returns nullopt if robot r's
+  // answer p is the way back (Algorithm 1 lines 2-3), else the departure
+  // (live certification asks a robot that bounces in; a trace has no line for
+  // it, the bounce being part of the arrival).
+  std::optional<Departure> bounce_answer(RobotId r, Port p);
   // Returns the number of events applied.
   std::uint64_t events() const { return events_; }
 
@@ -136,10 +177,23 @@ class Referee {
   std::span<const Port> joint_move() const { return joint_move_; }
   const StepRecord& record() const { return record_; }
 
+  // Returns where the referee is, as a departure names it: the step's index
+  // (the time, under a clock) or, under async, the number of events so far.
+  std::uint32_t now() const;
+  // Returns now() in words: "t = 3" or "event 5".
+  std::string when() const;
+  // Returns the rules exercised by the decisions accepted so far.
+  const Coverage& coverage() const { return coverage_; }
+
  private:
   enum class State : std::uint8_t { idle, acting, turned, decided };
 
   void sync_previous();
+  // Counts robot r's decision p (allowed, not yet performed) in coverage_.
+  void cover(RobotId r, Port p, Arrival arrival);
+  // The model's sentence for a refused decision of robot r at v, with its
+  // "at t = T" replaced by when() where there is no clock.
+  std::string reworded(std::string sentence, RobotId r, Vertex v) const;
 
   const Model& model_;
   World world_, previous_;
@@ -161,6 +215,8 @@ class Referee {
   Arrival event_arrival_ = Arrival::none;
   std::vector<RobotId> crashed_before_step_;
   bool erased_before_step_ = false;
+  Coverage coverage_;
+  std::vector<Arrival> ready_after_;  // async: how each ready robot last arrived (first visit or return)
 };
 
 }  // namespace mrdfs
