@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <istream>
 #include <nlohmann/json.hpp>
@@ -144,7 +145,7 @@ struct Reader {
 
 }  // namespace
 
-Trace read_trace(std::istream& in, const std::string& source) {
+Trace read_trace(std::istream& in, const std::string& source, const Rules& undeclared) {
   Reader r{source};
   Trace trace;
   std::string text;
@@ -187,6 +188,9 @@ Trace read_trace(std::istream& in, const std::string& source) {
       const std::uint64_t root = g.contains("root") ? r.natural(g["root"], "\"root\"") : 0;
       if (n > 0 && root >= n) r.fail(fmt::format("root {} is not a vertex (expected 0..{})", root, n - 1));
       trace.header.graph = Graph::from_edges(n, edges, static_cast<Vertex>(root), fmt::format("{}:{}", source, r.line));
+      trace.header.rules = undeclared;
+      if (undeclared.algorithm == Algorithm::tree && !trace.header.graph.is_tree())
+        r.fail("Algorithm 2 (asked for) is for trees only, and this graph is not a tree");
       trace.header.robots = r.natural(r.field(j, "robots", "the number of robots k"), "\"robots\"");
       if (trace.header.robots < 1 || trace.header.robots > kMaxRobots)
         r.fail(fmt::format("\"robots\" must be between 1 and {}", kMaxRobots));
@@ -200,6 +204,7 @@ Trace read_trace(std::istream& in, const std::string& source) {
         auto parsed = parse_variant(variant, static_cast<Algorithm>(algorithm), &why);
         if (!parsed) r.fail(fmt::format("unknown rule variant \"{}\"{}", variant, why.empty() ? "" : " (" + why + ")"));
         trace.header.rules = *parsed;
+        trace.header.rules_declared = true;
         if (parsed->algorithm == Algorithm::tree && !trace.header.graph.is_tree())
           r.fail("\"algorithm\": 2 is for trees only, and this graph is not a tree");
       }
@@ -240,6 +245,7 @@ Trace read_trace(std::istream& in, const std::string& source) {
     }
     if (j.contains("loop")) {
       if (trace.version < 2) r.fail("a loop marker needs \"version\": 2");
+      if (j.size() != 1) r.fail("the loop marker is {\"loop\": true} and nothing else");
       if (!j["loop"].is_boolean() || !j["loop"].get<bool>())
         r.fail(fmt::format("the loop marker is {{\"loop\": true}}, got \"loop\": {}", Reader::shown(j["loop"])));
       if (trace.loop) r.fail(fmt::format("a second loop marker (the first is on line {})", trace.loop->line));
@@ -262,6 +268,21 @@ Trace read_trace(std::istream& in, const std::string& source) {
       else if (kind == "crash") e.kind = EventKind::crash;
       else if (kind == "erase") e.kind = EventKind::erase;
       else r.fail(fmt::format("\"kind\" must be choose, arrive, crash or erase, got {}", Reader::shown(j["kind"])));
+      // Events are exact: a field the kind does not take is refused, never ignored.
+      const std::vector<std::string> fields = e.kind == EventKind::choose  ? std::vector<std::string>{"robot", "port"}
+                                              : e.kind == EventKind::erase ? std::vector<std::string>{"vertex", "port"}
+                                                                           : std::vector<std::string>{"robot"};
+      for (const auto& [key, value] : j.items())
+        if (key != "kind" && std::find(fields.begin(), fields.end(), key) == fields.end()) {
+          if ((key == "robot" && e.kind == EventKind::erase) || (key == "port" && e.kind != EventKind::choose &&
+                                                                 e.kind != EventKind::erase))
+            continue;  // named by the checks below, with their own words
+          std::string takes;
+          for (std::size_t f = 0; f < fields.size(); ++f)
+            takes += (f == 0 ? "" : f + 1 == fields.size() ? " and " : ", ") + fields[f];
+          r.fail(fmt::format("unknown field \"{}\" in a{} {} event (it takes kind, {})", key,
+                             kind == "arrive" || kind == "erase" ? "n" : "", kind, takes));
+        }
       if (!rules.async && (e.kind == EventKind::choose || e.kind == EventKind::arrive))
         r.fail(fmt::format("{} events are for the async reading; under {} a step is one line with \"t\" and "
                            "\"moves\", and only crash and erase events come between steps",

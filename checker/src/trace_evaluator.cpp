@@ -113,8 +113,9 @@ std::optional<Departure> TraceEvaluator::step(const TraceStep& line) {
     // As the search records it: a robot that crashed before the step is kCrashed in its joint move.
     std::vector<Port> move(made.begin(), made.end());
     for (RobotId r : crashed) move[r] = kCrashed;
-    monitor_.step(referee_.previous(), move, referee_.world());
+    monitor_.step(faulted_ ? before_faults_.data() : referee_.previous(), move, referee_.world());
   }
+  faulted_ = false;
   spent_ = false;
   return std::nullopt;
 }
@@ -126,7 +127,9 @@ std::optional<Departure> TraceEvaluator::event(const TraceEvent& line) {
   const std::size_t bytes = model_.layout().bytes;
   if (!model_.rules().async) {
     MRDFS_INVARIANT(e.kind == EventKind::crash || e.kind == EventKind::erase, "the reader allows only faults here");
+    if (!faulted_ && observes_steps_) before_faults_.assign(referee_.world(), referee_.world() + bytes);
     if (std::optional<Departure> d = referee_.fault(e)) return d;
+    faulted_ = true;
     spent_ = false;
     return std::nullopt;
   }

@@ -30,6 +30,7 @@ struct TraceHeader {
   std::size_t robots = 1;
   Rules rules;
   std::string policy;  // informative: who made the trace
+  bool rules_declared = false;  // read: the header has "rules" (else `rules` are the reader's default)
 };
 
 // One time step T: the ports robots take when leaving at T (kNoPort for a
@@ -99,11 +100,13 @@ void write_trace_loop(std::ostream& out);
 void write_trace_work_end(std::ostream& out, const std::vector<std::uint64_t>& work);
 
 // Reads a whole trace; throws InputError naming `source`, the line and what
-// was expected for anything malformed. Reads only what the format says: a
-// line that is well formed but contradicts the model (a move the rules do
-// not allow, choices that give other moves, a wrong end line) is left to
-// replay and certification, which report it.
-Trace read_trace(std::istream& in, const std::string& source);
+// was expected for anything malformed (an event line with a field its kind
+// does not take included). Reads only what the format says: a line that is
+// well formed but contradicts the model (a move the rules do not allow,
+// choices that give other moves, a wrong end line) is left to replay and
+// certification, which report it. A header without "rules" is read with
+// `undeclared` (default: Algorithm 1, canonical).
+Trace read_trace(std::istream& in, const std::string& source, const Rules& undeclared = {});
 
 // The result of replaying a trace through the model.
 struct Replay {

@@ -85,6 +85,11 @@ class TraceEvaluator {
   std::optional<SuccessorEnumerator> enumerator_;  // only for rules where greedy is not complete
   std::vector<std::uint64_t> work_;
   World before_, loop_world_;  // the world before an event (for monitors), at the loop marker
+  // The synchronous readings with faults: the world before the faults of the
+  // next step, which the monitors see as the world before it (the search's
+  // successors are the faults and the step together).
+  World before_faults_;
+  bool faulted_ = false;
 };
 
 // What evaluating a whole trace found.
