@@ -7,6 +7,7 @@ add_library(mrdfs_checker
   src/sample.cpp
   src/draw.cpp
   src/live.cpp
+  src/live_reduction.cpp
   src/trace.cpp
   src/counterexample_trace.cpp
   src/search.cpp

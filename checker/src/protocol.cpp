@@ -65,6 +65,10 @@ std::string decide_request(const Observation& o) {
       .dump();
 }
 
+std::string crash_request(std::uint64_t run, RobotId robot, std::uint32_t time) {
+  return json{{"type", "crash"}, {"run", run}, {"robot", robot}, {"t", time}}.dump();
+}
+
 std::string end_request(std::uint64_t run) { return json{{"type", "end"}, {"run", run}}.dump(); }
 
 std::string bye_request() { return json{{"type", "bye"}}.dump(); }
@@ -107,6 +111,19 @@ Port parse_decision(std::string_view line, const Observation& asked) {
   if (!port->is_number_unsigned() || port->get<std::uint64_t>() >= kMaxDegree)
     protocol_error(fmt::format("{}: \"port\" must be a port number (0..{}) or null", what, kMaxDegree - 1), line);
   return static_cast<Port>(port->get<std::uint64_t>());
+}
+
+bool echoes(std::string_view line, RobotId robot, std::uint32_t time, std::uint64_t run) {
+  json j = json::parse(line.begin(), line.end(), nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded() || !j.is_object()) return false;
+  bool any = false;
+  for (const auto& [key, value] : {std::pair<const char*, std::uint64_t>{"robot", robot}, {"t", time}, {"run", run}}) {
+    auto it = j.find(key);
+    if (it == j.end()) continue;
+    if (!it->is_number_unsigned() || it->get<std::uint64_t>() != value) return false;
+    any = true;
+  }
+  return any;
 }
 
 }  // namespace mrdfs::protocol

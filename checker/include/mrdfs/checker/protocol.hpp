@@ -1,4 +1,4 @@
-// The messages of live certification (docs/certify-protocol.md, version 1):
+// The messages of live certification (docs/certify-protocol.md, version 2):
 // the JSON Lines requests the suite writes to an implementation, and the
 // parsers of its answers. The transport (a subprocess's stdin and stdout,
 // time-outs) is cli/subprocess_implementation.cpp; keeping the parsers here
@@ -17,12 +17,15 @@
 
 namespace mrdfs::protocol {
 
-inline constexpr int kVersion = 1;
+// Version 2 added the crash message (crash:f) and the decide message's
+// "t" under async as the index of the event decided.
+inline constexpr int kVersion = 2;
 
 // Returns the request line (without its newline) of each message.
 std::string hello_request();
 std::string run_request(std::uint64_t run, std::size_t robots, const std::string& instance);
 std::string decide_request(const Observation& observation);
+std::string crash_request(std::uint64_t run, RobotId robot, std::uint32_t time);
 std::string end_request(std::uint64_t run);
 std::string bye_request();
 
@@ -39,6 +42,10 @@ void parse_ready(std::string_view line, std::uint64_t run);
 // "robot", "t" and "run"; if it does they must be the request's. Throws
 // ImplementationFailure otherwise.
 Port parse_decision(std::string_view line, const Observation& asked);
+
+// Returns true iff `line` is an object that repeats at least one of "robot",
+// "t" and "run", each of them as given (an answer to that request).
+bool echoes(std::string_view line, RobotId robot, std::uint32_t time, std::uint64_t run);
 
 // Returns `line` quoted for a message: at most 200 characters.
 std::string quoted(std::string_view line);
