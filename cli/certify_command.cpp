@@ -1,9 +1,21 @@
 // `mrdfs certify TRACE...` and `mrdfs certify --exec CMD SPEC...`: checks
 // another implementation against the reference model, from the traces it
 // wrote or live, decision by decision, and writes a certificate.
+//
+// Live, the verdict, its words and the summary line are the checker's
+// (LiveCertificate in live.hpp), the same as the C++ API's and the Python
+// module's; this file parses, starts the implementation, handles signals and
+// writes the files. SIGINT and SIGTERM are caught by StopSignals
+// (long_run.hpp) as verify catches them, SIGHUP here: each stops the check in
+// progress, kills and reaps the implementation's process group, and writes
+// the partial certificate (exit 3).
 #include <fmt/format.h>
+#include <unistd.h>
 
+#include <atomic>
 #include <cmath>
+#include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -12,11 +24,12 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "long_run.hpp"
 #include "mrdfs/checker/certify.hpp"
 #include "mrdfs/checker/live.hpp"
 #include "mrdfs/generators/instances.hpp"
-#include "mrdfs/properties/registry.hpp"
 #include "mrdfs/model/errors.hpp"
+#include "mrdfs/properties/registry.hpp"
 #include "options.hpp"
 #include "output.hpp"
 #include "subprocess_implementation.hpp"
@@ -34,12 +47,15 @@ struct CertifyOptions {
   std::string robots = "1..3";
   std::string variant = "canonical";
   int algorithm = 1;
+  bool variant_given = false, algorithm_given = false;
+  std::vector<std::string> live_options_given;  // options that mean something only with --exec
   std::uint64_t max_runs = 1000;
   double timeout = 10;
   std::string timeout_text = "10";
   std::string orders = "all";
   std::uint64_t seed = 1;
   std::string claims = "all";  // the claims of the paper evaluated on each conforming execution
+  bool progress = false;
 };
 
 // Returns "1 step", "2 steps", ...
@@ -62,18 +78,22 @@ std::string xml_escape(const std::string& s) {
 }
 
 void write_junit(const std::string& path, const std::string& suite, std::size_t tests, std::size_t failures,
-                 const std::string& cases) {
+                 std::size_t skipped, const std::string& cases) {
   write_file_atomically(path, [&](std::ostream& out) {
     out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-        << fmt::format("<testsuites><testsuite name=\"mrdfs certify: {}\" tests=\"{}\" failures=\"{}\">\n",
-                       xml_escape(suite), tests, failures)
+        << fmt::format("<testsuites><testsuite name=\"mrdfs certify: {}\" tests=\"{}\" failures=\"{}\" "
+                       "skipped=\"{}\">\n",
+                       xml_escape(suite), tests, failures, skipped)
         << cases << "</testsuite></testsuites>\n";
   });
 }
 
-std::string junit_case(const std::string& name, const std::string& failure) {
-  return fmt::format("    <testcase classname=\"mrdfs.certify\" name=\"{}\">{}</testcase>\n", xml_escape(name),
-                     failure.empty() ? "" : fmt::format("<failure message=\"{}\"/>", xml_escape(failure)));
+// A test case: passed, failed (`failure`), or skipped (`skipped`: not checked to the end).
+std::string junit_case(const std::string& name, const std::string& failure, const std::string& skipped = "") {
+  std::string body = !failure.empty()   ? fmt::format("<failure message=\"{}\"/>", xml_escape(failure))
+                     : !skipped.empty() ? fmt::format("<skipped message=\"{}\"/>", xml_escape(skipped))
+                                        : "";
+  return fmt::format("    <testcase classname=\"mrdfs.certify\" name=\"{}\">{}</testcase>\n", xml_escape(name), body);
 }
 
 nlohmann::json departure_json(const Departure& d) {
@@ -102,168 +122,246 @@ double parse_timeout(const std::string& text) {
   return value;
 }
 
-// The claims over all checks of a live certification, by claim.
-struct ClaimTotal {
-  std::uint64_t runs = 0, fails = 0;
-  std::string first_failure;
+// SIGHUP (the terminal went away) stops certification as SIGINT and SIGTERM
+// do; the first resets the handler, so a second ends the process at once.
+std::atomic<bool> hangup_requested{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+
+extern "C" void on_hangup(int) {
+  hangup_requested.store(true);
+  const char* text = "\nmrdfs: SIGHUP: stopping; the partial certificate follows (again to quit at once)\n";
+  [[maybe_unused]] ssize_t written = write(STDERR_FILENO, text, std::strlen(text));
+}
+
+class HangupSignal {
+ public:
+  HangupSignal() {
+    hangup_requested.store(false);
+    struct sigaction action {};
+    action.sa_handler = on_hangup;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESETHAND;
+    sigaction(SIGHUP, &action, &previous_);
+  }
+  ~HangupSignal() { sigaction(SIGHUP, &previous_, nullptr); }
+  HangupSignal(const HangupSignal&) = delete;
+  HangupSignal& operator=(const HangupSignal&) = delete;
+  bool raised() const { return hangup_requested.load(); }
+
+ private:
+  struct sigaction previous_ {};
 };
+
+nlohmann::json coverage_json(const LiveCertificate& c) {
+  nlohmann::json out = nlohmann::json::object();
+  for (std::size_t i = 0; i < kCoveredRules; ++i) {
+    const auto rule = static_cast<CoveredRule>(i);
+    out[std::string(covered_rule_name(rule))] = {{"decisions", c.coverage[rule]},
+                                                 {"rule", covered_rule_words(rule, c.rules.algorithm)}};
+  }
+  return out;
+}
+
+nlohmann::json certificate_json(const CertifyOptions& o, const std::string& name, const LiveCertificate& c,
+                                bool started) {
+  nlohmann::json claims = nlohmann::json::object();
+  for (const LiveCertificate::Claim& claim : c.claims) {
+    nlohmann::json j = {{"runs", claim.runs}, {"fails", claim.fails}};
+    j["verdict"] = claim.runs == 0 ? "not applicable" : claim.fails ? "fails" : "holds";
+    if (claim.fails) j["first_failure"] = claim.first_failure;
+    claims[claim.id] = j;
+  }
+  const LiveVerdict verdict = c.verdict();
+  const bool reduced = c.rules.async && c.options.orders == OrderSearch::all;
+  nlohmann::json j = {{"format", "mrdfs-certificate"},
+                      {"version", 2},
+                      {"suite", std::string("mrdfs-verify ") + MRDFS_VERSION},
+                      {"implementation", name},
+                      {"mode", "live"},
+                      {"command", o.exec},
+                      {"instances", o.traces},
+                      {"robots", o.robots},
+                      {"variant", c.rules.variant_name()},
+                      {"algorithm", static_cast<int>(c.rules.algorithm)},
+                      {"orders", orders_name(c.options.orders, c.options.pct_depth)},
+                      {"reduction", reduced ? "optimal DPOR (source sets and wakeup trees)" : "none"},
+                      {"seed", c.options.seed},
+                      {"max_runs", c.options.max_runs},
+                      {"instance_count", c.instances},
+                      {"instances_dropped", {{"count", c.dropped}, {"first", c.first_dropped},
+                                             {"reason", "not trees: Algorithm 2 is for trees only"}}},
+                      {"robots_skipped", c.skipped_robots},
+                      {"checks", c.checks},
+                      {"checks_exhaustive", c.exhaustive_checks},
+                      {"checks_conforming", c.conforming_checks},
+                      {"checks_capped", c.capped_checks},
+                      {"runs", c.runs},
+                      {"blocked_runs", c.blocked_runs},
+                      {"steps_checked", c.steps},
+                      {"events_checked", c.events},
+                      {"decisions_checked", c.decisions},
+                      {"crashes", c.crashes},
+                      {"checked", c.checked()},
+                      {"exhaustive", c.exhaustive()},
+                      {"all_announcement_orders", c.exhaustive() && !c.bad},
+                      {"interrupted", c.interrupted},
+                      {"coverage", coverage_json(c)},
+                      {"never_reached", c.never_reached()},
+                      {"claims", claims},
+                      {"verdict", verdict_word(verdict)},
+                      {"summary", started ? c.summary("--max-runs") : "FAILS before the first run"}};
+  if (c.bad) {
+    if (c.bad->departure) {
+      nlohmann::json d = departure_json(*c.bad->departure);
+      d["instance"] = c.bad->instance;
+      d["robots"] = c.bad->robots;
+      d["run"] = c.bad->run;
+      j["departure"] = d;
+    } else {
+      j["failure"] = c.bad->failure;
+    }
+    if (const std::optional<Nondeterminism>& n = c.bad->nondeterminism)
+      j["nondeterminism"] = {{"robot", n->robot},           {"vertex", n->vertex},
+                             {"first_run", n->first_run},   {"first_time", n->first_time},
+                             {"first_answer", port_words(n->first_answer)},
+                             {"second_run", n->second_run}, {"second_time", n->second_time},
+                             {"second_answer", port_words(n->second_answer)}};
+  }
+  return j;
+}
 
 // Live certification: drive the implementation over every instance and k.
 int run_live(const CertifyOptions& o) {
   if (o.exec.find_first_not_of(" \t\r\n") == std::string::npos)
     throw InputError("--exec: the command is empty (expected the command that runs the implementation)");
-  auto [k_min, k_max] = parse_robot_range(o.robots);
-  if (o.orders != "all" && o.orders != "sample")
-    throw InputError("--orders " + o.orders + ": expected all or sample");
+  const std::vector<std::size_t> robots = parse_robots(o.robots);
+  const auto orders = parse_orders(o.orders);
+  if (!orders)
+    throw InputError("--orders " + o.orders +
+                     ": expected all, interleavings, sample or pct:D (PCT with a bug depth D from 1 to 1000)");
   if (o.max_runs == 0) throw InputError("--max-runs 0: expected at least 1 run per instance and k");
-  const OrderSearch search = o.orders == "all" ? OrderSearch::all : OrderSearch::sample;
   Rules rules = parse_rules(o.variant, o.algorithm);
-  if (rules.erase_finished > 0)
-    throw InputError("--variant " + o.variant + ": live certification does not take erase-finished (its runs need "
-                     "not end, so a run could not be told from an implementation that never stops); certify its "
-                     "traces instead");
+  if (std::optional<std::string> refusal = live_refusal(rules)) throw InputError("--variant " + o.variant + ": " + *refusal);
   generators::InstanceSource source = generators::InstanceSource::parse(o.traces);
   const std::vector<const checker::Property*> claims = properties::properties_of(properties::parse_claims(o.claims));
+
+  StopSignals signals;  // SIGINT, SIGTERM
+  HangupSignal hangup;
+  auto stop = [&] { return signals.raised() || hangup.raised(); };
+  std::optional<ProgressLine> progress;
+  const bool terminal = isatty(STDERR_FILENO) != 0;
+  if (o.progress || terminal) {
+    std::optional<std::uint64_t> total;
+    if (std::optional<std::uint64_t> count = source.count()) total = *count * robots.size();
+    progress.emplace("certify", "checks", "runs", total, 0, terminal);
+  }
+
+  LiveCertificate certificate;
+  certificate.rules = rules;
   std::unique_ptr<SubprocessImplementation> started;
-  std::optional<LiveResult> bad;
+  std::string hello_failure;
   try {
-    started = std::make_unique<SubprocessImplementation>(o.exec, o.timeout);
+    started = std::make_unique<SubprocessImplementation>(o.exec, o.timeout, stop);
   } catch (const ImplementationFailure& failure) {
-    bad = LiveResult{};
-    bad->failure = failure.what();
+    hello_failure = failure.what();
+  } catch (const CertificationStopped&) {
+    certificate.interrupted = true;
   }
   const std::string name = o.implementation != "unnamed implementation" ? o.implementation
                            : started                                    ? started->name()
                                                                         : o.exec;
-  std::uint64_t runs = 0, steps = 0, events = 0, decisions = 0, instances = 0, checked = 0, capped = 0,
-                conforming = 0;
-  std::map<std::string, ClaimTotal> totals;
   std::string cases;
-  generators::Instance instance;
-  while (!bad && source.next(instance)) {
-    ++instances;
-    if (rules.algorithm == Algorithm::tree && !instance.graph.is_tree()) continue;
-    for (std::size_t k = k_min; k <= k_max && !bad; ++k) {
-      Model model(instance.graph, k, rules);
-      LiveResult r = certify_live(model, instance.name, *started, o.max_runs, runs + 1, search, o.seed, claims);
-      ++checked;
-      runs += r.runs;
-      steps += r.steps;
-      events += r.events;
-      decisions += r.decisions;
-      if (r.capped) ++capped;
-      std::string failure =
+  std::size_t failed_cases = 0, skipped_cases = 0;
+  if (started) {
+    LiveOptions options;
+    options.orders = orders->first;
+    options.pct_depth = orders->second;
+    options.max_runs = o.max_runs;
+    options.seed = o.seed;
+    options.properties = claims;
+    options.stop = stop;
+    std::uint64_t runs_before = 0, checks_before = 0;
+    if (progress)
+      options.progress = [&](std::uint64_t runs) { progress->update(checks_before, runs_before + runs); };
+    generators::Instance instance{"", 0, "", Graph::from_edges(1, {})};
+    auto next = [&](std::string& instance_name, Graph& graph) {
+      if (!source.next(instance)) return false;
+      instance_name = instance.name;
+      graph = instance.graph;
+      return true;
+    };
+    auto after_check = [&](const LiveCertificate& c, const LiveResult& r) {
+      runs_before = c.runs;
+      checks_before = c.checks;
+      if (progress) progress->update(checks_before, runs_before);
+      const std::string failure =
           r.departure ? fmt::format("run {} on {} (k = {}): {}", r.run, r.instance, r.robots, r.departure->message)
                       : r.failure;
-      cases += junit_case(fmt::format("{} k={}", instance.name, k), failure);
-      for (const ClaimTally& c : r.claims) {
-        ClaimTotal& total = totals[c.id];
-        total.runs += c.runs;
-        if (c.fails > 0 && total.fails == 0)
-          total.first_failure = fmt::format("{} (k = {}) {}", instance.name, k, c.first_failure);
-        total.fails += c.fails;
+      const std::string skipped = r.capped        ? fmt::format("stopped at --max-runs {} with orders left", o.max_runs)
+                                  : r.interrupted ? "interrupted"
+                                                  : "";
+      failed_cases += failure.empty() ? 0 : 1;
+      skipped_cases += failure.empty() && !skipped.empty() ? 1 : 0;
+      cases += junit_case(fmt::format("{} k={}", r.instance, r.robots), failure, skipped);
+    };
+    certificate = certify_live_instances(next, robots, rules, *started, options, after_check);
+    if (!certificate.bad && !certificate.interrupted) {
+      // A last answer nobody asked for, written after the last request.
+      try {
+        started->check_unasked(true);
+      } catch (const ImplementationFailure& failure) {
+        LiveResult late;
+        late.failure = failure.what();
+        certificate.bad = late;
       }
-      if (r.conforms)
-        ++conforming;
-      else
-        bad = std::move(r);
     }
   }
-  if (!bad && started) {
-    // A last answer nobody asked for, written after the last request.
-    try {
-      started->check_unasked(true);
-    } catch (const ImplementationFailure& failure) {
-      bad = LiveResult{};
-      bad->failure = failure.what();
-    }
+  if (progress) progress->finish();
+  if (!hello_failure.empty()) {
+    LiveResult failed;
+    failed.failure = hello_failure;
+    certificate.bad = failed;
   }
-  nlohmann::json claims_json = nlohmann::json::object();
-  for (const auto& [id, total] : totals) {
-    nlohmann::json c = {{"runs", total.runs}, {"fails", total.fails}};
-    c["verdict"] = total.runs == 0 ? "not applicable" : total.fails ? "fails" : "holds";
-    if (total.fails) c["first_failure"] = total.first_failure;
-    claims_json[id] = c;
-  }
-  nlohmann::json certificate = {{"format", "mrdfs-certificate"},
-                                {"version", 1},
-                                {"suite", std::string("mrdfs-verify ") + MRDFS_VERSION},
-                                {"implementation", name},
-                                {"mode", "live"},
-                                {"command", o.exec},
-                                {"instances", o.traces},
-                                {"robots", o.robots},
-                                {"variant", rules.variant_name()},
-                                {"algorithm", static_cast<int>(rules.algorithm)},
-                                {"instance_count", instances},
-                                {"checks", checked},
-                                {"checks_conforming", conforming},
-                                {"checks_capped", capped},
-                                {"runs", runs},
-                                {"steps_checked", steps},
-                                {"events_checked", events},
-                                {"decisions_checked", decisions},
-                                {"orders", o.orders},
-                                {"max_runs", o.max_runs},
-                                {"all_announcement_orders",
-                                 !bad && search == OrderSearch::all && capped == 0 && checked > 0},
-                                {"claims", claims_json},
-                                {"verdict", !bad ? "conforms" : bad->departure ? "departs" : "fails"}};
-  if (bad) {
-    if (bad->departure) {
-      const Departure& d = *bad->departure;
-      nlohmann::json j = departure_json(d);
-      j["instance"] = bad->instance;
-      j["robots"] = bad->robots;
-      j["run"] = bad->run;
-      certificate["departure"] = j;
-      std::cout << fmt::format("DEPARTS from the model: run {} on {} (k = {}): {}\n", bad->run, bad->instance,
-                               bad->robots, d.message);
-      print_departure(d);
+  const LiveVerdict verdict = certificate.verdict();
+  if (certificate.bad) {
+    const LiveResult& bad = *certificate.bad;
+    if (bad.departure) {
+      std::cout << fmt::format("DEPARTS from the model: run {} on {} (k = {}): {}\n", bad.run, bad.instance,
+                               bad.robots, bad.departure->message);
+      print_departure(*bad.departure);
     } else {
-      certificate["failure"] = bad->failure;
-      std::cout << "FAILED: " << bad->failure << "\n";
+      std::cout << "FAILED: " << bad.failure << "\n";
     }
   }
-  for (const auto& [id, total] : totals)
-    if (total.fails)
+  for (const LiveCertificate::Claim& claim : certificate.claims)
+    if (claim.fails)
       std::cout << fmt::format("  claim {} fails on {} of {} conforming runs (a finding about the paper, not a "
                                "departure); first on {}\n",
-                               id, total.fails, total.runs, total.first_failure);
+                               claim.id, claim.fails, claim.runs, claim.first_failure);
+  if (certificate.checks == 0 && cases.empty())
+    cases = junit_case("certify", "", verdict == LiveVerdict::nothing_checked ? "nothing checked: no instance x k "
+                                                                               "check in scope"
+                                                                             : "");
+  const std::size_t junit_tests = std::max<std::size_t>(certificate.checks, cases.empty() ? 0 : 1);
   if (!o.json_out.empty())
-    write_file_atomically(o.json_out, [&](std::ostream& out) { out << certificate.dump(2) << '\n'; });
-  if (!o.junit_out.empty()) write_junit(o.junit_out, name, checked, bad ? 1 : 0, cases);
-  // The summary says exactly what happened.
-  const std::string done = fmt::format("{}, {}, {}", counted(runs, "run"),
-                                       rules.async ? counted(events, "event") : counted(steps, "step"),
-                                       counted(decisions, "decision"));
-  const std::string orders_word = rules.async ? "event order" : "announcement order";
+    write_file_atomically(o.json_out, [&](std::ostream& out) {
+      out << certificate_json(o, name, certificate, hello_failure.empty()).dump(2) << '\n';
+    });
+  if (!o.junit_out.empty())
+    write_junit(o.junit_out, name, junit_tests, failed_cases + (certificate.bad && failed_cases == 0 ? 1 : 0),
+                skipped_cases + (verdict == LiveVerdict::nothing_checked ? 1 : 0), cases);
   std::string summary;
-  if (!started) {
+  if (!hello_failure.empty())
     summary = "FAILS before the first run (no instance was checked)";
-  } else if (bad) {
-    summary = fmt::format("{} in run {} on {} (k = {}), after {} ({})", bad->departure ? "DEPARTS" : "FAILS",
-                          bad->run, bad->instance, bad->robots, counted(conforming, "conforming instance x k check"),
-                          done);
-    if (!bad->departure && bad->run == 0) summary = fmt::format("FAILS after the last run ({})", done);
-  } else {
-    std::string how;
-    if (checked == 0)
-      how = "no instance x k check: no instance in scope";
-    else if (search == OrderSearch::sample)
-      how = fmt::format("{}s sampled ({} per instance and k)", orders_word, counted(o.max_runs, "run"));
-    else if (capped == 0)
-      how = "every " + orders_word + " tried";
-    else if (capped == checked)
-      how = fmt::format("not every {} tried: every check stopped at --max-runs {} with orders left", orders_word,
-                        o.max_runs);
-    else
-      how = fmt::format("every {} tried on {} of {}; the other {} stopped at --max-runs {} with orders left",
-                        orders_word, checked - capped, counted(checked, "check"), capped, o.max_runs);
-    summary = fmt::format("conforms on {} ({}); {}", counted(checked, "instance x k check"), done, how);
-  }
+  else if (!started)
+    summary = "PARTIAL: interrupted before the first run (no instance was checked)";
+  else
+    summary = certificate.summary("--max-runs");
+  if (certificate.bad && !certificate.bad->departure && certificate.bad->run == 0 && started)
+    summary = fmt::format("FAILS after the last run ({}, {})", counted(certificate.runs, "run"),
+                          counted(certificate.decisions, "decision"));
   std::cout << fmt::format("certify: {}: {}\n", name, summary);
-  return bad ? 1 : 0;
+  return !started && hello_failure.empty() ? 3 : exit_status(verdict);
 }
 
 // One trace's verdict in a batch.
@@ -274,7 +372,30 @@ struct TraceVerdict {
   std::size_t steps = 0;
 };
 
-TraceVerdict certify_one(const std::string& path, std::span<const checker::Property* const> claims) {
+// The rules a trace must be certified against when --variant or --algorithm
+// is given: the header's must be these (a header without "rules" takes them).
+struct AskedRules {
+  std::optional<Rules> rules;
+  bool variant = false, algorithm = false;
+};
+
+// Returns why the header's rules are not the rules asked for, or "".
+std::string rules_disagreement(const Trace& trace, const AskedRules& asked) {
+  if (!asked.rules || !trace.header.rules_declared) return "";
+  const Rules& declared = trace.header.rules;
+  std::string why;
+  if (asked.variant && declared.variant_name() != asked.rules->variant_name())
+    why = fmt::format("the header declares the rules {}, but certification was asked against {} (--variant)",
+                      declared.variant_name(), asked.rules->variant_name());
+  else if (asked.algorithm && declared.algorithm != asked.rules->algorithm)
+    why = fmt::format("the header declares Algorithm {}, but certification was asked against Algorithm {} "
+                      "(--algorithm)",
+                      static_cast<int>(declared.algorithm), static_cast<int>(asked.rules->algorithm));
+  return why;
+}
+
+TraceVerdict certify_one(const std::string& path, std::span<const checker::Property* const> claims,
+                         const AskedRules& asked) {
   TraceVerdict v;
   try {
     std::error_code error;
@@ -282,7 +403,21 @@ TraceVerdict certify_one(const std::string& path, std::span<const checker::Prope
       throw InputError(path + ": is a directory, not a trace file");
     std::ifstream in(path);
     if (!in) throw InputError(path + ": cannot read this file");
-    Trace trace = read_trace(in, path);
+    Trace trace = read_trace(in, path, asked.rules ? *asked.rules : Rules{});
+    if (const std::string why = rules_disagreement(trace, asked); !why.empty()) {
+      // The rules asked for are the rules checked: a trace of other rules does not certify.
+      const std::string rule = "a trace is certified against the rules asked for (docs/certify.md, \"The rules "
+                               "checked\")";
+      std::cout << fmt::format("{}:1: DEPARTS from the rules asked for: {}\n  rule: {}\n", path, why, rule);
+      v.verdict = "departs";
+      v.failure = why;
+      v.json = {{"trace", path},
+                {"variant", trace.header.rules.variant_name()},
+                {"algorithm", static_cast<int>(trace.header.rules.algorithm)},
+                {"verdict", v.verdict},
+                {"departure", {{"line", 1}, {"rule", rule}, {"message", why}}}};
+      return v;
+    }
     Model model(std::move(trace.header.graph), trace.header.robots, trace.header.rules);  // the trace keeps its steps
     TraceCertificate c = certify_trace(model, trace, claims);
     v.steps = c.steps_checked + c.events_checked;
@@ -342,15 +477,26 @@ TraceVerdict certify_one(const std::string& path, std::span<const checker::Prope
   return v;
 }
 
-int run_certify(const CertifyOptions& o) {
-  if (o.live) return run_live(o);
+int run_traces(const CertifyOptions& o) {
+  // Options of live certification mean nothing here: refuse them, as they would be ignored.
+  if (!o.live_options_given.empty()) {
+    std::string names;
+    for (const std::string& n : o.live_options_given) names += (names.empty() ? "" : ", ") + n;
+    throw InputError(fmt::format("{}: {} only with --exec (live certification); a trace's header gives its graph, k "
+                                 "and rules, and its lines the orders",
+                                 names, o.live_options_given.size() == 1 ? "means something" : "mean something"));
+  }
+  AskedRules asked;
+  asked.variant = o.variant_given;
+  asked.algorithm = o.algorithm_given;
+  if (asked.variant || asked.algorithm) asked.rules = parse_rules(o.variant, o.algorithm);
   const std::vector<const checker::Property*> claims = properties::properties_of(properties::parse_claims(o.claims));
   nlohmann::json runs = nlohmann::json::array();
   std::map<std::string, std::size_t> count;
   std::size_t steps = 0;
   std::string junit_cases;
   for (const std::string& path : o.traces) {
-    TraceVerdict v = certify_one(path, claims);
+    TraceVerdict v = certify_one(path, claims, asked);
     ++count[v.verdict];
     steps += v.steps;
     junit_cases += junit_case(path, v.failure);
@@ -362,10 +508,11 @@ int run_certify(const CertifyOptions& o) {
                         : count["incomplete"] ? "incomplete"
                                               : "conforms";
   nlohmann::json certificate = {{"format", "mrdfs-certificate"},
-                                {"version", 1},
+                                {"version", 2},
                                 {"suite", std::string("mrdfs-verify ") + MRDFS_VERSION},
                                 {"implementation", o.implementation},
                                 {"mode", "trace"},
+                                {"rules_asked", asked.rules ? nlohmann::json(asked.rules->variant_name()) : nlohmann::json()},
                                 {"runs", o.traces.size()},
                                 {"steps_checked", steps},
                                 {"verdict", verdict},
@@ -373,7 +520,7 @@ int run_certify(const CertifyOptions& o) {
   if (!o.json_out.empty())
     write_file_atomically(o.json_out, [&](std::ostream& out) { out << certificate.dump(2) << '\n'; });
   if (!o.junit_out.empty())
-    write_junit(o.junit_out, o.implementation, o.traces.size(), o.traces.size() - count["conforms"], junit_cases);
+    write_junit(o.junit_out, o.implementation, o.traces.size(), o.traces.size() - count["conforms"], 0, junit_cases);
   std::cout << fmt::format("certify: {}: {} conform{}, {} depart{}, {} incomplete, {} unreadable; {} checked\n",
                            counted(o.traces.size(), "trace"), count["conforms"], count["conforms"] == 1 ? "s" : "",
                            count["departs"], count["departs"] == 1 ? "s" : "", count["incomplete"],
@@ -394,41 +541,59 @@ void register_certify(CLI::App& app) {
       "step t and moves) is replayed step by step: every joint move must be one the model allows\n"
       "from the current world (and recorded announcements, if any, must follow the rules). At the\n"
       "first departure the step, robot, vertex, device contents, what the model allowed and the\n"
-      "rule broken are printed; so is a wrong end line. Every trace gets its verdict. Exit status\n"
-      "(the first that applies): 1 a trace departs from the model, 2 a trace cannot be read, 3 a\n"
-      "trace conforms but ends early (incomplete), 0 every trace conforms and ends with every\n"
-      "robot terminated. Trace format v2 (the header's rules async, crash:f, erase-finished:m): one\n"
-      "event per line (choose, arrive, crash, erase), each checked against the rules; crash and erase\n"
-      "lines between the steps of the synchronous readings; a lasso ({\"loop\": true}) conforms if its\n"
-      "loop returns to the world where it began.\n"
+      "rule broken are printed; so is a wrong end line. Every trace gets its verdict. Trace format v2\n"
+      "(the header's rules async, crash:f, erase-finished:m): one event per line (choose, arrive,\n"
+      "crash, erase), each checked against the rules; crash and erase lines between the steps of the\n"
+      "synchronous readings; a lasso ({\"loop\": true}) conforms if its loop returns to the world where\n"
+      "it began. A trace is checked against the rules its header declares; with --variant or\n"
+      "--algorithm, against those, and a header that declares others departs. The options of live\n"
+      "certification are refused here. Exit status (the first that applies): 1 a trace departs,\n"
+      "2 a trace cannot be read or bad usage, 3 a trace conforms but ends early (incomplete), 0 every\n"
+      "trace conforms and ends with every robot terminated.\n"
       "\n"
-      "mrdfs certify --exec CMD SPEC... [--robots A..B]: the implementation runs as a subprocess\n"
+      "mrdfs certify --exec CMD SPEC... [--robots K|A..B]: the implementation runs as a subprocess\n"
       "speaking JSON Lines on stdin/stdout (docs/certify-protocol.md). The suite plays the world and\n"
-      "asks for each robot's decision given only what a robot observes; it tries every announcement\n"
-      "order the world can choose (up to --max-runs runs per instance and k). Time-outs, malformed\n"
-      "answers, lines nobody asked for and crashes are reported; the implementation's whole process\n"
-      "group is killed at the end. Every claim of the paper in scope is evaluated on each run that\n"
-      "conforms. Under --variant async the suite chooses the interleaving (which robot's event comes\n"
-      "next, and under async+crash:f which robot crashes) and asks a robot only when its choose event\n"
-      "is scheduled (or it bounces in); --orders all tries every event order, sample seeded ones.\n"
-      "Exit status: 0 conforms, 1 departs or fails, 2 bad usage or input.");
+      "asks for each robot's decision given only what a robot observes. --orders all (default) tries\n"
+      "every announcement order and, under crash:f, every set of robots crashing before every step;\n"
+      "under --variant async, one run per equivalence class of event orders (optimal dynamic partial-\n"
+      "order reduction) and every crash point. sample and pct:D sample orders (seeded). An answer\n"
+      "that differs from the one given to the same history departs (nondeterminism, both runs\n"
+      "named). Time-outs, malformed answers, lines nobody asked for and crashes are reported; the\n"
+      "implementation's whole process group is killed at the end, and on SIGINT, SIGTERM or SIGHUP\n"
+      "(the partial certificate is written). Every claim of the paper in scope is evaluated on each\n"
+      "run that conforms; the certificate lists the rules of Algorithm 1 the runs exercised.\n"
+      "Exit status: 0 conforms (every order tried) or sampled (as asked), 1 departs or fails, 2 bad\n"
+      "usage or input, 3 partial (a check stopped at --max-runs or by a signal) or nothing checked.");
   cmd->add_option("inputs", o->traces, "Trace files, or instance SPECs with --exec")
       ->required()
       ->type_name("TRACE...|SPEC...");
   CLI::Option* exec =
       cmd->add_option("--exec", o->exec, "Certify live: the command that runs the implementation")->type_name("CMD");
-  cmd->add_option("--robots,-k", o->robots, "With --exec: numbers of robots, K or A..B")->capture_default_str();
-  cmd->add_option("--variant", o->variant, "With --exec: the rules to certify against")->capture_default_str();
-  cmd->add_option("--algorithm", o->algorithm, "With --exec: 1 (graphs) or 2 (trees only)")->capture_default_str();
-  cmd->add_option("--max-runs", o->max_runs, "With --exec: at most this many runs per instance and k")
-      ->capture_default_str();
-  cmd->add_option("--orders", o->orders,
-                  "With --exec: all = every announcement order (async: event order), depth first (up to\n"
-                  "--max-runs); sample = increasing robot id first, then seeded random orders")
-      ->capture_default_str();
-  cmd->add_option("--seed", o->seed, "With --exec --orders sample: the seed")->capture_default_str();
-  cmd->add_option("--timeout", o->timeout_text, "With --exec: seconds to wait for each answer (a positive number)")
-      ->capture_default_str();
+  CLI::Option* robots =
+      cmd->add_option("--robots,-k", o->robots, "With --exec: numbers of robots, K, A..B or a list")->capture_default_str();
+  CLI::Option* variant =
+      cmd->add_option("--variant", o->variant, "The rules to certify against (traces: the header's by default)")
+          ->capture_default_str();
+  CLI::Option* algorithm =
+      cmd->add_option("--algorithm", o->algorithm, "1 (graphs) or 2 (trees only; other instances are dropped)")
+          ->capture_default_str();
+  CLI::Option* max_runs =
+      cmd->add_option("--max-runs", o->max_runs, "With --exec: at most this many runs per instance and k")
+          ->capture_default_str();
+  CLI::Option* orders =
+      cmd->add_option("--orders", o->orders,
+                      "With --exec: all = every order (async: one run per equivalence class, DPOR),\n"
+                      "depth first up to --max-runs; interleavings = every async interleaving without\n"
+                      "reduction; sample = increasing robot id first, then seeded random orders;\n"
+                      "pct:D = PCT with bug depth D (seeded)")
+          ->capture_default_str();
+  CLI::Option* seed = cmd->add_option("--seed", o->seed, "With --exec --orders sample or pct:D: the seed")
+                          ->capture_default_str();
+  CLI::Option* timeout =
+      cmd->add_option("--timeout", o->timeout_text, "With --exec: seconds to wait for each answer (a positive number)")
+          ->capture_default_str();
+  CLI::Option* progress = cmd->add_flag("--progress", o->progress,
+                                        "With --exec: a progress line on stderr (always on a terminal)");
   cmd->add_option("--claims", o->claims,
                   "The claims of the paper evaluated on each conforming trace or run (a list, or all; see\n"
                   "mrdfs claims). Each costs what it costs: certification itself is linear in the trace")
@@ -437,10 +602,15 @@ void register_certify(CLI::App& app) {
       ->type_name("NAME");
   cmd->add_option("--json", o->json_out, "Write the certificate as JSON")->type_name("OUT");
   cmd->add_option("--junit", o->junit_out, "Write the result as JUnit XML")->type_name("OUT");
-  cmd->callback([o, exec] {
+  cmd->callback([o, exec, robots, variant, algorithm, max_runs, orders, seed, timeout, progress] {
     o->live = exec->count() > 0;
-    o->timeout = parse_timeout(o->timeout_text);
-    throw CommandResult{run_certify(*o)};
+    o->variant_given = variant->count() > 0;
+    o->algorithm_given = algorithm->count() > 0;
+    o->live_options_given.clear();
+    for (const CLI::Option* option : {robots, max_runs, orders, seed, timeout, progress})
+      if (option->count() > 0) o->live_options_given.push_back(option->get_name());
+    if (o->live) o->timeout = parse_timeout(o->timeout_text);
+    throw CommandResult{o->live ? run_live(*o) : run_traces(*o)};
   });
 }
 

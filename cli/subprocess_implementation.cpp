@@ -43,8 +43,10 @@ std::string exit_status(const siginfo_t& info) {
 
 }  // namespace
 
-SubprocessImplementation::SubprocessImplementation(std::string command, double timeout_seconds)
-    : command_(std::move(command)), name_(command_), timeout_(std::min(timeout_seconds, kLongestWait)) {
+SubprocessImplementation::SubprocessImplementation(std::string command, double timeout_seconds,
+                                                   std::function<bool()> stop)
+    : command_(std::move(command)), name_(command_), timeout_(std::min(timeout_seconds, kLongestWait)),
+      stop_(std::move(stop)) {
   ::signal(SIGPIPE, SIG_IGN);  // a child that died makes write() fail with EPIPE instead
 #ifdef __linux__
   ::prctl(PR_SET_CHILD_SUBREAPER, 1);  // orphans of the implementation become ours to reap
@@ -75,7 +77,13 @@ SubprocessImplementation::SubprocessImplementation(std::string command, double t
   from_child_ = out[0];
   last_request_ = "hello";
   send(protocol::hello_request());
-  std::string line = receive("its hello");
+  std::string line;
+  try {
+    line = receive("its hello");
+  } catch (const CertificationStopped&) {
+    stop();
+    throw;
+  }
   try {
     std::string name = protocol::parse_hello(line);
     if (!name.empty()) name_ = std::move(name);
@@ -138,7 +146,10 @@ void SubprocessImplementation::send(const std::string& line) {
   std::size_t left = text.size();
   while (left > 0) {
     ssize_t n = ::write(to_child_, p, left);
-    if (n < 0 && errno == EINTR) continue;
+    if (n < 0 && errno == EINTR) {
+      if (stop_ && stop_()) throw CertificationStopped("stopped while writing to the implementation");
+      continue;
+    }
     if (n <= 0) fail("it stopped reading its input");
     p += n;
     left -= static_cast<std::size_t>(n);
@@ -165,12 +176,13 @@ std::string SubprocessImplementation::receive(const std::string& waiting_for) {
       buffer_.erase(0, newline + 1);
       return line;
     }
+    if (stop_ && stop_()) throw CertificationStopped("stopped while waiting for " + waiting_for);
     auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - clock::now()).count();
     if (left <= 0) fail(fmt::format("no answer within {} s while waiting for {}", timeout_, waiting_for));
+    // In slices of 100 ms, so that a request to stop is seen within one.
     pollfd fd{from_child_, POLLIN, 0};
-    int ready = ::poll(&fd, 1, static_cast<int>(std::min<decltype(left)>(left, INT_MAX)));
-    if (ready < 0 && errno == EINTR) continue;
-    if (ready == 0) continue;
+    int ready = ::poll(&fd, 1, static_cast<int>(std::min<decltype(left)>(left, 100)));
+    if (ready <= 0) continue;  // a slice passed, or a signal came (EINTR)
     char chunk[4096];
     ssize_t n = ::read(from_child_, chunk, sizeof chunk);
     if (n < 0 && errno == EINTR) continue;
@@ -194,12 +206,41 @@ void SubprocessImplementation::check_unasked(bool wait) {
   }
   if (buffer_.empty()) return;  // the output was closed: the next request reports it
   std::string line = buffer_.substr(0, buffer_.find('\n'));
+  if (std::string twice = answered_twice(line); !twice.empty()) fail(twice);
   fail(fmt::format("protocol error: it wrote a line nobody asked for (after {}): {}", last_request_,
                    protocol::quoted(line)));
 }
 
+std::string SubprocessImplementation::answered_twice(const std::string& extra) const {
+  // The line read as the answer to the last request belongs to the one
+  // before it if it repeats that one's "robot", "t" and "run" (then surely),
+  // or that one's answer word for word (then most likely); the line after it
+  // is then the last one's answer.
+  if (asked_.size() < 2) return "";
+  const Asked& before = asked_[asked_.size() - 2];
+  const Asked& last = asked_.back();
+  if (protocol::echoes(last.line, last.robot, last.time, last.run)) return "";
+  const std::string rest =
+      extra.empty() ? std::string() : fmt::format("; its answer to that is the next line, {}", protocol::quoted(extra));
+  if (protocol::echoes(last.line, before.robot, before.time, before.run))
+    return fmt::format("protocol error: it answered {} twice ({} came on two lines), and the second line was read "
+                       "as the answer to {}{}",
+                       before.what, protocol::quoted(before.line), last.what, rest);
+  if (last.line != before.line || extra.empty()) return "";
+  return fmt::format("protocol error: a request was answered twice, most likely {}: its answer {} came again on "
+                     "the next line, which was read as the answer to {}{}",
+                     before.what, protocol::quoted(before.line), last.what, rest);
+}
+
+void SubprocessImplementation::crashed(std::uint64_t run, RobotId robot, std::uint32_t time) {
+  check_unasked(false);
+  last_request_ = fmt::format("the crash of robot {} in run {}", robot, run);
+  send(protocol::crash_request(run, robot, time));
+}
+
 void SubprocessImplementation::start_run(std::uint64_t run, std::size_t robots, const std::string& instance) {
   check_unasked(false);
+  asked_.clear();
   last_request_ = fmt::format("its answer to run {}", run);
   send(protocol::run_request(run, robots, instance));
   std::string line = receive(last_request_);
@@ -216,9 +257,14 @@ Port SubprocessImplementation::decide(const Observation& o) {
   last_request_ = "its answer to " + waiting;
   send(protocol::decide_request(o));
   std::string line = receive(waiting);
+  if (asked_.size() == 2) asked_.erase(asked_.begin());
+  asked_.push_back(Asked{waiting, o.robot, o.time, o.run, line});
   try {
     return protocol::parse_decision(line, o);
   } catch (const ImplementationFailure& e) {
+    // An answer to the request before (its echoes say so) is that one answered twice.
+    if (std::string twice = answered_twice(""); !twice.empty() && !protocol::echoes(line, o.robot, o.time, o.run))
+      fail(twice);
     fail(e.what());
   }
 }
