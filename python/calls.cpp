@@ -149,16 +149,35 @@ TraceVerdict certify_trace(const std::string& text, const std::string& source) {
 Certificate certify(py::object robot_class, const std::vector<std::string>& instances,
                     const std::vector<std::size_t>& robots, const std::string& variant, int algorithm,
                     const std::string& orders, std::uint64_t max_runs, std::uint64_t seed, std::string name) {
+  // What the CLI refuses, refused with its words (the argument named as Python spells it).
   Rules rules = rules_of(variant, algorithm);
-  if (orders != "all" && orders != "sample")
-    throw InputError("orders='" + orders + "': expected 'all' (every announcement order) or 'sample'");
+  if (std::optional<std::string> refusal = live_refusal(rules))
+    throw InputError(fmt::format("variant='{}': {}", variant, *refusal));
+  const auto order_search = parse_orders(orders);
+  if (!order_search)
+    throw InputError("orders='" + orders +
+                     "': expected all, interleavings, sample or pct:D (PCT with a bug depth D from 1 to 1000)");
   if (robots.empty()) throw InputError("robots: expected at least one number of robots");
   for (std::size_t k : robots)
     if (k < 1 || k > 254) throw InputError(fmt::format("robots: {} robots: expected 1 to 254", k));
   if (max_runs < 1) throw InputError("max_runs=0: expected at least 1 run per instance and k");
-  const OrderSearch search = orders == "all" ? OrderSearch::all : OrderSearch::sample;
   generators::InstanceSource source = generators::InstanceSource::parse(instances);
   PythonRobots implementation(std::move(robot_class), name);
+
+  LiveOptions options;
+  options.orders = order_search->first;
+  options.pct_depth = order_search->second;
+  options.max_runs = max_runs;
+  options.seed = seed;
+  generators::Instance instance{"", 0, "", Graph::from_edges(1, {})};
+  auto next = [&](std::string& instance_name, Graph& graph) {
+    if (!source.next(instance)) return false;
+    instance_name = instance.name;
+    graph = instance.graph;
+    return true;
+  };
+  // Runs are numbered across the whole certification, as `mrdfs certify --exec` numbers them.
+  const LiveCertificate live = certify_live_instances(next, robots, rules, implementation, options);
 
   Certificate c;
   c.implementation = std::move(name);
@@ -166,32 +185,31 @@ Certificate certify(py::object robot_class, const std::vector<std::string>& inst
   c.robots = robots;
   c.variant = rules.variant_name();
   c.algorithm = algorithm;
-  c.orders = orders;
-  c.all_announcement_orders = search == OrderSearch::all;
-  c.verdict = "conforms";
-  generators::Instance instance{"", 0, "", Graph::from_edges(1, {})};
-  while (source.next(instance)) {
-    ++c.instance_count;
-    if (rules.algorithm == Algorithm::tree && !instance.graph.is_tree()) continue;
-    for (std::size_t k : robots) {
-      Model model(instance.graph, k, rules);
-      // Runs are numbered across the whole certification, as `mrdfs certify --exec` numbers them.
-      LiveResult r = certify_live(model, instance.name, implementation, max_runs, c.runs + 1, search, seed);
-      ++c.checks;
-      c.runs += r.runs;
-      c.steps += r.steps;
-      c.decisions += r.decisions;
-      c.all_announcement_orders = c.all_announcement_orders && r.exhaustive;
-      if (r.conforms) continue;
-      if (r.departure) {
-        c.verdict = "departs";
-        c.departure = departure_of(*r.departure, r.instance, r.robots, implementation.run());
-      } else {
-        c.verdict = "fails";
-        c.failure = r.failure;
-        if (!implementation.traceback().empty()) c.traceback = implementation.traceback();
-      }
-      return c;
+  c.orders = orders_name(options.orders, options.pct_depth);
+  c.instance_count = live.instances;
+  c.dropped = live.dropped;
+  c.checks = live.checks;
+  c.exhaustive_checks = live.exhaustive_checks;
+  c.capped_checks = live.capped_checks;
+  c.runs = live.runs;
+  c.steps = live.steps;
+  c.events = live.events;
+  c.decisions = live.decisions;
+  c.crashes = live.crashes;
+  c.checked = live.checked();
+  c.exhaustive = live.exhaustive() && !live.bad;
+  c.interrupted = live.interrupted;
+  c.verdict = std::string(verdict_word(live.verdict()));
+  c.summary = live.summary("max_runs");
+  for (std::size_t i = 0; i < kCoveredRules; ++i)
+    c.coverage[std::string(covered_rule_name(static_cast<CoveredRule>(i)))] = live.coverage.decisions[i];
+  c.never_reached = live.never_reached();
+  if (live.bad) {
+    if (live.bad->departure) {
+      c.departure = departure_of(*live.bad->departure, live.bad->instance, live.bad->robots, live.bad->run);
+    } else {
+      c.failure = live.bad->failure;
+      if (!implementation.traceback().empty()) c.traceback = implementation.traceback();
     }
   }
   return c;

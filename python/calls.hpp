@@ -60,16 +60,23 @@ struct TraceVerdict {
   std::map<std::string, std::string> explanations;  // claim id -> why it fails
 };
 
-// The certificate of live, in-process certification.
+// The certificate of live, in-process certification (the verdict words and
+// the summary are the checker's LiveCertificate's, as the CLI prints them).
 struct Certificate {
   std::string implementation;
   std::vector<std::string> instances;
   std::vector<std::size_t> robots;
   std::string variant, orders;
   int algorithm = 1;
-  std::uint64_t instance_count = 0, checks = 0, runs = 0, steps = 0, decisions = 0;
-  bool all_announcement_orders = false;
-  std::string verdict;  // conforms | departs | fails
+  std::uint64_t instance_count = 0, dropped = 0, checks = 0, exhaustive_checks = 0, capped_checks = 0;
+  std::uint64_t runs = 0, steps = 0, events = 0, decisions = 0, crashes = 0;
+  bool checked = false;      // at least one check ran
+  bool exhaustive = false;   // at least one check ran and every one tried every order
+  bool interrupted = false;
+  std::string verdict;       // conforms | sampled | partial | nothing checked | departs | fails
+  std::string summary;       // the line `mrdfs certify --exec` prints
+  std::map<std::string, std::uint64_t> coverage;  // rule name -> decisions that exercised it
+  std::vector<std::string> never_reached;         // the rules no decision exercised, in words
   std::optional<DepartureRecord> departure;
   std::optional<std::string> failure;
   std::optional<std::string> traceback;  // of a failure that was a Python exception
@@ -89,10 +96,13 @@ Execution replay(const std::string& trace, const std::string& source);
 TraceVerdict certify_trace(const std::string& trace, const std::string& source);
 
 // Certifies the Python robots made by `robot_class` live, on every instance
-// of `instances` with each k of `robots`, under every announcement order
-// (orders = "all", up to max_runs runs per instance and k) or sampled ones
-// ("sample"). Stops at the first instance and k that do not conform. Throws
-// InputError for bad arguments; a misbehaving robot is the certificate.
+// of `instances` with each k of `robots`, under every order (orders = "all":
+// every announcement order, or under async one run per equivalence class of
+// event orders; up to max_runs runs per instance and k) or sampled ones
+// ("sample", "pct:D"). Stops at the first instance and k that do not
+// conform. Throws InputError for bad arguments, with the CLI's words, and
+// TypeError for a robot_class that is not a class with decide(); a
+// misbehaving robot is the certificate.
 Certificate certify(py::object robot_class, const std::vector<std::string>& instances,
                     const std::vector<std::size_t>& robots, const std::string& variant, int algorithm,
                     const std::string& orders, std::uint64_t max_runs, std::uint64_t seed, std::string name);

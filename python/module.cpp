@@ -77,11 +77,6 @@ std::string name_of(const py::object& robot_class) {
   return py::repr(robot_class).cast<std::string>();
 }
 
-std::string orders_words(const Certificate& c) {
-  if (c.all_announcement_orders) return "every announcement order";
-  return c.orders == "sample" ? "announcement orders sampled" : "runs capped by max_runs";
-}
-
 }  // namespace
 
 PYBIND11_MODULE(mrdfs, m) {
@@ -140,36 +135,54 @@ PYBIND11_MODULE(mrdfs, m) {
                     "On a trace whose steps conform: claim id -> 'holds', 'fails', 'not applicable' or 'unknown'")
       .def_readonly("explanations", &TraceVerdict::explanations, "Claim id -> why it fails on this execution")
       .def("__repr__", [](const TraceVerdict& v) {
-        return fmt::format("<mrdfs.TraceCertificate {} {}: {} steps checked{}>", v.source, v.verdict,
-                           v.steps_checked, v.departure ? ": " + v.departure->message : "");
+        return fmt::format("<mrdfs.TraceCertificate {} {}: {}{}>", v.source, v.verdict,
+                           v.events_checked && !v.steps_checked ? fmt::format("{} events checked", v.events_checked)
+                                                                : fmt::format("{} steps checked", v.steps_checked),
+                           v.departure ? ": " + v.departure->message : "");
       });
 
-  py::class_<Certificate>(m, "Certificate", "The certificate of live, in-process certification.")
+  py::class_<Certificate>(m, "Certificate",
+                          "The certificate of live, in-process certification. Its truth value is True only for\n"
+                          "the verdicts 'conforms' and 'sampled': at least one check ran, no run departed, and\n"
+                          "no check was cut short (docs/python.md, \"The certificate\").")
       .def_readonly("implementation", &Certificate::implementation)
       .def_readonly("instances", &Certificate::instances, "The specs certified on")
       .def_readonly("robots", &Certificate::robots, "The numbers of robots certified with")
       .def_readonly("variant", &Certificate::variant)
       .def_readonly("algorithm", &Certificate::algorithm)
-      .def_readonly("orders", &Certificate::orders, "'all' or 'sample'")
-      .def_readonly("verdict", &Certificate::verdict, "'conforms', 'departs' (a wrong move) or 'fails'")
-      .def_property_readonly("conforms", [](const Certificate& c) { return c.verdict == "conforms"; })
+      .def_readonly("orders", &Certificate::orders, "'all', 'interleavings', 'sample' or 'pct:D'")
+      .def_readonly("verdict", &Certificate::verdict,
+                    "'conforms' (every order of at least one check), 'sampled' (orders sampled as asked),\n"
+                    "'partial' (a check stopped at max_runs), 'nothing checked', 'departs' or 'fails'")
+      .def_property_readonly("conforms", [](const Certificate& c) { return c.verdict == "conforms"; },
+                             "verdict == 'conforms': checked, exhaustive, and no departure")
+      .def_readonly("checked", &Certificate::checked, "At least one instance x k check ran")
+      .def_readonly("exhaustive", &Certificate::exhaustive,
+                    "At least one check ran and every check tried every order (async: every equivalence class)")
+      .def_readonly("interrupted", &Certificate::interrupted)
+      .def_readonly("summary", &Certificate::summary, "The line `mrdfs certify --exec` prints")
       .def_readonly("instance_count", &Certificate::instance_count, "Instances streamed")
+      .def_readonly("dropped", &Certificate::dropped, "Instances not checked: not trees, under algorithm=2")
       .def_readonly("checks", &Certificate::checks, "Instance x k pairs certified")
+      .def_readonly("capped_checks", &Certificate::capped_checks, "Checks stopped at max_runs with orders left")
       .def_readonly("runs", &Certificate::runs)
-      .def_readonly("steps", &Certificate::steps, "Steps checked")
+      .def_readonly("steps", &Certificate::steps, "Steps checked (synchronous readings)")
+      .def_readonly("events", &Certificate::events, "Events checked (async)")
       .def_readonly("decisions", &Certificate::decisions, "Decisions checked")
-      .def_readonly("all_announcement_orders", &Certificate::all_announcement_orders,
-                    "Every announcement order of every check was tried")
+      .def_readonly("crashes", &Certificate::crashes, "Crashes the world made (crash:f)")
+      .def_property_readonly("all_announcement_orders", [](const Certificate& c) { return c.exhaustive; },
+                             "The same as exhaustive")
+      .def_readonly("coverage", &Certificate::coverage, "Rule name -> the decisions that exercised it")
+      .def_readonly("never_reached", &Certificate::never_reached, "The rules no decision exercised, in words")
       .def_readonly("departure", &Certificate::departure, "The first wrong move, or None")
       .def_readonly("failure", &Certificate::failure,
                     "A raised exception, a malformed answer or a run that does not terminate, or None")
       .def_readonly("traceback", &Certificate::traceback, "The Python traceback of a raised exception, or None")
+      .def("__bool__", [](const Certificate& c) { return c.verdict == "conforms" || c.verdict == "sampled"; })
       .def("__repr__", [](const Certificate& c) {
-        std::string what = c.departure ? ": " + c.departure->message
-                           : c.failure ? ": " + *c.failure
-                                       : ", " + orders_words(c);
-        return fmt::format("<mrdfs.Certificate {} {}: {} checks, {} runs, {} steps{}>", c.implementation, c.verdict,
-                           c.checks, c.runs, c.steps, what);
+        const std::string what = c.departure ? ": " + c.departure->message : c.failure ? ": " + *c.failure : "";
+        return fmt::format("<mrdfs.Certificate {} {} (checked={}, exhaustive={}): {}{}>", c.implementation,
+                           c.verdict, c.checked ? "True" : "False", c.exhaustive ? "True" : "False", c.summary, what);
       });
 
   m.def(
@@ -210,10 +223,14 @@ PYBIND11_MODULE(mrdfs, m) {
       "Certifies your robots in process against the model. robot_class() makes one robot (called k\n"
       "times at the start of every run, so memories start empty); robot.decide(observation) returns\n"
       "the port it takes, or None to terminate. The observation is the live protocol's 'decide'\n"
-      "message as a dict (docs/certify-protocol.md). Every instance of `instances` (specs) is played\n"
-      "with each number of robots, under every announcement order (orders='all', at most max_runs\n"
-      "runs per instance and k) or seeded random ones (orders='sample'). Stops at the first wrong\n"
-      "move or failure; an exception raised by decide is a failure of the robots. Returns a Certificate.");
+      "message as a dict (docs/certify-protocol.md); under crash:f a crashed robot's crashed(message)\n"
+      "is called if it has one. Every instance of `instances` (specs) is played with each number of\n"
+      "robots, under every order (orders='all': every announcement order, under variant='async' one\n"
+      "run per equivalence class of event orders; at most max_runs runs per instance and k), or\n"
+      "sampled ones (orders='sample' or 'pct:D', seeded). Stops at the first wrong move or failure;\n"
+      "an exception raised by decide is a failure of the robots. Returns a Certificate, true only if\n"
+      "its verdict is 'conforms' or 'sampled'. Raises InputError for what `mrdfs certify` refuses\n"
+      "(its words), TypeError for a robot_class that is not a class with decide().");
   m.def("instances", [](const py::object& specs) { return instance_names(specs_of(specs)); }, "specs"_a,
         "Returns the name of every instance the specs describe (a spec naming exactly it), in order.");
 }

@@ -81,7 +81,15 @@ py::dict observation_dict(const Observation& o) {
 }
 
 PythonRobots::PythonRobots(py::object robot_class, std::string name)
-    : robot_class_(std::move(robot_class)), name_(std::move(name)) {}
+    : robot_class_(std::move(robot_class)), name_(std::move(name)) {
+  if (!PyType_Check(robot_class_.ptr()))
+    throw py::type_error(fmt::format("robot_class: expected a class whose instances have decide(observation), got {}",
+                                     short_repr(robot_class_)));
+  if (!py::hasattr(robot_class_, "decide") || !PyCallable_Check(robot_class_.attr("decide").ptr()))
+    throw py::type_error(fmt::format("robot_class {}: it has no method decide(observation), which returns the port "
+                                     "a robot takes or None",
+                                     short_repr(robot_class_)));
+}
 
 void PythonRobots::fail(py::error_already_set& error, const std::string& during) {
   std::string what = error.what(), location;
@@ -106,10 +114,12 @@ void PythonRobots::fail(py::error_already_set& error, const std::string& during)
 
 void PythonRobots::start_run(std::uint64_t run, std::size_t robots, const std::string&) {
   run_ = run;
+  robots_.clear();
   decide_.clear();
   for (std::size_t i = 0; i < robots; ++i) {
     try {
-      decide_.push_back(robot_class_().attr("decide"));
+      robots_.push_back(robot_class_());
+      decide_.push_back(robots_.back().attr("decide"));
     } catch (py::error_already_set& error) {
       if (!error.matches(PyExc_Exception)) throw;
       fail(error, fmt::format("making robot {} for run {}", i, run));
@@ -143,6 +153,22 @@ Port PythonRobots::decide(const Observation& o) {
   const std::string expected = o.ports.empty() ? std::string("None (the vertex has no port)")
                                                : fmt::format("a port number (0 to {}) or None", o.ports.size() - 1);
   throw ImplementationFailure(fmt::format("{} returned {}: expected {}", who, short_repr(answer), expected));
+}
+
+void PythonRobots::crashed(std::uint64_t run, RobotId robot, std::uint32_t time) {
+  py::object& gone = robots_.at(robot);
+  if (!py::hasattr(gone, "crashed")) return;
+  py::dict message;
+  message["type"] = "crash";
+  message["run"] = run;
+  message["robot"] = robot;
+  message["t"] = time;
+  try {
+    gone.attr("crashed")(message);
+  } catch (py::error_already_set& error) {
+    if (!error.matches(PyExc_Exception)) throw;
+    fail(error, fmt::format("robot {}'s crashed at t = {}", robot, time));
+  }
 }
 
 }  // namespace mrdfs::python

@@ -10,9 +10,10 @@
 // for each combination of orders, and these grow like (k!)^steps: with k = 3,
 // trees:e=3 alone takes 283,428 runs, so the default stops at k = 2.
 //
-// Exit status as the suite's: 0 every run conforms, 1 a departure or failure
-// (printed with the run, time, robot, vertex, device and rule), 2 bad input,
-// 3 incomplete (an instance had more orders than kMaxRuns runs).
+// Exit status as the suite's (mrdfs::exit_status of the certificate's
+// verdict): 0 conforms, 1 a departure or failure (printed with the run, time,
+// robot, vertex, device and rule), 2 bad input, 3 partial (an instance had
+// more orders than kMaxRuns runs) or nothing checked.
 #include <cstdint>
 #include <iostream>
 #include <stdexcept>
@@ -33,37 +34,30 @@ constexpr std::uint64_t kMaxRuns = 10'000'000;  // per instance and k
 int certify(const std::vector<std::string>& specs, std::size_t min_robots, std::size_t max_robots) {
   auto source = mrdfs::generators::InstanceSource::parse(specs);
   mrdfs::generators::Instance instance{"", 0, "", mrdfs::Graph::from_edges(1, {})};
-  SpreadingRobots robots;
-  std::uint64_t instances = 0, runs = 0, steps = 0, decisions = 0;
-  while (source.next(instance)) {
-    ++instances;
-    for (std::size_t k = min_robots; k <= max_robots; ++k) {
-      mrdfs::Model model(instance.graph, k);
-      mrdfs::LiveResult result = mrdfs::certify_live(model, instance.name, robots, kMaxRuns, runs + 1);
-      runs += result.runs;
-      steps += result.steps;
-      decisions += result.decisions;
-      if (result.departure) {
-        const mrdfs::Departure& d = *result.departure;
-        std::cout << "DEPARTS from the model: " << d.message << "\n  " << d.device
-                  << "\n  the model allowed: " << d.allowed << "\n";
-        return 1;
-      }
-      if (!result.conforms) {
-        std::cout << "FAILED: " << result.failure << "\n";
-        return 1;
-      }
-      if (!result.exhaustive) {
-        std::cout << "incomplete: " << instance.name << " with k = " << k << " has more than " << kMaxRuns
-                  << " announcement orders\n";
-        return 3;
-      }
-    }
+  auto next = [&](std::string& name, mrdfs::Graph& graph) {
+    if (!source.next(instance)) return false;
+    name = instance.name;
+    graph = instance.graph;
+    return true;
+  };
+  std::vector<std::size_t> robots;
+  for (std::size_t k = min_robots; k <= max_robots; ++k) robots.push_back(k);
+  SpreadingRobots implementation;
+  mrdfs::LiveOptions options;  // every announcement order (orders all), at most kMaxRuns runs per instance and k
+  options.max_runs = kMaxRuns;
+  const mrdfs::LiveCertificate certificate =
+      mrdfs::certify_live_instances(next, robots, mrdfs::Rules{}, implementation, options);
+  if (certificate.bad && certificate.bad->departure) {
+    const mrdfs::Departure& d = *certificate.bad->departure;
+    std::cout << "DEPARTS from the model: " << d.message << "\n  " << d.device << "\n  the model allowed: " << d.allowed
+              << "\n";
+  } else if (certificate.bad) {
+    std::cout << "FAILED: " << certificate.bad->failure << "\n";
   }
-  std::cout << robots.name() << ": conforms on " << instances << " instances with k = " << min_robots << ".."
-            << max_robots << ", " << runs << " runs (every announcement order), " << steps << " steps, "
-            << decisions << " decisions\n";
-  return 0;
+  // The verdict and summary are the suite's: "conforms" only if at least one
+  // check ran and every one tried every order.
+  std::cout << implementation.name() << ": " << certificate.summary("kMaxRuns") << "\n";
+  return mrdfs::exit_status(certificate.verdict());
 }
 
 // Parses K or A..B (1 <= A <= B <= 254).

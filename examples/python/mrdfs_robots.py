@@ -30,24 +30,32 @@ class Robot:
         elif arrived != self.last_left.get(v):
             # Back at v by another edge than the one it left by: a bounce
             # (lines 2-3): go straight back.
-            return arrived
-        # Eligible: neither finished nor anybody's original entrance (line 12);
-        # prefer the fewest departures (line 13), then the lowest port.
-        entrances = {r["entrance"] for r in m["visitors"]}
-        eligible = [p for p, port in enumerate(m["ports"])
-                    if not port["finished"] and p not in entrances]
+            return self.bounce(m)
+        eligible = self.eligible(m)
         if eligible:
             choice = self.pick(eligible, m)
         elif m["root"]:
             return None  # nothing left at the root: terminate
         else:
-            choice = self.entrance[v]  # line 15: return by the original entrance
+            choice = self.retreat(m)
         self.last_left[v] = choice
         return choice
 
+    def bounce(self, m):
+        return m["arrival_port"]
+
+    def eligible(self, m):
+        # Eligible: neither finished nor anybody's original entrance (line 12).
+        entrances = {r["entrance"] for r in m["visitors"]}
+        return [p for p, port in enumerate(m["ports"]) if not port["finished"] and p not in entrances]
+
     def pick(self, eligible, m):
+        # Prefer the fewest departures (line 13), then the lowest port.
         fewest = min(m["ports"][p]["departures"] for p in eligible)
         return min(p for p in eligible if m["ports"][p]["departures"] == fewest)
+
+    def retreat(self, m):
+        return self.entrance[m["vertex"]]  # line 15: return by the original entrance
 
 
 def main(robot_class=Robot, name="mrdfs_robots.py (Python reference example)"):
@@ -62,6 +70,12 @@ def main(robot_class=Robot, name="mrdfs_robots.py (Python reference example)"):
             answer = {"type": "ready"}
         elif kind == "decide":
             answer = {"port": robots[m["robot"]].decide(m)}
+        elif kind == "crash":
+            # Robot m["robot"] is gone; the others go on as before (no robot can observe it).
+            gone = robots[m["robot"]]
+            if hasattr(gone, "crashed"):
+                gone.crashed(m)
+            continue
         elif kind == "end":
             continue
         elif kind == "bye":

@@ -33,9 +33,9 @@ def test_sampled_orders_on_the_default_sweep():
     # rooted connected graph up to 5 vertices, k = 1..3, four orders each.
     c = mrdfs.certify(mrdfs_robots.Robot, ["trees:e=1..8", "graphs:n=1..5"], robots=range(1, 4), orders="sample",
                       max_runs=4)
-    assert c.verdict == "conforms", c
+    assert c.verdict == "sampled", c  # true, but not "conforms": not every order was tried
+    assert c and not c.exhaustive
     assert c.checks == (485 + 74) * 3 and c.runs == 4 * c.checks
-    assert not c.all_announcement_orders
 
 
 def test_the_faulty_copy_is_rejected_where_it_breaks_the_least_used_rule():
@@ -49,3 +49,21 @@ def test_the_faulty_copy_is_rejected_where_it_breaks_the_least_used_rule():
     assert d.rule == "least-used rule, Algorithm 1 line 13"
     assert d.message == ("robot 1 at vertex 0 at t = 0 took port 1 with 1 departure while port 0 (0 departures) "
                          "was eligible: least-used rule, Algorithm 1 line 13")
+
+
+def test_every_class_of_event_orders_under_async_and_under_crashes():
+    # Asynchronous robots: one run per equivalence class of event orders
+    # (optimal DPOR); under async+crash:1 every crash point of every class too.
+    for variant in ("async", "async+crash:1"):
+        c = mrdfs.certify(mrdfs_robots.Robot, ["trees:e=1..2", "graphs:n=3"], robots=[1, 2], variant=variant,
+                          max_runs=1_000_000)
+        assert c.verdict == "conforms" and c.exhaustive, c
+        assert (c.crashes > 0) == (variant != "async")
+
+
+def test_every_faulty_copy_is_rejected():
+    import mrdfs_robots_faulty as faulty
+    for name, robot in faulty.FAULTS.items():
+        variant = "async+crash:1" if name == "quits-on-crash" else "async"
+        c = mrdfs.certify(robot, ["trees:e=1..2", "graphs:n=3"], robots=[1, 2], variant=variant, max_runs=1_000_000)
+        assert c.verdict == "departs", (name, c)
