@@ -12,7 +12,7 @@ mrdfs_test(checker_sweep_tests LABEL unit
   LIBS mrdfs::checker mrdfs::properties mrdfs::model)
 mrdfs_test(checker_live_tests LABEL unit
   SOURCES live_test.cpp
-  LIBS mrdfs::checker mrdfs::model)
+  LIBS mrdfs::checker mrdfs::model fmt::fmt)
 mrdfs_test(checker_async_tests LABEL exhaustive
   SOURCES async_test.cpp
   LIBS mrdfs::checker mrdfs::properties mrdfs::model)
@@ -34,3 +34,9 @@ mrdfs_test(checker_distributed_tests LABEL unit
 mrdfs_test(checker_trace_v2_tests LABEL unit
   SOURCES trace_v2_test.cpp
   LIBS mrdfs::checker mrdfs::properties mrdfs::model)
+mrdfs_test(checker_live_orders_tests LABEL exhaustive
+  SOURCES live_orders_test.cpp
+  LIBS mrdfs::checker mrdfs::generators mrdfs::model)
+mrdfs_test(checker_live_orders_slow_tests LABEL slow
+  SOURCES live_orders_slow_test.cpp
+  LIBS mrdfs::checker mrdfs::generators mrdfs::model)

@@ -217,7 +217,11 @@ TEST(Culprit, LiveAndTheTraceOfTheSameRunBlameTheSameDecision) {
         for (std::uint64_t seed = 1; seed <= 3; ++seed) {
           Model model(g, k, *parse_variant(variant));
           Erratic robots(seed);
-          LiveResult live = certify_live(model, "small", robots, 30, 1, OrderSearch::sample, seed);
+          LiveOptions options;
+          options.max_runs = 30;
+          options.orders = OrderSearch::sample;
+          options.seed = seed;
+          LiveResult live = certify_live(model, "small", robots, options);
           if (!live.departure) continue;
           const Trace trace = trace_of(model, robots.decisions());
           TraceCertificate c = certify_trace(model, trace);
@@ -364,7 +368,10 @@ TEST(Live, EveryClaimInScopeIsEvaluatedOnEveryConformingRun) {
   // The cherry (root with two leaves): Lemma 3's statement read literally fails with k = 1.
   Model one(test::tree_from_parents({0, 0}), 1);
   ReferenceImplementation robots;
-  LiveResult r = certify_live(one, "cherry", robots, 100, 1, OrderSearch::all, 1, all);
+  LiveOptions options;
+  options.max_runs = 100;
+  options.properties = all;
+  LiveResult r = certify_live(one, "cherry", robots, options);
   ASSERT_TRUE(r.conforms);
   ASSERT_EQ(r.claims.size(), all.size());
   std::map<std::string, ClaimTally> by_id;
@@ -377,7 +384,7 @@ TEST(Live, EveryClaimInScopeIsEvaluatedOnEveryConformingRun) {
   EXPECT_EQ(by_id["theorem3"].runs, 0u);  // k = 2 only
   // With k = 2 every run of every announcement order is evaluated.
   Model two(test::tree_from_parents({0, 0}), 2);
-  r = certify_live(two, "cherry", robots, 100, 1, OrderSearch::all, 1, all);
+  r = certify_live(two, "cherry", robots, options);
   ASSERT_TRUE(r.conforms && r.exhaustive);
   for (const ClaimTally& c : r.claims)
     if (c.id == "lemma1" || c.id == "theorem3") {

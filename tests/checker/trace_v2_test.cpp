@@ -132,7 +132,13 @@ TEST(TraceV2, AChangedEventDepartsExactlyWhereTheModelRefusesIt) {
             ++refused;
             ASSERT_FALSE(c.conforms) << where;
             EXPECT_EQ(c.departure_line, at + 2) << where;  // the header is line 1
-            EXPECT_EQ(c.departure->message, *refusal) << where;
+            // The model's sentence, with the place named by the event's index:
+            // there is no clock under async (issue 20, defect 4: it said "at t = 0").
+            std::string expected = *refusal;
+            if (const std::size_t t = expected.find(" at t = 0 "); t != std::string::npos)
+              expected.replace(t, 10, " at event " + std::to_string(at) + " ");
+            EXPECT_EQ(c.departure->message, expected) << where;
+            EXPECT_EQ(c.departure->time, at) << where;
             if (e.kind != EventKind::erase) {
               EXPECT_EQ(c.departure->robot, e.robot) << where;
             }
@@ -373,6 +379,17 @@ std::uint64_t event_orders(const Model& m, const World& w, std::uint64_t limit) 
   return any ? leaves : 1;
 }
 
+// The options of a check: at most `max_runs` runs, the orders and the seed.
+LiveOptions runs_of(std::uint64_t max_runs, OrderSearch orders = OrderSearch::all, std::uint64_t seed = 1) {
+  LiveOptions options;
+  options.max_runs = max_runs;
+  options.orders = orders;
+  options.seed = seed;
+  return options;
+}
+
+// Without reduction, live async tries every interleaving: as many runs as the
+// model has event orders.
 TEST(TraceV2, LiveAsyncTriesEveryEventOrderOnce) {
   std::size_t checks = 0;
   for (const Graph& g : instances())
@@ -381,7 +398,7 @@ TEST(TraceV2, LiveAsyncTriesEveryEventOrderOnce) {
       const std::uint64_t expected = event_orders(model, model.genesis(), 3000);
       if (expected > 3000) continue;
       ReferenceImplementation robots;
-      LiveResult r = certify_live(model, "x", robots, 100000);
+      LiveResult r = certify_live(model, "x", robots, runs_of(100000, OrderSearch::interleavings));
       ASSERT_TRUE(r.conforms) << test::describe(g, k, model.rules()) << ": "
                               << (r.departure ? r.departure->message : r.failure);
       EXPECT_TRUE(r.exhaustive);
@@ -406,18 +423,20 @@ TEST(TraceV2, LiveAsyncRejectsAWrongMoveNamingRobotAndRule) {
   const Graph star = Graph::from_edges(4, {{0, 1}, {0, 2}, {0, 3}});
   const Model model(star, 2, reading("async"));
   PortZero robots;
-  LiveResult r = certify_live(model, "star", robots, 1000);
+  LiveResult r = certify_live(model, "star", robots, runs_of(1000));
   ASSERT_FALSE(r.conforms);
   ASSERT_TRUE(r.departure);
   EXPECT_EQ(r.run, 1u);
-  // Run 1 lets the lowest schedulable event come first: robot 0 goes out to
-  // leaf 1 through port 0 and comes back, marking port 0 finished at the root,
-  // before robot 1 acts; then it takes the finished port 0 again.
-  EXPECT_EQ(r.departure->robot, 0);
+  // Run 1 interleaves the robots (the one with fewest events first): robot 0
+  // takes port 0, then robot 1, still at the root, takes port 0 again while
+  // ports 1 and 2 have no departure.
+  EXPECT_EQ(r.departure->robot, 1);
   EXPECT_EQ(r.departure->vertex, 0u);
-  EXPECT_THAT(r.departure->rule, HasSubstr("takes an eligible edge (Algorithm 1 line 12)"));
+  EXPECT_EQ(r.departure->time, 1u);
+  EXPECT_THAT(r.departure->message, HasSubstr("robot 1 at vertex 0 at event 1 took port 0 with 1 departure"));
+  EXPECT_THAT(r.departure->rule, HasSubstr("least-used rule, Algorithm 1 line 13"));
   // With sampled orders, the same implementation is rejected too.
-  LiveResult s = certify_live(model, "star", robots, 10, 1, OrderSearch::sample, 5);
+  LiveResult s = certify_live(model, "star", robots, runs_of(10, OrderSearch::sample, 5));
   EXPECT_TRUE(s.departure);
 }
 

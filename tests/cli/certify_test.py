@@ -23,6 +23,7 @@ import signal
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 MRDFS = os.environ.get("MRDFS", "mrdfs")
@@ -273,22 +274,25 @@ class Summary(unittest.TestCase):
         r = run("certify", "--exec", REFERENCE, "trees:e=1", "--robots", "1")
         self.assertEqual(summary(r.stdout),
                          "certify: mrdfs_robots.py (Python reference example): conforms on 1 instance x k check "
-                         "(1 run, 3 steps, 3 decisions); every announcement order tried")
+                         "(1 run, 3 steps, 3 decisions); every announcement order tried; never reached: bounce "
+                         "(Algorithm 1 lines 2-3), least-used-tie (Algorithm 1 line 13)")
 
     def test_runs_capped_by_max_runs(self):
         with tempfile.TemporaryDirectory() as d:
             cert = os.path.join(d, "cert.json")
             r = run("certify", "--exec", REFERENCE, "trees:e=1..2", "--robots", "1..2", "--max-runs", "2",
                     "--json", cert)
-            self.assertEqual(r.returncode, 0, r.stdout)
+            # Capped runs never pass (issue 20, defect 1): partial, exit 3.
+            self.assertEqual(r.returncode, 3, r.stdout)
             with open(cert) as f:
                 c = json.load(f)
             # k = 1 has one run per tree; trees with k = 2 have more orders than 2 runs.
             self.assertEqual((c["checks"], c["checks_capped"]), (6, 3))
+            self.assertEqual((c["verdict"], c["exhaustive"], c["checked"]), ("partial", False, True))
             self.assertFalse(c["all_announcement_orders"])
-            self.assertTrue(summary(r.stdout).endswith(
-                "every announcement order tried on 3 of 6 checks; the other 3 stopped at --max-runs 2 with orders "
-                "left"), r.stdout)
+            self.assertIn("PARTIAL: conforms on 6 instance x k checks", summary(r.stdout))
+            self.assertIn("every announcement order tried on 3 of 6 checks; the other 3 stopped at --max-runs 2 with "
+                          "orders left", summary(r.stdout))
 
 
 class BadUsage(unittest.TestCase):
@@ -511,17 +515,20 @@ class Asynchronous(unittest.TestCase):
     def test_the_example_is_certified_under_async_over_every_event_order(self):
         with tempfile.TemporaryDirectory() as d:
             out = os.path.join(d, "c.json")
-            r = run("certify", "--exec", REFERENCE, "trees:e=1..3", "graphs:n=3", "--robots", "1..2",
-                    "--variant", "async", "--max-runs", "60", "--json", out)
+            # One run per equivalence class of event orders (DPOR): the classes of
+            # the trees up to 2 edges with k <= 2, as tests/checker/live_orders.hpp counts them.
+            r = run("certify", "--exec", REFERENCE, "trees:e=1..2", "--robots", "1..2", "--variant", "async",
+                    "--max-runs", "100000", "--json", out)
             self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
             with open(out) as f:
                 c = json.load(f)
-            self.assertEqual((c["verdict"], c["variant"], c["checks"]), ("conforms", "async", 20))
+            self.assertEqual((c["verdict"], c["variant"], c["checks"]), ("conforms", "async", 6))
+            self.assertEqual(c["runs"], 1 + 76 + 1 + 2812 + 1 + 304)
+            self.assertEqual((c["reduction"], c["exhaustive"], c["blocked_runs"]),
+                             ("optimal DPOR (source sets and wakeup trees)", True, 0))
             self.assertGreater(c["events_checked"], c["decisions_checked"])
             self.assertEqual(c["steps_checked"], 0)
-            # Small instances are tried over every event order; the larger ones stop at --max-runs.
-            self.assertLess(c["checks_capped"], c["checks"])
-            self.assertIn("every event order tried on", summary(r.stdout))
+            self.assertIn("every event order tried, one run per equivalence class", summary(r.stdout))
 
     def test_the_faulty_copy_is_rejected_under_async_naming_the_culprit_and_rule(self):
         with tempfile.TemporaryDirectory() as d:
@@ -545,7 +552,8 @@ class Asynchronous(unittest.TestCase):
             self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
             results.append(summary(r.stdout))
         self.assertEqual(results[0], results[1])
-        self.assertIn("event orders sampled (5 runs per instance and k)", results[0])
+        self.assertIn("event orders and crash points sampled (5 runs per instance and k, seed 9)", results[0])
+        self.assertIn(": sampled: conforms on", results[0])
 
     def test_erase_finished_is_not_certified_live(self):
         r = run("certify", "--exec", REFERENCE, "path:n=2", "--variant", "async+erase-finished:1")
@@ -629,3 +637,309 @@ class CounterexampleReplay(unittest.TestCase):
                 r = run("replay", trace)
                 self.assertEqual(r.returncode, 2, variant)
                 self.assertIn("does not return to the world where it began", r.stderr)
+
+
+def faulty(fault):
+    return FAULTY + " " + fault
+
+
+def certificate(*args):
+    """Runs certify with --json and returns (result, the certificate)."""
+    with tempfile.TemporaryDirectory() as d:
+        out = os.path.join(d, "c.json")
+        r = run("certify", *args, "--json", out)
+        with open(out) as f:
+            return r, json.load(f)
+
+
+class VacuousCertificates(unittest.TestCase):
+    """Issue 20, defect 1, and issue 22, item 5: no certificate passes what it never checked."""
+
+    def test_an_empty_scope_is_nothing_checked(self):
+        with tempfile.TemporaryDirectory() as d:
+            junit = os.path.join(d, "j.xml")
+            r, c = certificate("--exec", REFERENCE, "--algorithm", "2", "cycle:n=4", "--junit", junit)
+            self.assertEqual(r.returncode, 3, r.stdout + r.stderr)
+            self.assertIn(": NOTHING CHECKED: no instance x k check in scope (1 instance streamed; 1 instance "
+                          "dropped: not trees, and Algorithm 2 is for trees only (the first: cycle:n=4))",
+                          summary(r.stdout))
+            self.assertEqual((c["verdict"], c["checked"], c["exhaustive"], c["checks"]),
+                             ("nothing checked", False, False, 0))
+            self.assertEqual(c["instances_dropped"]["count"], 1)
+            with open(junit) as f:
+                self.assertIn('<skipped message="nothing checked', f.read())
+        # crash:1 needs two robots: with one, nothing is checked either.
+        r, c = certificate("--exec", REFERENCE, "trees:e=1", "--robots", "1", "--variant", "crash:1")
+        self.assertEqual((r.returncode, c["verdict"], c["robots_skipped"]), (3, "nothing checked", [1]))
+        self.assertIn("k = 1 skipped (crash:1 needs k >= 2)", summary(r.stdout))
+
+    def test_algorithm_2_names_the_instances_it_drops(self):
+        r, c = certificate("--exec", REFERENCE, "--algorithm", "2", "trees:e=1..2", "cycle:n=3", "--robots", "1")
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertEqual((c["verdict"], c["checks"], c["instances_dropped"]["count"]), ("conforms", 3, 1))
+        self.assertIn("1 instance dropped: not trees, and Algorithm 2 is for trees only (the first: cycle:n=3)",
+                      summary(r.stdout))
+
+    def test_sampled_orders_say_so_in_the_verdict(self):
+        r, c = certificate("--exec", REFERENCE, "trees:e=1..3", "--robots", "2..3", "--orders", "sample",
+                           "--max-runs", "3")
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertEqual((c["verdict"], c["exhaustive"], c["orders"]), ("sampled", False, "sample"))
+        self.assertIn(": sampled: conforms on 14 instance x k checks", summary(r.stdout))
+
+    def test_a_capped_depth_first_search_is_partial_never_exit_0(self):
+        # The async command docs/certify.md once showed (every interleaving, depth first, capped):
+        r, c = certificate("--exec", REFERENCE, "graphs:n=3", "--robots", "2", "--variant", "async", "--orders",
+                           "interleavings", "--max-runs", "1000")
+        self.assertEqual(r.returncode, 3, r.stdout + r.stderr)
+        self.assertEqual((c["verdict"], c["checks_capped"]), ("partial", 3))
+        # The graph bug it passed is found by the reduction (one run per class).
+        r, c = certificate("--exec", faulty("own-entrance-only"), "graphs:n=3", "--robots", "1..2", "--variant",
+                           "async")
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertEqual((c["verdict"], c["departure"]["instance"]), ("departs", "graphs:n=3,index=2"))
+        self.assertIn("but no edge is eligible there, so it must return by its original entrance edge",
+                      c["departure"]["message"])
+
+
+class LiveCrashes(unittest.TestCase):
+    """Issue 20, defect 1, and issue 22, item 3: the suite crashes robots live, sync and async."""
+
+    def test_sync_crashes_are_injected_and_a_robot_that_reacts_is_caught(self):
+        r, c = certificate("--exec", faulty("quits-on-crash"), "path:n=2", "--robots", "2", "--variant", "crash:1")
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertIn("terminated away from the root", c["departure"]["message"])
+        self.assertGreater(c["crashes"], 0)
+        # The reference robots conform, and crash:1 has more runs than the fault-free reading.
+        r, crashing = certificate("--exec", REFERENCE, "path:n=2", "--robots", "2", "--variant", "crash:1")
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        r, plain = certificate("--exec", REFERENCE, "path:n=2", "--robots", "2")
+        self.assertGreater(crashing["runs"], plain["runs"])
+        self.assertIn("every announcement order and crash point tried", summary(r.stdout) + crashing["summary"])
+
+    def test_the_example_certifies_under_async_crash_1(self):
+        r, c = certificate("--exec", REFERENCE, "trees:e=1..2", "--robots", "2", "--variant", "async+crash:1",
+                           "--max-runs", "100000")
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertEqual((c["verdict"], c["exhaustive"]), ("conforms", True))
+        self.assertEqual(c["runs"], 192 + 7272 + 768)  # the classes with crashes, as tests/checker counts them
+        self.assertGreater(c["crashes"], 0)
+        self.assertIn("every event order and crash point tried, one run per equivalence class", summary(r.stdout))
+        r, c = certificate("--exec", faulty("quits-on-crash"), "trees:e=1", "--robots", "2", "--variant",
+                           "async+crash:1")
+        self.assertEqual((r.returncode, c["verdict"]), (1, "departs"))
+
+
+class TraceRules(unittest.TestCase):
+    """Issue 20, defect 1: in trace mode the rules asked for are the rules checked."""
+
+    # Two robots at the root of the cherry both take port 0: allowed under
+    # no-preference, a departure from the least-used rule under canonical.
+    MOVES = [{"t": 0, "moves": [0, 0]}, {"t": 1, "moves": [0, 0]}, {"t": 2, "moves": [1, 1]},
+             {"t": 3, "moves": [0, 0]}, {"t": 4, "moves": [None, None]}]
+
+    def write(self, d, variant=None):
+        h = header(3, [[0, 1], [0, 2]], 2)
+        if variant is None:
+            h.pop("rules")
+        else:
+            h["rules"]["variant"] = variant
+        path = os.path.join(d, "t.jsonl")
+        write_trace(path, [h] + self.MOVES)
+        return path
+
+    def test_options_of_live_certification_are_refused(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = self.write(d, "canonical")
+            for option in (["--robots", "2"], ["--max-runs", "5"], ["--orders", "sample"], ["--seed", "3"],
+                           ["--timeout", "1"], ["--progress"]):
+                r = run("certify", path, *option)
+                self.assertEqual(r.returncode, 2, option)
+                self.assertIn(option[0] + ": means something only with --exec", r.stderr)
+
+    def test_an_invalid_variant_is_refused(self):
+        with tempfile.TemporaryDirectory() as d:
+            r = run("certify", self.write(d, "canonical"), "--variant", "bogus")
+            self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+            self.assertIn("bogus", r.stderr)
+
+    def test_a_header_that_declares_other_rules_departs(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = self.write(d, "no-preference")
+            r = run("certify", path, "--variant", "canonical")
+            self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+            self.assertIn("t.jsonl:1: DEPARTS from the rules asked for: the header declares the rules no-preference, "
+                          "but certification was asked against canonical (--variant)", r.stdout)
+            # Without --variant the header's rules are checked, and named.
+            r = run("certify", path)
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            self.assertIn("conforms (5 steps, k = 2, no-preference)", r.stdout)
+
+    def test_a_header_without_rules_is_checked_against_the_rules_asked_for(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = self.write(d, None)
+            self.assertEqual(run("certify", path, "--variant", "no-preference").returncode, 0)
+            r = run("certify", path)  # canonical
+            self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+            self.assertIn("least-used rule, Algorithm 1 line 13", r.stdout)
+
+
+class Nondeterminism(unittest.TestCase):
+    """Issue 20, defect 2: random ties are a finding with both runs, never undefined behaviour."""
+
+    def test_random_ties_are_reported_with_both_runs(self):
+        with tempfile.TemporaryDirectory() as d:
+            junit = os.path.join(d, "j.xml")
+            r, c = certificate("--exec", faulty("random-ties"), "trees:e=4,index=5", "--robots", "3", "--junit",
+                               junit)
+            self.assertEqual(r.returncode, 1, r.stdout + r.stderr)  # not 134 (heap corruption)
+            n = c["nondeterminism"]
+            self.assertLess(n["first_run"], n["second_run"])
+            self.assertNotEqual(n["first_answer"], n["second_answer"])
+            self.assertEqual(c["departure"]["rule"],
+                             "an implementation answers the same to the same history (docs/certify.md, "
+                             "\"Nondeterminism\")")
+            self.assertIn(f"of run {n['second_run']}, but {n['first_answer']} at t = {n['first_time']} of run "
+                          f"{n['first_run']}, having observed the same things", c["departure"]["message"])
+            self.assertTrue(os.path.exists(junit))
+
+
+class Signals(unittest.TestCase):
+    """Issue 20, defect 3: a signal kills and reaps the implementation and writes the partial certificate."""
+
+    def interrupt(self, signum):
+        with tempfile.TemporaryDirectory() as d:
+            pidfile, out, junit = (os.path.join(d, n) for n in ("pids", "c.json", "j.xml"))
+            command = f"{PYTHON} {shlex.quote(MISBEHAVING)} slow {shlex.quote(pidfile)}"
+            p = subprocess.Popen([MRDFS, "certify", "--exec", command, "trees:e=1..6", "--robots", "1..3",
+                                  "--json", out, "--junit", junit], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                 text=True)
+            for _ in range(200):
+                if os.path.exists(pidfile) and os.path.getsize(pidfile) > 0:
+                    break
+                time.sleep(0.05)
+            time.sleep(1.0)
+            p.send_signal(signum)
+            stdout, stderr = p.communicate(timeout=60)
+            with open(pidfile) as f:
+                pids = [int(x) for x in f.read().split()]
+            self.addCleanup(lambda: [os.kill(x, signal.SIGKILL) for x in pids if running(x)])
+            self.assertEqual(p.returncode, 3, stdout + stderr)
+            with open(out) as f:
+                c = json.load(f)
+            self.assertEqual((c["verdict"], c["interrupted"]), ("partial", True))
+            self.assertGreater(c["runs"], 0)
+            with open(junit) as f:
+                self.assertIn("<testsuite", f.read())
+            self.assertIn(": PARTIAL: conforms on", summary(stdout))
+            self.assertIn("interrupted", summary(stdout))
+            time.sleep(0.2)
+            self.assertEqual([x for x in pids if running(x)], [])  # the helper ignores SIGTERM: killed anyway
+
+    def test_sigint(self):
+        self.interrupt(signal.SIGINT)
+
+    def test_sigterm(self):
+        self.interrupt(signal.SIGTERM)
+
+    def test_sighup(self):
+        self.interrupt(signal.SIGHUP)
+
+
+class Messages(unittest.TestCase):
+    """Issue 20, defect 4: messages name the right place."""
+
+    def test_async_live_messages_name_the_event(self):
+        r, c = certificate("--exec", FAULTY, "star:n=3", "--robots", "2", "--variant", "async")
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        d = c["departure"]
+        self.assertIn(f"robot 1 at vertex 0 at event {d['time']} took port 1", d["message"])
+        self.assertGreater(d["time"], 0)
+        self.assertNotIn("at t = ", d["message"])
+
+    def test_erase_finished_trace_messages_name_the_step(self):
+        with tempfile.TemporaryDirectory() as d:
+            lines = simulate(d, "path:n=2", 1, "--variant", "erase-finished:1")
+            steps = [i for i, line in enumerate(lines) if "t" in line]
+            bad = steps[2]  # at t = 2 the robot is at vertex 2, where only port 0 leads back
+            lines[bad] = {"t": lines[bad]["t"], "moves": [1]}
+            path = os.path.join(d, "t.jsonl")
+            write_trace(path, lines[:bad + 1])
+            r = run("certify", path)
+            self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+            self.assertIn(f"t.jsonl:{bad + 1}: DEPARTS from the model at t = 2: robot 0 at vertex 2 at t = 2 took "
+                          "port 1", r.stdout)
+
+    def test_a_decision_answered_twice_is_named(self):
+        r = run("certify", "--exec", f"{PYTHON} {shlex.quote(MISBEHAVING)} late-twice", "trees:e=2,index=1",
+                "--robots", "2")
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertIn("protocol error: a request was answered twice, most likely robot 0's decision at t = 0 in "
+                      "run 1: its answer '{\"port\": 0}' came again on the next line, which was read as the answer "
+                      "to robot 1's decision at t = 0 in run 1", r.stdout)
+        self.assertNotIn("DEPARTS", r.stdout)
+        r = run("certify", "--exec", f"{PYTHON} {shlex.quote(MISBEHAVING)} late-twice-echo", "trees:e=2,index=1",
+                "--robots", "2")
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertIn("protocol error: it answered robot 0's decision at t = 0 in run 1 twice", r.stdout)
+
+    def test_unknown_fields_of_event_lines_are_refused(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "t.jsonl")
+            async_header = with_header(version=2, rules={"variant": "async"})
+            for line, message in [('{"robot": 0, "kind": "choose", "port": 0, "speed": 3}',
+                                   ':2: unknown field "speed" in a choose event (it takes kind, robot and port)'),
+                                  ('{"robot": 0, "kind": "crash", "vertex": 0}',
+                                   ':2: unknown field "vertex" in a crash event (it takes kind, robot)'),
+                                  ('{"loop": true, "after": 1}', ':2: the loop marker is {"loop": true} and nothing')]:
+                with open(path, "w") as f:
+                    f.write(async_header + line + "\n")
+                for command in ("certify", "replay"):
+                    r = run(command, path)
+                    self.assertEqual(r.returncode, 2, command + line)
+                    self.assertIn(path + message, r.stderr)
+
+
+class Progress(unittest.TestCase):
+    """Issue 23, item 6: certify --exec shows progress."""
+
+    def test_progress_on_stderr(self):
+        r = run("certify", "--exec", REFERENCE, "trees:e=1..3", "--robots", "1..2", "--progress")
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertIn("certify:", r.stderr)
+        self.assertIn("checks", r.stderr)
+
+
+class Sampling(unittest.TestCase):
+    """Issue 22, item 2: PCT, seeded."""
+
+    def test_pct_is_seeded_and_finds_the_fault(self):
+        results = []
+        for _ in range(2):
+            r, c = certificate("--exec", FAULTY, "star:n=3", "--robots", "2", "--variant", "async", "--orders",
+                               "pct:2", "--seed", "4", "--max-runs", "200")
+            self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+            results.append((c["departure"]["run"], c["orders"]))
+        self.assertEqual(results[0], results[1])
+        self.assertEqual(results[0][1], "pct:2")
+        for bad in ("pct:0", "pct:x", "pct:", "dpor"):
+            r = run("certify", "--exec", REFERENCE, "trees:e=1", "--orders", bad)
+            self.assertEqual(r.returncode, 2, bad)
+            self.assertIn(f"--orders {bad}: expected all, interleavings, sample or pct:D", r.stderr)
+
+
+class Coverage(unittest.TestCase):
+    """Issue 22, item 4: the rules exercised, and those never reached in the summary."""
+
+    def test_trees_never_bounce_and_the_triangle_does(self):
+        r, c = certificate("--exec", REFERENCE, "trees:e=1..3", "--robots", "1..2")
+        self.assertEqual(c["coverage"]["bounce"]["decisions"], 0)
+        self.assertGreater(c["coverage"]["least-used-tie"]["decisions"], 0)
+        self.assertEqual(c["never_reached"], ["bounce: straight back through the edge it came by (Algorithm 1 "
+                                              "lines 2-3)"])
+        self.assertIn("; never reached: bounce (Algorithm 1 lines 2-3)", summary(r.stdout))
+        r, c = certificate("--exec", REFERENCE, "cycle:n=3", "--robots", "1..2", "--variant", "async")
+        self.assertGreater(c["coverage"]["bounce"]["decisions"], 0)
+        self.assertEqual(c["never_reached"], [])
+        self.assertEqual(sum(rule["decisions"] for name, rule in c["coverage"].items()
+                             if name in ("first-visit", "return", "bounce")), c["decisions_checked"])

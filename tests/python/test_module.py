@@ -175,10 +175,10 @@ class TestCertify:
     def test_sampled_orders_and_capped_runs_say_that_not_every_order_was_tried(self):
         c = mrdfs.certify(mrdfs_robots.Robot, "trees:e=1..4", robots=range(2, 4), orders="sample", max_runs=3,
                           name="examples")
-        assert (c.verdict, c.checks, c.runs, c.all_announcement_orders) == ("conforms", 32, 96, False)
+        assert (c.verdict, c.checks, c.runs, c.all_announcement_orders) == ("sampled", 32, 96, False)
         assert c.implementation == "examples"
         c = mrdfs.certify(mrdfs_robots.Robot, "star:n=3", robots=3, max_runs=2)
-        assert (c.verdict, c.runs, c.all_announcement_orders) == ("conforms", 2, False)
+        assert (c.verdict, c.runs, c.all_announcement_orders) == ("partial", 2, False)
 
     def test_an_exception_in_decide_is_a_failure_of_the_robots(self):
         class Crashing(mrdfs_robots.Robot):
@@ -197,6 +197,9 @@ class TestCertify:
         class Unmakeable:
             def __init__(self):
                 raise RuntimeError("no battery")
+
+            def decide(self, m):
+                return None
 
         c = mrdfs.certify(Unmakeable, "path:n=1", robots=2)
         assert c.verdict == "fails"

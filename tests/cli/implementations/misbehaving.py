@@ -8,8 +8,12 @@ that a test can check that `mrdfs certify --exec` reports exactly that:
   ignores-bye  answers everything, but on "bye" keeps running (SIGTERM ignored)
   hangs        answers hello and run, then never answers a decision
   extra-line   writes its first decision twice: one answer nobody asked for
+  late-twice   answers its first decision again when the second request comes, before answering that
+               one (the second answer of the first request arrives after the next request)
+  late-twice-echo  the same, its answers repeating the request's "robot", "t" and "run"
+  slow         answers everything, a decision after 20 ms, and starts the helpers (SIGTERM ignored)
 
-Both ignores-bye and hangs first start a helper that forks a grandchild and
+ignores-bye, hangs and slow first start a helper that forks a grandchild and
 leaves it orphaned, as a real implementation's worker processes might be, and
 write "PID HELPER GRANDCHILD" to the file PIDFILE, so that the test can check
 that no process is left behind.
@@ -54,11 +58,12 @@ def answer(line):
 
 def main():
     kind = sys.argv[1]
-    if kind in ("ignores-bye", "hangs"):
+    if kind in ("ignores-bye", "hangs", "slow"):
         signal.signal(signal.SIGTERM, signal.SIG_IGN)
         start_helpers(sys.argv[2])
     robots = []
     decisions = 0
+    first = None
     for line in sys.stdin:
         m = json.loads(line)
         if m["type"] == "hello":
@@ -69,8 +74,16 @@ def main():
         elif m["type"] == "decide":
             if kind == "hangs":
                 time.sleep(600)
+            if kind == "slow":
+                time.sleep(0.02)
             decisions += 1
             decision = {"port": robots[m["robot"]].decide(m)}
+            if kind == "late-twice-echo":
+                decision.update(robot=m["robot"], t=m["t"], run=m["run"])
+            if kind.startswith("late-twice") and decisions == 2:
+                answer(first)
+            if decisions == 1:
+                first = decision
             answer(decision)
             if kind == "extra-line" and decisions == 1:
                 answer(decision)
