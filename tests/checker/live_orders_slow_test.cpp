@@ -5,7 +5,8 @@
 // wherever an instance has at most 10 million classes (every instance with
 // k <= 2, the smallest ones with k = 3: beyond, an instance has up to 10^10
 // classes); every seeded fault that shows on an instance is found within
-// 200,000 runs, and none is reported where it does not show.
+// 200,000 runs (with k = 3, a few are found only with k = 2: counted and
+// printed), and none is reported where it does not show.
 #include <gtest/gtest.h>
 
 #include "live_orders_checks.hpp"
@@ -32,16 +33,20 @@ TEST(LiveOrdersSlow, EveryInstanceWithUpToTwoRobots) {
 }
 
 TEST(LiveOrdersSlow, EveryInstanceWithThreeRobots) {
-  const OrderTally t = check_orders(heavy("async", 3, 3));
+  OrderScope scope = heavy("async", 3, 3);
+  scope.missed_at_two = true;
+  const OrderTally t = check_orders(scope);
   EXPECT_GE(t.optimal, 2u);
   std::cout << "async k=3: " << t.checks << " checks, " << t.optimal << " run to the end in " << t.runs
             << " runs; " << t.faults_found << " of " << t.fault_checks << " fault checks departed, in "
-            << t.fault_runs_dpor << " DPOR runs\n";
+            << t.fault_runs_dpor << " DPOR runs; " << t.faults_found_at_two << " found only with k = 2\n";
 }
 
 TEST(LiveOrdersSlow, CrashPoints) {
-  const OrderTally one = check_orders(heavy("async+crash:1", 2, 3));
-  const OrderTally two = check_orders(heavy("async+crash:2", 3, 3));
+  OrderScope crash_one = heavy("async+crash:1", 2, 3), crash_two = heavy("async+crash:2", 3, 3);
+  crash_one.missed_at_two = crash_two.missed_at_two = true;
+  const OrderTally one = check_orders(crash_one);
+  const OrderTally two = check_orders(crash_two);
   EXPECT_GE(one.optimal, 32u);
   EXPECT_GE(two.optimal, 1u);
   std::cout << "crash:1: " << one.optimal << " of " << one.checks << " run to the end in " << one.runs

@@ -229,6 +229,8 @@ TEST(TraceV2, MalformedEventLinesAreReadErrors) {
 // before a step come before its line), replay to the world run_policy reached.
 TEST(TraceV2, SynchronousFaultsBetweenStepsReplayAsTheModelMadeThem) {
   std::size_t faults = 0;
+  const std::vector<const checker::Property*> sync_in_async =
+      properties::properties_of(properties::parse_claims("sync-in-async"));
   for (const Graph& g : instances())
     for (std::size_t k = 2; k <= 3; ++k)
       for (const char* name : {"crash:1", "crash:2", "erase-finished:1", "crash:1+erase-finished:2"}) {
@@ -251,11 +253,15 @@ TEST(TraceV2, SynchronousFaultsBetweenStepsReplayAsTheModelMadeThem) {
                                                                                       : kNoPort);
             write_trace_step(out, step);
           }, &rng);
-          TraceCertificate c = certify_trace(model, read_text(out.str()));
+          TraceCertificate c = certify_trace(model, read_text(out.str()), sync_in_async);
           const std::string at = test::describe(g, k, model.rules()) + " seed " + std::to_string(seed);
           ASSERT_TRUE(c.conforms) << at << ": " << (c.departure ? c.departure->message : "") << "\n" << out.str();
           EXPECT_EQ(c.complete, s.complete) << at;
           EXPECT_EQ(c.last, last) << at;
+          // A step after faults is an async run from the world before the faults (the claim
+          // once saw the world after them and failed on every crash: "async allows no crash there").
+          ASSERT_EQ(c.claims.size(), 1u);
+          EXPECT_NE(c.claims[0].verdict, checker::Verdict::fails) << at << ": " << c.claims[0].explanation;
         }
       }
   EXPECT_GT(faults, 100u);
