@@ -6,9 +6,10 @@
 //  next       at a fresh node: follow the wakeup subtree inherited from the
 //             branch, or else play the lowest robot that is awake;
 //  end_run    reverse_races (the wakeup trees grow), add_crash_roots (the
-//             roots to explore later grow), then backtrack: the deepest node
-//             with a wakeup branch left is where the next run branches; with
-//             none left, the next root begins.
+//             roots to explore grow), backtrack (the deepest node with a
+//             wakeup branch left is where the exploration's next run
+//             branches), then choose_next_exploration: a root just found is
+//             explored first; an exploration with nothing left is popped.
 // Happens-before is kept with vector clocks over processes (a robot's events;
 // a crash of robot r is process k + r); a resource is a robot or a vertex's
 // device, and two events are dependent iff they share one.
@@ -23,6 +24,7 @@ namespace mrdfs::live {
 Reduction::Reduction(std::size_t robots, std::size_t vertices, std::size_t crash_budget)
     : robots_(robots), vertices_(vertices), crash_budget_(crash_budget) {
   MRDFS_INVARIANT(robots >= 1 && robots <= 64, "the reduction keeps its sleep sets in 64 bits");
+  stack_.emplace_back();  // the search from the start, no crash
 }
 
 bool Reduction::dependent(const Step& a, const Step& b) {
@@ -46,18 +48,18 @@ bool Reduction::weak_initial(RobotId robot, Vertex device, const std::vector<Ste
 
 bool Reduction::begin_run() {
   if (done_) return false;
-  if (started_) last_run_ = std::move(run_);
-  started_ = true;
   run_.clear();
+  inherited_.clear();
   return true;
 }
 
 std::optional<Order> Reduction::next(std::span<const Vertex> devices) {
   MRDFS_INVARIANT(devices.size() == robots_, "one device per robot");
+  Exploration& x = stack_.back();
   const std::size_t position = run_.size();
   auto expected_of = [](const Step& s) { return s.asked ? std::optional<Step>(s) : std::nullopt; };
-  if (position < root_.size()) return Order{root_[position].robot, root_[position].crash, expected_of(root_[position])};
-  const std::size_t depth = position - root_.size();
+  if (position < x.root.size()) return Order{x.root[position].robot, x.root[position].crash, expected_of(x.root[position])};
+  const std::size_t depth = position - x.root.size();
   auto take_branch = [&](Node& node) {
     Branch branch = std::move(node.wakeup.front());
     node.wakeup.erase(node.wakeup.begin());
@@ -67,22 +69,22 @@ std::optional<Order> Reduction::next(std::span<const Vertex> devices) {
     inherited_ = std::move(branch.children);
     return Order{branch.robot, false, std::move(branch.expected)};
   };
-  if (depth < nodes_.size()) {
-    Node& node = nodes_[depth];
+  if (depth < x.nodes.size()) {
+    Node& node = x.nodes[depth];
     MRDFS_INVARIANT(std::equal(devices.begin(), devices.end(), node.devices.begin()),
                     "a replayed point is the point it was");
-    if (branch_ && depth == replay_) {
-      branch_ = false;
+    if (x.branch && depth == x.replay) {
+      x.branch = false;
       return take_branch(node);
     }
-    MRDFS_INVARIANT(depth < replay_, "only the nodes before the branch are replayed");
-    return Order{node.chosen, false, expected_of(last_run_[position])};
+    MRDFS_INVARIANT(depth < x.replay, "only the nodes before the branch are replayed");
+    return Order{node.chosen, false, expected_of(x.last_run[position])};
   }
   Node node;
   node.devices.assign(devices.begin(), devices.end());
   if (depth > 0) {
     // Sleep' = the sleepers whose next events are independent of the one played.
-    const Node& parent = nodes_[depth - 1];
+    const Node& parent = x.nodes[depth - 1];
     const RobotId p = parent.chosen;
     for (std::size_t q = 0; q < robots_; ++q)
       if ((parent.sleep >> q & 1) && q != p && parent.devices[q] != parent.devices[p]) node.sleep |= std::uint64_t{1} << q;
@@ -90,8 +92,8 @@ std::optional<Order> Reduction::next(std::span<const Vertex> devices) {
   node.wakeup = std::move(inherited_);
   inherited_.clear();
   if (!node.wakeup.empty()) {
-    nodes_.push_back(std::move(node));
-    return take_branch(nodes_.back());
+    x.nodes.push_back(std::move(node));
+    return take_branch(x.nodes.back());
   }
   // Any robot awake will do (the classes explored are the same); the one
   // that has played fewest events so far (then the lowest id) interleaves
@@ -104,12 +106,12 @@ std::optional<Order> Reduction::next(std::span<const Vertex> devices) {
     if (devices[q] != kNoDevice && !(node.sleep >> q & 1) && (!pick || played[q] < played[*pick]))
       pick = static_cast<RobotId>(q);
   if (!pick) {
-    nodes_.push_back(std::move(node));  // blocked: every robot that can act sleeps
+    x.nodes.push_back(std::move(node));  // blocked: every robot that can act sleeps
     return std::nullopt;
   }
   node.chosen = *pick;
   node.played = true;
-  nodes_.push_back(std::move(node));
+  x.nodes.push_back(std::move(node));
   return Order{*pick, false, std::nullopt};
 }
 
@@ -149,10 +151,31 @@ void Reduction::insert(Node& node, std::vector<Step> sequence) {
 }
 
 void Reduction::end_run() {
+  Exploration& x = stack_.back();
   const std::vector<std::pair<std::size_t, std::size_t>> races = clocks_and_races();
-  reverse_races(races);
-  add_crash_roots();
-  backtrack();
+  reverse_races(x, races);
+  add_crash_roots(x);
+  backtrack(x);
+  x.last_run = std::move(run_);
+  run_.clear();
+  choose_next_exploration();
+}
+
+void Reduction::choose_next_exploration() {
+  // A root found is explored before the search that found it goes on.
+  while (!stack_.empty()) {
+    Exploration& top = stack_.back();
+    if (!top.pending.empty()) {
+      Exploration child;
+      child.root = std::move(top.pending.front());
+      top.pending.pop_front();
+      stack_.push_back(std::move(child));
+      return;
+    }
+    if (!top.done) return;
+    stack_.pop_back();
+  }
+  done_ = true;
 }
 
 std::size_t Reduction::process(const Step& s) const { return s.crash ? robots_ + s.robot : std::size_t{s.robot}; }
@@ -162,6 +185,7 @@ bool Reduction::happens_before(std::size_t i, std::size_t j) const {
 }
 
 std::vector<std::pair<std::size_t, std::size_t>> Reduction::clocks_and_races() {
+  const std::size_t root = stack_.back().root.size();
   // clock_[j * processes + q] = 1 + the position of the last event of process
   // q that happens before event j (or is j), 0 if none.
   const std::size_t n = run_.size(), processes = 2 * robots_;
@@ -180,10 +204,10 @@ std::vector<std::pair<std::size_t, std::size_t>> Reduction::clocks_and_races() {
     clock_[j * processes + process(s)] = static_cast<std::uint32_t>(j + 1);
     // A race: a direct predecessor of another process after the root that
     // does not happen before j through the other direct predecessor.
-    if (j >= root_.size())
+    if (j >= root)
       for (int a = 0; a < 2; ++a) {
         const std::int64_t i = direct[a], other = direct[1 - a];
-        if (i < static_cast<std::int64_t>(root_.size()) || process(run_[static_cast<std::size_t>(i)]) == process(s))
+        if (i < static_cast<std::int64_t>(root) || process(run_[static_cast<std::size_t>(i)]) == process(s))
           continue;
         if (other > i && happens_before(static_cast<std::size_t>(i), static_cast<std::size_t>(other))) continue;
         races.emplace_back(static_cast<std::size_t>(i), j);
@@ -194,7 +218,7 @@ std::vector<std::pair<std::size_t, std::size_t>> Reduction::clocks_and_races() {
   return races;
 }
 
-void Reduction::reverse_races(const std::vector<std::pair<std::size_t, std::size_t>>& races) {
+void Reduction::reverse_races(Exploration& x, const std::vector<std::pair<std::size_t, std::size_t>>& races) {
   // v = notdep(e, E).e', inserted at pre(E, e) unless a sleeping robot is a
   // weak initial of it (J. ACM 2017, Algorithm 2, lines 2-6).
   const std::size_t n = run_.size();
@@ -215,7 +239,7 @@ void Reduction::reverse_races(const std::vector<std::pair<std::size_t, std::size
         sequence.push_back(run_[m]);
     }
     sequence.push_back(run_[j]);
-    Node& node = nodes_[i - root_.size()];
+    Node& node = x.nodes[i - x.root.size()];
     bool covered = false;
     for (std::size_t q = 0; q < robots_ && !covered; ++q)
       covered = (node.sleep >> q & 1) && weak_initial(static_cast<RobotId>(q), node.devices[q], sequence);
@@ -223,10 +247,11 @@ void Reduction::reverse_races(const std::vector<std::pair<std::size_t, std::size
   }
 }
 
-void Reduction::add_crash_roots() {
+void Reduction::add_crash_roots(Exploration& x) {
+  const std::vector<Step>& root = x.root;
   std::size_t crashes = 0;
   std::uint64_t crashed = 0;
-  for (const Step& s : root_)
+  for (const Step& s : root)
     if (s.crash) {
       ++crashes;
       crashed |= std::uint64_t{1} << s.robot;
@@ -239,45 +264,38 @@ void Reduction::add_crash_roots() {
     for (std::size_t j = 0; j < n; ++j)
       if (run_[j].robot == r && !run_[j].crash) own.push_back(j);
     std::size_t from = 0;  // it crashes after `count` of its events, at least those of the root
-    while (from < own.size() && own[from] < root_.size()) ++from;
+    while (from < own.size() && own[from] < root.size()) ++from;
     const std::size_t to = !own.empty() && run_[own.back()].terminates ? own.size() - 1 : own.size();
     for (std::size_t count = from; count <= to; ++count) {
-      std::vector<Step> prefix(root_.begin(), root_.end());
-      if (count > 0 && own[count - 1] >= root_.size()) {
+      std::vector<Step> prefix(root.begin(), root.end());
+      if (count > 0 && own[count - 1] >= root.size()) {
         const std::size_t cut = own[count - 1];
-        for (std::size_t x = root_.size(); x <= cut; ++x)
-          if (x == cut || happens_before(x, cut)) prefix.push_back(run_[x]);
+        for (std::size_t i = root.size(); i <= cut; ++i)
+          if (i == cut || happens_before(i, cut)) prefix.push_back(run_[i]);
       }
       prefix.push_back(Step{static_cast<RobotId>(r), true, kNoDevice});
-      if (roots_seen_.insert(trace_key(prefix)).second) pending_roots_.push_back(std::move(prefix));
+      if (roots_seen_.insert(trace_key(prefix)).second) x.pending.push_back(std::move(prefix));
     }
   }
 }
 
-void Reduction::backtrack() {
+void Reduction::backtrack(Exploration& x) {
   // The deepest node with a wakeup branch left is where the next run
-  // branches; with none, the next root begins.
-  while (!nodes_.empty() && !nodes_.back().played) nodes_.pop_back();
-  for (std::size_t d = nodes_.size(); d-- > 0;) {
-    Node& node = nodes_[d];
+  // branches; with none, the exploration is done.
+  while (!x.nodes.empty() && !x.nodes.back().played) x.nodes.pop_back();
+  for (std::size_t d = x.nodes.size(); d-- > 0;) {
+    Node& node = x.nodes[d];
     node.sleep |= std::uint64_t{1} << node.chosen;
     if (!node.wakeup.empty()) {
-      nodes_.resize(d + 1);
-      replay_ = d;
-      branch_ = true;
+      x.nodes.resize(d + 1);
+      x.replay = d;
+      x.branch = true;
       return;
     }
   }
-  nodes_.clear();
-  inherited_.clear();
-  branch_ = false;
-  replay_ = 0;
-  if (pending_roots_.empty()) {
-    done_ = true;
-    return;
-  }
-  root_ = std::move(pending_roots_.front());
-  pending_roots_.pop_front();
+  x.nodes.clear();
+  x.branch = false;
+  x.done = true;
 }
 
 std::string Reduction::trace_key(const std::vector<Step>& steps) const {

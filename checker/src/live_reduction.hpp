@@ -31,7 +31,9 @@
 // distinct root (as a trace: the order of the events on each robot and each
 // device) is explored once, by the same reduction with the root as a fixed
 // prefix. Each class with crashes has exactly one root, so the whole search
-// is one run per class with crashes too.
+// is one run per class with crashes too. The roots a run yields are explored
+// at once, before the run's own search goes on (a stack of explorations), so
+// that a fault that shows only after a crash is found early.
 #pragma once
 
 #include <cstddef>
@@ -110,30 +112,39 @@ class Reduction {
     bool played = false;
   };
 
+  // One search with a fixed prefix (a root): its nodes, where its next run
+  // branches, and the roots its runs yielded that are still to explore.
+  struct Exploration {
+    std::vector<Step> root;
+    std::vector<Node> nodes;            // nodes[i]: the point before the run's (root + i)-th event
+    std::vector<Step> last_run;         // its last run, which the next one replays
+    std::size_t replay = 0;             // the nodes the next run replays before it branches
+    bool branch = false;                // the next run branches at nodes[replay]
+    bool done = false;                  // no run of it is left
+    std::deque<std::vector<Step>> pending;
+  };
+
   static bool dependent(const Step& a, const Step& b);
   bool weak_initial(RobotId robot, Vertex device, const std::vector<Step>& sequence) const;
   std::size_t process(const Step& step) const;
   bool happens_before(std::size_t i, std::size_t j) const;
   // The phases of end_run.
   std::vector<std::pair<std::size_t, std::size_t>> clocks_and_races();
-  void reverse_races(const std::vector<std::pair<std::size_t, std::size_t>>& races);
-  void add_crash_roots();
-  void backtrack();
+  void reverse_races(Exploration& x, const std::vector<std::pair<std::size_t, std::size_t>>& races);
+  void add_crash_roots(Exploration& x);
+  void backtrack(Exploration& x);
+  void choose_next_exploration();
   // Inserts `sequence` into the node's wakeup tree (J. ACM 2017, insert_[E](v, wut)).
   void insert(Node& node, std::vector<Step> sequence);
   std::string trace_key(const std::vector<Step>& steps) const;
 
   std::size_t robots_, vertices_, crash_budget_;
-  std::vector<Step> root_;            // the fixed prefix being explored
-  std::deque<std::vector<Step>> pending_roots_;
+  std::vector<Exploration> stack_;    // the search of the empty root, then nested crash roots
   std::unordered_set<std::string> roots_seen_;
-  std::vector<Node> nodes_;           // nodes_[i]: the point before the run's (root + i)-th event
-  std::vector<Step> run_, last_run_;  // the run being played, and the one before
+  std::vector<Step> run_;             // the run being played
   std::vector<std::uint32_t> clock_;  // the vector clocks of run_ (end_run)
-  std::size_t replay_ = 0;            // the nodes the run replays before it branches
-  bool branch_ = false;               // the run branches at nodes_[replay_]
   std::vector<Branch> inherited_;     // the wakeup subtree of the branch taken, for the next fresh node
-  bool started_ = false, done_ = false;
+  bool done_ = false;
 };
 
 }  // namespace mrdfs::live
