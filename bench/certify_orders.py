@@ -13,6 +13,10 @@ For every fault, on the smallest instance and k where it shows under async
     a seed found nothing within CAP runs.
 
     PYTHONPATH=build/release/python /usr/bin/python3 bench/certify_orders.py [SEEDS] [CAP]
+
+With --before-after instead, it prints the runs of the conforming example
+robots under every interleaving and under DPOR, every run to the end, on a
+few small instances (the table "Runs before and after the reduction").
 """
 import os
 import statistics
@@ -53,7 +57,31 @@ def shown(values, cap):
     return f"{median_text} / {worst}" + (f" ({missed} missed)" if missed else "")
 
 
+BEFORE_AFTER = [("trees:e=1", 2), ("trees:e=1", 3), ("trees:e=2,index=1", 2), ("trees:e=2,index=0", 2),
+                ("star:n=3", 2), ("graphs:n=3,index=2", 2)]
+
+
+def before_after():
+    import mrdfs_robots
+    print("| instance | k | every interleaving | DPOR (= classes) | ratio | seconds (interleavings, DPOR) |")
+    print("|---|---|---|---|---|---|")
+    for instance, k in BEFORE_AFTER:
+        runs, times = [], []
+        for orders in ("interleavings", "all"):
+            start = time.time()
+            c = mrdfs.certify(mrdfs_robots.Robot, instance, robots=k, variant="async", orders=orders,
+                              max_runs=100_000_000)
+            assert c.verdict == "conforms", c
+            runs.append(c.runs)
+            times.append(time.time() - start)
+        print(f"| `{instance}` | {k} | {runs[0]:,} | {runs[1]:,} | {runs[0] / runs[1]:.1f} | "
+              f"{times[0]:.1f}, {times[1]:.1f} |", flush=True)
+
+
 def main():
+    if sys.argv[1:2] == ["--before-after"]:
+        before_after()
+        return
     seeds = int(sys.argv[1]) if len(sys.argv) > 1 else 100
     cap = int(sys.argv[2]) if len(sys.argv) > 2 else 10000
     print(f"| fault | instance, k, reading | every interleaving | DPOR | sample (median / worst of {seeds}) "

@@ -118,3 +118,15 @@ class TestFaults:
         assert c.verdict == "departs" and not c
         assert "having observed the same things (the same history)" in c.departure.message
         assert c.departure.rule.startswith("an implementation answers the same to the same history")
+
+
+def test_a_trace_certificate_of_events_counts_events(tmp_path):
+    # Issue 23: certify_trace of an async trace said "0 steps checked" in its repr.
+    trace = tmp_path / "t.jsonl"
+    r = subprocess.run([os.environ["MRDFS"], "simulate", "--family", "trees:e=3,index=0", "--robots", "2",
+                        "--variant", "async", "--policy", "random", "--seed", "5", "--trace", str(trace),
+                        "--no-table"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    c = mrdfs.certify_trace(trace)
+    assert c.verdict == "conforms" and c.steps_checked == 0 and c.events_checked > 0
+    assert f"{c.events_checked} events checked" in repr(c)
