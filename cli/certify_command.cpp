@@ -353,15 +353,13 @@ int run_live(const CertifyOptions& o) {
   std::string summary;
   if (!hello_failure.empty())
     summary = "FAILS before the first run (no instance was checked)";
-  else if (!started)
-    summary = "PARTIAL: interrupted before the first run (no instance was checked)";
   else
     summary = certificate.summary("--max-runs");
   if (certificate.bad && !certificate.bad->departure && certificate.bad->run == 0 && started)
     summary = fmt::format("FAILS after the last run ({}, {})", counted(certificate.runs, "run"),
                           counted(certificate.decisions, "decision"));
   std::cout << fmt::format("certify: {}: {}\n", name, summary);
-  return !started && hello_failure.empty() ? 3 : exit_status(verdict);
+  return exit_status(verdict);
 }
 
 // One trace's verdict in a batch.

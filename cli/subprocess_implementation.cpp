@@ -44,9 +44,9 @@ std::string exit_status(const siginfo_t& info) {
 }  // namespace
 
 SubprocessImplementation::SubprocessImplementation(std::string command, double timeout_seconds,
-                                                   std::function<bool()> stop)
+                                                   std::function<bool()> stop_requested)
     : command_(std::move(command)), name_(command_), timeout_(std::min(timeout_seconds, kLongestWait)),
-      stop_(std::move(stop)) {
+      stop_(std::move(stop_requested)) {
   ::signal(SIGPIPE, SIG_IGN);  // a child that died makes write() fail with EPIPE instead
 #ifdef __linux__
   ::prctl(PR_SET_CHILD_SUBREAPER, 1);  // orphans of the implementation become ours to reap

@@ -19,7 +19,7 @@ class SubprocessImplementation final : public Implementation {
   // `timeout_seconds` (a positive number; above 10^9 s, 10^9 s). While it
   // waits for an answer it polls `stop` every 100 ms, and throws
   // CertificationStopped when it says so.
-  SubprocessImplementation(std::string command, double timeout_seconds, std::function<bool()> stop = {});
+  SubprocessImplementation(std::string command, double timeout_seconds, std::function<bool()> stop_requested = {});
   // Says bye, and kills and reaps whatever of the process group is left.
   ~SubprocessImplementation() override;
 

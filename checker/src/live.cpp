@@ -739,6 +739,9 @@ std::string LiveCertificate::summary(std::string_view max_runs_option) const {
     dropped_words += fmt::format("; k = {} skipped (crash:{} needs k >= {})", ks, rules.crash, rules.crash + 1);
   }
   const LiveVerdict v = verdict();
+  if (v == LiveVerdict::nothing_checked && interrupted)
+    return fmt::format("NOTHING CHECKED: interrupted before the first check ended ({} streamed)",
+                       counted(instances, "instance"));
   if (v == LiveVerdict::nothing_checked)
     return fmt::format("NOTHING CHECKED: no instance x k check in scope ({} streamed{})",
                        counted(instances, "instance"), dropped_words);

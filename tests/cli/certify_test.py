@@ -845,6 +845,20 @@ class Signals(unittest.TestCase):
     def test_sighup(self):
         self.interrupt(signal.SIGHUP)
 
+    def test_a_signal_before_the_hello(self):
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "c.json")
+            p = subprocess.Popen([MRDFS, "certify", "--exec", "exec sleep 100", "trees:e=1", "--json", out],
+                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+            time.sleep(1.0)
+            p.send_signal(signal.SIGINT)
+            stdout, stderr = p.communicate(timeout=30)
+            self.assertEqual(p.returncode, 3, stdout + stderr)
+            self.assertIn(": NOTHING CHECKED: interrupted before the first check ended", summary(stdout))
+            with open(out) as f:
+                c = json.load(f)
+            self.assertEqual((c["verdict"], c["interrupted"]), ("nothing checked", True))
+
 
 class Messages(unittest.TestCase):
     """Issue 20, defect 4: messages name the right place."""
