@@ -234,7 +234,9 @@ nlohmann::json certificate_json(const CertifyOptions& o, const std::string& name
 int run_live(const CertifyOptions& o) {
   if (o.exec.find_first_not_of(" \t\r\n") == std::string::npos)
     throw InputError("--exec: the command is empty (expected the command that runs the implementation)");
-  const std::vector<std::size_t> robots = parse_robots(o.robots);
+  const auto [k_min, k_max] = parse_robot_range(o.robots);  // k = A, A+1, ..., B: a loop
+  std::vector<std::size_t> robots;
+  for (std::size_t k = k_min; k <= k_max; ++k) robots.push_back(k);
   const auto orders = parse_orders(o.orders);
   if (!orders)
     throw InputError("--orders " + o.orders +
@@ -568,7 +570,7 @@ void register_certify(CLI::App& app) {
   CLI::Option* exec =
       cmd->add_option("--exec", o->exec, "Certify live: the command that runs the implementation")->type_name("CMD");
   CLI::Option* robots =
-      cmd->add_option("--robots,-k", o->robots, "With --exec: numbers of robots, K, A..B or a list")->capture_default_str();
+      cmd->add_option("--robots,-k", o->robots, "With --exec: numbers of robots, K or A..B")->capture_default_str();
   CLI::Option* variant =
       cmd->add_option("--variant", o->variant, "The rules to certify against (traces: the header's by default)")
           ->capture_default_str();

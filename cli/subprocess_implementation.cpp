@@ -207,28 +207,32 @@ void SubprocessImplementation::check_unasked(bool wait) {
   if (buffer_.empty()) return;  // the output was closed: the next request reports it
   std::string line = buffer_.substr(0, buffer_.find('\n'));
   if (std::string twice = answered_twice(line); !twice.empty()) fail(twice);
-  fail(fmt::format("protocol error: it wrote a line nobody asked for (after {}): {}", last_request_,
-                   protocol::quoted(line)));
+  // Without echoed fields which request was answered twice cannot be known;
+  // when the last two answers read are the same line, the earlier one may be.
+  std::string perhaps;
+  if (asked_.size() >= 2 && asked_.back().line == asked_[asked_.size() - 2].line)
+    perhaps = fmt::format("; a request was answered twice, perhaps {} (its answer {} came again and was read as "
+                          "the answer to {}): repeat the request's \"robot\", \"t\" and \"run\" in each answer "
+                          "to have it named",
+                          asked_[asked_.size() - 2].what, protocol::quoted(asked_[asked_.size() - 2].line),
+                          asked_.back().what);
+  fail(fmt::format("protocol error: it wrote a line nobody asked for (after {}): {}{}", last_request_,
+                   protocol::quoted(line), perhaps));
 }
 
 std::string SubprocessImplementation::answered_twice(const std::string& extra) const {
   // The line read as the answer to the last request belongs to the one
-  // before it if it repeats that one's "robot", "t" and "run" (then surely),
-  // or that one's answer word for word (then most likely); the line after it
-  // is then the last one's answer.
+  // before it if it repeats that one's "robot", "t" and "run": then that one
+  // was answered twice, and the line after it is the last one's answer.
   if (asked_.size() < 2) return "";
   const Asked& before = asked_[asked_.size() - 2];
   const Asked& last = asked_.back();
   if (protocol::echoes(last.line, last.robot, last.time, last.run)) return "";
+  if (!protocol::echoes(last.line, before.robot, before.time, before.run)) return "";
   const std::string rest =
       extra.empty() ? std::string() : fmt::format("; its answer to that is the next line, {}", protocol::quoted(extra));
-  if (protocol::echoes(last.line, before.robot, before.time, before.run))
-    return fmt::format("protocol error: it answered {} twice ({} came on two lines), and the second line was read "
-                       "as the answer to {}{}",
-                       before.what, protocol::quoted(before.line), last.what, rest);
-  if (last.line != before.line || extra.empty()) return "";
-  return fmt::format("protocol error: a request was answered twice, most likely {}: its answer {} came again on "
-                     "the next line, which was read as the answer to {}{}",
+  return fmt::format("protocol error: it answered {} twice ({} came on two lines), and the second line was read "
+                     "as the answer to {}{}",
                      before.what, protocol::quoted(before.line), last.what, rest);
 }
 

@@ -539,10 +539,12 @@ class Asynchronous(unittest.TestCase):
                 c = json.load(f)
             d = c["departure"]
             self.assertEqual(c["verdict"], "departs")
-            # The highest eligible port where a less-used one is eligible: robot 1 at the root.
-            self.assertEqual((d["robot"], d["vertex"]), (1, 0))
+            # The highest eligible port where a less-used one is eligible: robot 1 at the root, in the
+            # first run (which interleaves the robots), right after robot 0 took port 2.
+            self.assertEqual((d["robot"], d["vertex"], d["run"]), (1, 0, 1))
             self.assertEqual(d["rule"], "least-used rule, Algorithm 1 line 13")
-            self.assertIn("took port 1 with 1 departure while port 0 (0 departures) was eligible", d["message"])
+            self.assertIn("took port 2 with 1 departure while port 0 (0 departures), port 1 (0 departures) were "
+                          "eligible", d["message"])
 
     def test_sampled_event_orders_are_seeded(self):
         results = []
@@ -867,7 +869,7 @@ class Messages(unittest.TestCase):
         r, c = certificate("--exec", FAULTY, "star:n=3", "--robots", "2", "--variant", "async")
         self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
         d = c["departure"]
-        self.assertIn(f"robot 1 at vertex 0 at event {d['time']} took port 1", d["message"])
+        self.assertIn(f"robot 1 at vertex 0 at event {d['time']} took port 2", d["message"])
         self.assertGreater(d["time"], 0)
         self.assertNotIn("at t = ", d["message"])
 
@@ -888,9 +890,10 @@ class Messages(unittest.TestCase):
         r = run("certify", "--exec", f"{PYTHON} {shlex.quote(MISBEHAVING)} late-twice", "trees:e=2,index=1",
                 "--robots", "2")
         self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
-        self.assertIn("protocol error: a request was answered twice, most likely robot 0's decision at t = 0 in "
-                      "run 1: its answer '{\"port\": 0}' came again on the next line, which was read as the answer "
-                      "to robot 1's decision at t = 0 in run 1", r.stdout)
+        self.assertIn("protocol error: it wrote a line nobody asked for (after its answer to robot 1's decision at "
+                      "t = 0 in run 1): '{\"port\": 1}'; a request was answered twice, perhaps robot 0's decision at "
+                      "t = 0 in run 1 (its answer '{\"port\": 0}' came again and was read as the answer to robot 1's "
+                      "decision at t = 0 in run 1)", r.stdout)
         self.assertNotIn("DEPARTS", r.stdout)
         r = run("certify", "--exec", f"{PYTHON} {shlex.quote(MISBEHAVING)} late-twice-echo", "trees:e=2,index=1",
                 "--robots", "2")

@@ -293,7 +293,7 @@ class CertifyLive(unittest.TestCase):
             self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
             with open(cert) as f:
                 c = json.load(f)
-            self.assertEqual(c["verdict"], "conforms")
+            self.assertEqual(c["verdict"], "sampled")  # orders sampled: not "conforms" (docs/certify.md, "Verdicts")
             # 485 trees and 74 rooted graphs, k = 1..3.
             self.assertEqual(c["checks"], (485 + 74) * 3)
             self.assertEqual(c["runs"], 4 * c["checks"])

@@ -20,7 +20,7 @@ set_tests_properties(install.prefix PROPERTIES LABELS unit FIXTURES_SETUP mrdfs_
 add_test(NAME install.example_cpp
          COMMAND ${CMAKE_COMMAND} ${project_arguments} -DSOURCE=${PROJECT_SOURCE_DIR}/examples/cpp
                  -DBINARY=${CMAKE_CURRENT_BINARY_DIR}/example_cpp -DRUN=certify_my_robots
-                 "-DEXPECT=conforms on 485 instances with k = 1..2, [0-9]+ runs \\(every announcement order\\)"
+                 "-DEXPECT=conforms on 970 instance x k checks \\([0-9]+ runs, .*\\); every announcement order tried"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/build_project.cmake)
 set_tests_properties(install.example_cpp PROPERTIES LABELS unit FIXTURES_REQUIRED mrdfs_prefix)
 
