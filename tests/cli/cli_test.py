@@ -826,7 +826,7 @@ class BadFiles(unittest.TestCase):
             with open(g, "w") as f:
                 f.write('graph { label="' + "{" * 1000 + '"; /* ' + "{" * 1000 + " */\n// {{{{\n"
                         "subgraph { 0 -- 1 } 1 -- 2 }\n")
-            r = run("simulate", "--graph", g, "--robots", "1", "--json")
+            r = run("simulate", "--graph", g, "--robots", "1", "--json", "-")
             self.assertEqual(r.returncode, 0, r.stderr)
             self.assertEqual(json.loads(r.stdout)["edges"], 2)
 

@@ -3,6 +3,7 @@ verdict words of the CLI and the C++ API, a truth value that is False for a
 certificate that checked nothing or was cut short, the CLI's refusals with
 its words, TypeError for what is not a robot class, live crashes, and the
 nondeterminism finding."""
+import random
 import os
 import subprocess
 import sys
@@ -114,6 +115,9 @@ class TestFaults:
             assert c.verdict == "departs", (variant, c)
 
     def test_random_ties_are_nondeterminism_with_both_runs(self):
+        # Seeded: unseeded, the random ties agree over all 4 runs about one time in
+        # three, and such robots then conform on what was played (they did).
+        random.seed(1)
         c = mrdfs.certify(mrdfs_robots_faulty.RandomTiesRobot, "trees:e=2,index=1", robots=2, max_runs=100_000)
         assert c.verdict == "departs" and not c
         assert "having observed the same things (the same history)" in c.departure.message
