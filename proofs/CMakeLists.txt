@@ -13,6 +13,7 @@ add_library(mrdfs_proofs
   src/theorem3_arithmetic.cpp
   src/offline_optimum.cpp
   src/bounded_model_check.cpp
+  src/section5_linear_bound.cpp
   src/claims.cpp
 )
 add_library(mrdfs::proofs ALIAS mrdfs_proofs)

@@ -32,6 +32,8 @@ add_library(mrdfs_properties
   sync_in_async.cpp
   remark1_work.cpp
   theorem3_work.cpp
+  remark2_sharper_multiplicity.cpp
+  worst_cases.cpp
 )
 add_library(mrdfs::properties ALIAS mrdfs_properties)
 target_include_directories(mrdfs_properties PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -62,10 +62,15 @@ const checker::Property& erasure_nontermination_property();
 const checker::Property& sync_in_async_property();
 const checker::Property& remark1_work_property();
 const checker::Property& theorem3_work_property();
+const checker::Property& remark2_property();
 
 // Lemma 5's recursion f(k, r) (mrdfs::lemma5_recursion); the tests pass a
 // broken one to see the claim fail.
 using Lemma5Recursion = std::optional<std::uint64_t> (*)(std::uint64_t robots, std::uint64_t radius);
 std::unique_ptr<checker::Property> make_lemma5_property(Lemma5Recursion recursion);
+
+// Remark 2's equal distribution at the first return alone, without its bound on
+// the multiplicities (the tests show that this half holds synchronously).
+std::unique_ptr<checker::Property> make_remark2_split_property();
 
 }  // namespace mrdfs::properties

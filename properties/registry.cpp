@@ -20,7 +20,7 @@ constexpr std::string_view kStepAndEnd = "per step and at the end of each execut
 constexpr std::string_view kOverAll = "over all executions of an instance";
 constexpr std::string_view kArithmetic = "per instance, arithmetic of its k and r";
 
-const std::array<Claim, 27> kClaims{{
+const std::array<Claim, 28> kClaims{{
     {"lemma1", "Each edge is used by each robot at most once in either direction.", Scope::graphs, kPerStep,
      &lemma1_property},
     {"lemma2", "All robots finish their exploration at the same time step.", Scope::graphs, kAtEnd,
@@ -55,6 +55,13 @@ const std::array<Claim, 27> kClaims{{
      &theorem2_abstract_property},
     {"theorem2-excess", "Theorem 2's proof: on a tree, sum mu(e_i) <= C(k+r, k-1) - k.", Scope::trees, kAtEnd,
      &theorem2_excess_property},
+    {"remark2",
+     "Remark 2: \"if a robots reach a vertex with two outgoing edges before the first of these robot returns to "
+     "that vertex, they will have distributed equally over the two edges until one of the two edges is finished by "
+     "the first returning robot. At that time, a/2 robots will have entered each branch, so the total multiplicities "
+     "of the edges are at most a and a/2\" (a: the robots that chose there before the first return; ceil(a/2) and "
+     "floor(a/2) for odd a).",
+     Scope::trees, kStepAndEnd, &remark2_property},
     {"theorem3", "On a tree with k = 2 robots, t_c <= e + r.", Scope::trees, kAtEnd, &theorem3_property},
     {"theorem3-competitive", "On a tree with k = 2 robots, t_c <= 3/2 OPT_2 (OPT: the exact offline optimum).",
      Scope::trees, kOverAll, &theorem3_competitive_property},

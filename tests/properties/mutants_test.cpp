@@ -72,6 +72,9 @@ TEST(MutantsOfTheNewReadings, EachClaimHoldsCanonicallyAndFailsUnderItsFault) {
       // robots, the edge into vertex 1 by none.
       {"lemma3-subtree", "async", "path of 2 edges", test::path(2), 2, "retreat-forgets",
        "edge 1-2 is used by 2 robots but edge into 1 by only 0"},
+      // Issue 25. Two robots that prefer the most-used edge do not distribute
+      // over the root's two leaves.
+      {"remark2", "canonical", "cherry", cherry(), 2, "most-used", "have taken its two outgoing edges 2 and 0 times"},
   };
   for (const Row& row : rows) {
     const std::string at = std::string(row.claim) + " under " + row.reading + " on the " + row.instance +
