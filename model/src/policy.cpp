@@ -40,6 +40,14 @@ class RandomPolicy final : public Policy {
   Port pick(const Model&, const std::uint8_t*, RobotId, std::span<const Port> allowed) override {
     return allowed[uniform_below(rng_, allowed.size())];
   }
+  // Each traversal's duration uniform in 1..D: having travelled j units, the
+  // traversal ends now with probability 1/(D - j), the chance that a uniform
+  // duration is j + 1 given that it is more than j.
+  bool travel_on(const Model& model, const std::uint8_t* world, RobotId r) override {
+    const unsigned travelled = model.layout().travelled(world, r);
+    if (travelled >= model.rules().durations) return false;  // only a seeded fault lets it get this far
+    return uniform_below(rng_, model.rules().durations - travelled) != 0;
+  }
 
  private:
   std::mt19937_64 rng_;
@@ -77,6 +85,17 @@ std::unique_ptr<Policy> make_policy(std::string_view name, std::uint64_t seed) {
   return nullptr;
 }
 
+std::vector<Port> joint_move_of(const Model& model, const StepRecord& record, const std::uint8_t* w) {
+  const WorldLayout& L = model.layout();
+  std::vector<Port> move(L.robots, kNoPort);
+  for (std::size_t i = 0; i < L.robots; ++i)
+    if (L.status(w, i) == RobotStatus::active)
+      move[i] = i < record.arrival_port.size() && record.arrival_port[i] == kTravelling ? kTravelling
+                                                                                        : L.next_port(w, i);
+  for (RobotId r : record.crashed) move[r] = kCrashed;
+  return move;
+}
+
 void policy_step(const Model& model, std::uint8_t* w, Policy& policy, StepRecord& record) {
   const WorldLayout& L = model.layout();
   const std::size_t k = L.robots;
@@ -84,12 +103,19 @@ void policy_step(const Model& model, std::uint8_t* w, Policy& policy, StepRecord
   record.moved.resize(k);
   record.arrival_port.resize(k);
   record.arrival.assign(k, Arrival::none);
+  // durations:D: the policy says which traversals go on.
+  std::vector<std::uint8_t> travel_on(k, 0);
   for (std::size_t i = 0; i < k; ++i) {
     record.from[i] = L.vertex(w, i);
     record.moved[i] = L.status(w, i) == RobotStatus::active ? L.next_port(w, i) : kNoPort;
+    const RobotId r = static_cast<RobotId>(i);
+    if (may_travel_on(model, w, r) && policy.travel_on(model, w, r)) {
+      travel_on[i] = 1;
+      record.moved[i] = kNoPort;  // its traversal does not end in this step
+    }
   }
   if (L.phase(w) == Phase::genesis) std::fill(record.moved.begin(), record.moved.end(), kNoPort);
-  move_robots(model, w, record.arrival_port.data());
+  move_robots(model, w, record.arrival_port.data(), travel_on.data());
   record.time = L.time(w);
   const bool interleaved = model.rules().interleaved;
 
@@ -98,7 +124,7 @@ void policy_step(const Model& model, std::uint8_t* w, Policy& policy, StepRecord
   members.reserve(k);
   for (std::size_t i = 0; i < k; ++i) {
     RobotId r = static_cast<RobotId>(i);
-    if (L.status(w, i) != RobotStatus::active) continue;
+    if (L.status(w, i) != RobotStatus::active || record.arrival_port[i] == kTravelling) continue;
     if (interleaved) {
       members.push_back(r);
       continue;

@@ -39,6 +39,10 @@ constexpr std::array kVariants{
                 "erase-finished:M: before any step (or event) an adversary may clear one finished mark "
                 "at any vertex, at most M times in a run (erase-finished:inf: no limit); no clock",
                 nullptr, &Rules::erase_finished, "erase-finished:1"},
+    RuleVariant{"durations",
+                "durations:D: the synchronous clock, but every traversal (a bounce's way back included) takes 1 to "
+                "D time units, chosen per traversal; durations:1 is the synchronous model",
+                nullptr, &Rules::durations, "durations:3", 1},
 };
 
 constexpr std::array kMutations{
@@ -73,6 +77,9 @@ constexpr std::array kMutations{
                  "a robot that retreats from v after returning there clears its record of v (it forgets it was "
                  "there); a dead end left straight after its first visit stays recorded",
                  "async"},
+    MutationInfo{Mutation::durations_overrun, "durations-overrun",
+                 "under durations:D a traversal may take D + 1 time units (one more than SEMANTICS.md allows)",
+                 "durations:2"},
 };
 
 }  // namespace
@@ -148,9 +155,11 @@ std::optional<Rules> parse_variant(std::string_view text, Algorithm algorithm, s
       const bool unbounded = found->count == &Rules::erase_finished;
       std::optional<std::uint8_t> n;
       if (colon != std::string_view::npos) n = parse_count(item.substr(colon + 1), unbounded);
-      if (!n)
+      if (!n || *n < found->least)
         return fail("'" + std::string(item) + "': " + std::string(name) + " takes a count, " +
-                    std::string(found->example) + (unbounded ? " (0 to 254, or inf)" : " (0 to 254)"));
+                    std::string(found->example) + " (" + std::to_string(found->least) +
+                    (unbounded ? " to 254, or inf)" : " to 254)") +
+                    (found->count == &Rules::durations ? ": the most time units one traversal takes" : ""));
       rules.*(found->count) = *n;
     } else {
       if (colon != std::string_view::npos)
@@ -164,6 +173,9 @@ std::optional<Rules> parse_variant(std::string_view text, Algorithm algorithm, s
     return fail("'" + std::string(whole) +
                 "': interleaved orders the arrivals and choices within one synchronous step, and "
                 "async has no steps");
+  if (rules.durations != 0 && (rules.async || rules.erase_finished != 0))
+    return fail("'" + std::string(whole) + "': durations times traversals with a clock, and " +
+                (rules.async ? "async" : "erase-finished") + " has none");
   return rules;
 }
 

@@ -34,7 +34,15 @@ Port move_robot(const Model& model, std::uint8_t* w, RobotId i) {
   return t.back;
 }
 
-void move_robots(const Model& model, std::uint8_t* w, Port* arrival_ports) {
+bool may_travel_on(const Model& model, const std::uint8_t* w, RobotId i) {
+  const WorldLayout& L = model.layout();
+  // The seeded fault durations-overrun lets a traversal take D + 1 time units.
+  const unsigned longest = model.rules().durations + (model.rules().mutation == Mutation::durations_overrun ? 1u : 0u);
+  return model.rules().durations != 0 && L.phase(w) == Phase::running && L.status(w, i) == RobotStatus::active &&
+         L.travelled(w, i) + 1u < longest;
+}
+
+void move_robots(const Model& model, std::uint8_t* w, Port* arrival_ports, const std::uint8_t* travel_on) {
   const WorldLayout& L = model.layout();
   if (L.phase(w) == Phase::genesis) {
     L.set_phase(w, Phase::running);
@@ -43,15 +51,27 @@ void move_robots(const Model& model, std::uint8_t* w, Port* arrival_ports) {
   }
   // Without a clock (erase-finished) the time stays 0: it is no part of the state.
   if (model.rules().timed()) L.set_time(w, L.time(w) + 1);
-  for (std::size_t i = 0; i < L.robots; ++i)
-    arrival_ports[i] = L.status(w, i) == RobotStatus::active ? move_robot(model, w, static_cast<RobotId>(i))
-                                                              : kNoPort;
+  for (std::size_t i = 0; i < L.robots; ++i) {
+    const RobotId r = static_cast<RobotId>(i);
+    if (L.status(w, i) != RobotStatus::active) {
+      arrival_ports[i] = kNoPort;
+    } else if (travel_on != nullptr && travel_on[i] != 0) {
+      // durations:D: one more time unit on the way (SEMANTICS.md: "a robot on
+      // its way is neither choosing nor arriving").
+      MRDFS_INVARIANT(may_travel_on(model, w, r), "a robot travels on past D time units");
+      L.set_travelled(w, i, static_cast<std::uint8_t>(L.travelled(w, i) + 1));
+      arrival_ports[i] = kTravelling;
+    } else {
+      L.set_travelled(w, i, 0);
+      arrival_ports[i] = move_robot(model, w, r);
+    }
+  }
 }
 
 Arrival arrive(const Model& model, std::uint8_t* w, RobotId i, Port x) {
   const WorldLayout& L = model.layout();
   const Graph& g = model.graph();
-  if (L.status(w, i) != RobotStatus::active) return Arrival::none;
+  if (L.status(w, i) != RobotStatus::active || x == kTravelling) return Arrival::none;
   Vertex v = L.vertex(w, i);
   Port& entrance = L.entrance(w, i, v);
   if (x == kNoPort) {  // time 0 at root (SEMANTICS.md step 4)
@@ -89,6 +109,22 @@ Arrival arrive(const Model& model, std::uint8_t* w, RobotId i, Port x) {
   }
   if (mutation != Mutation::return_not_finished) flags |= kFinished;
   return Arrival::return_;
+}
+
+std::vector<std::vector<std::uint8_t>> traversal_durations(std::span<const std::vector<Port>> joint_moves) {
+  std::vector<std::vector<std::uint8_t>> out(joint_moves.size());
+  for (std::size_t t = 0; t < joint_moves.size(); ++t) {
+    out[t].assign(joint_moves[t].size(), 0);
+    for (std::size_t i = 0; i < joint_moves[t].size(); ++i) {
+      const Port p = joint_moves[t][i];
+      if (p == kTravelling || p >= kMaxDegree) continue;  // no traversal begins: a mark, not a port
+      std::size_t end = t + 1;
+      while (end < joint_moves.size() && joint_moves[end][i] == kTravelling) ++end;
+      if (end < joint_moves.size() && joint_moves[end][i] != kCrashed)
+        out[t][i] = static_cast<std::uint8_t>(std::min<std::size_t>(end - t, 0xFF));
+    }
+  }
+  return out;
 }
 
 void move_and_arrive(const Model& model, std::uint8_t* w, Port* arrival_ports, Arrival* arrivals) {
@@ -291,11 +327,24 @@ std::optional<std::string> check_announcement(const Model& model, const std::uin
 
 std::optional<StepViolation> perform_step(const Model& model, std::uint8_t* out,
                                           const StepChoices& choices,
-                                          std::vector<Arrival>* arrivals) {
+                                          std::vector<Arrival>* arrivals, const std::uint8_t* travel_on) {
   const WorldLayout& L = model.layout();
   const std::size_t k = L.robots;
   std::vector<Port> arrival(k);
-  move_robots(model, out, arrival.data());
+  if (travel_on != nullptr)
+    for (std::size_t i = 0; i < k; ++i)
+      if (travel_on[i] != 0 && !may_travel_on(model, out, static_cast<RobotId>(i)))
+        return StepViolation{static_cast<RobotId>(i), L.vertex(out, i),
+                             "robot " + std::to_string(i) + " is still on its way at t = " +
+                                 std::to_string(L.time(out) + 1) + ", but " +
+                                 (L.status(out, i) != RobotStatus::active || L.phase(out) != Phase::running
+                                      ? std::string("it is not travelling")
+                                      : "its traversal has taken " + std::to_string(L.travelled(out, i) + 1) +
+                                            " time units, and durations:" +
+                                            std::to_string(model.rules().durations) + " allows at most " +
+                                            std::to_string(model.rules().longest_traversal())) +
+                                 " (SEMANTICS.md, \"durations:D\")"};
+  move_robots(model, out, arrival.data(), travel_on);
   const bool interleaved = model.rules().interleaved;
 
   std::vector<Arrival> kind(k, Arrival::none);
@@ -306,7 +355,7 @@ std::optional<StepViolation> perform_step(const Model& model, std::uint8_t* out,
   // robot that moved).
   std::vector<std::uint8_t> pending(k, 0);
   for (std::size_t i = 0; i < k; ++i) {
-    bool moved = L.status(out, i) == RobotStatus::active;
+    bool moved = L.status(out, i) == RobotStatus::active && arrival[i] != kTravelling;
     pending[i] = interleaved ? moved : announces(kind[i]);
   }
   for (const VertexChoices& vc : choices) {

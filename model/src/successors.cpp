@@ -31,6 +31,8 @@ SuccessorEnumerator::SuccessorEnumerator(const Model& model, Enumeration how)
   used_.resize(k_);
   allowed_.resize(max_degree + 1);
   faulted_.resize(bytes);
+  travel_on_.assign(k_, 0);
+  travellers_.reserve(k_);
   MRDFS_INVARIANT(!model.rules().async, "the step enumerator is for synchronous rules (async: EventEnumerator)");
 }
 
@@ -43,12 +45,32 @@ bool SuccessorEnumerator::faults_possible(const std::uint8_t* world) const {
   return erasure_possible(model_, world);
 }
 
+void SuccessorEnumerator::find_travellers(const std::uint8_t* world) {
+  travellers_.clear();
+  if (model_.rules().durations != 0)
+    for (std::size_t i = 0; i < k_; ++i)
+      if (may_travel_on(model_, world, static_cast<RobotId>(i))) travellers_.push_back(static_cast<RobotId>(i));
+  MRDFS_INVARIANT(travellers_.size() < 64, "more than 63 robots on their way at once");
+}
+
+void SuccessorEnumerator::set_travel_on(std::uint64_t mask) {
+  std::fill(travel_on_.begin(), travel_on_.end(), 0);
+  for (std::size_t b = 0; b < travellers_.size(); ++b)
+    if (mask >> b & 1) travel_on_[travellers_[b]] = 1;
+}
+
 std::size_t SuccessorEnumerator::count(const std::uint8_t* world) {
   if (faults_possible(world)) return for_each(world, [](std::span<const Port>, std::span<const std::uint8_t>) {});
-  if (!prepare(world)) return 0;
-  std::size_t n = 1;
-  for (const Group& g : groups_) n *= g.option_count;
-  return n;
+  find_travellers(world);
+  std::size_t total = 0;
+  for (std::uint64_t mask = 0; mask < (std::uint64_t{1} << travellers_.size()); ++mask) {
+    set_travel_on(mask);
+    if (!prepare(world)) return 0;
+    std::size_t n = 1;
+    for (const Group& g : groups_) n *= g.option_count;
+    total += n;
+  }
+  return total;
 }
 
 bool SuccessorEnumerator::select(std::span<const Port> joint_move) {
@@ -77,7 +99,17 @@ bool SuccessorEnumerator::find(const std::uint8_t* world, std::span<const Port> 
   if (!faults_possible(world)) {
     // Straight to the one successor: each group's option for its robots.
     faults_ = StepFaults{};
-    if (erased_slot != kNoSlot || !prepare(world) || !select(joint_move)) return false;
+    if (erased_slot != kNoSlot || joint_move.size() != k_) return false;
+    // The robots the joint move keeps on their way, if they may be.
+    find_travellers(world);
+    std::fill(travel_on_.begin(), travel_on_.end(), 0);
+    for (std::size_t i = 0; i < k_; ++i)
+      if (joint_move[i] == kTravelling) {
+        if (std::find(travellers_.begin(), travellers_.end(), static_cast<RobotId>(i)) == travellers_.end())
+          return false;
+        travel_on_[i] = 1;
+      }
+    if (!prepare(world) || !select(joint_move)) return false;
     build(world);
     if (!std::equal(joint_move_.begin(), joint_move_.end(), joint_move.begin(), joint_move.end())) return false;
     std::copy(out_.begin(), out_.end(), out);
@@ -98,11 +130,12 @@ bool SuccessorEnumerator::prepare(const std::uint8_t* world) {
   const WorldLayout& L = model_.layout();
   // The same world as last time (the equivalence claims and certification
   // ask about the successors of one world many times): nothing to redo.
-  if (prepared_valid_ && std::equal(world, world + L.bytes, prepared_.begin())) return prepared_result_;
+  if (prepared_valid_ && std::equal(world, world + L.bytes, prepared_.begin()) && travel_on_ == prepared_travel_on_)
+    return prepared_result_;
   prepared_valid_ = false;
   if (model_.is_final(world)) return false;
   std::copy(world, world + L.bytes, post_.begin());
-  move_robots(model_, post_.data(), arrival_port_.data());
+  move_robots(model_, post_.data(), arrival_port_.data(), model_.rules().durations != 0 ? travel_on_.data() : nullptr);
   const bool interleaved = model_.rules().interleaved;
 
   // Members of a group: robots that announce (interleaved: every robot that
@@ -111,8 +144,9 @@ bool SuccessorEnumerator::prepare(const std::uint8_t* world) {
   for (std::size_t i = 0; i < k_; ++i) {
     RobotId r = static_cast<RobotId>(i);
     if (interleaved) {
-      arrival_[i] = L.status(post_.data(), i) == RobotStatus::active ? Arrival::first_visit
-                                                                     : Arrival::none;
+      arrival_[i] = L.status(post_.data(), i) == RobotStatus::active && arrival_port_[i] != kTravelling
+                        ? Arrival::first_visit
+                        : Arrival::none;
       if (arrival_[i] != Arrival::none) group_robots_.push_back(r);
     } else {
       arrival_[i] = arrive(model_, post_.data(), r, arrival_port_[i]);
@@ -148,6 +182,7 @@ bool SuccessorEnumerator::prepare(const std::uint8_t* world) {
     for (std::size_t i = 0; i < k_; ++i)
       arrival_[i] = arrive(model_, post_.data(), static_cast<RobotId>(i), arrival_port_[i]);
   prepared_.assign(world, world + L.bytes);
+  prepared_travel_on_ = travel_on_;
   prepared_valid_ = true;
   prepared_result_ = true;
   return true;
@@ -320,8 +355,9 @@ void SuccessorEnumerator::build(const std::uint8_t* /*world*/) {
     }
   }
   for (std::size_t i = 0; i < k_; ++i)
-    joint_move_[i] = L.status(out_.data(), i) == RobotStatus::active ? L.next_port(out_.data(), i)
-                                                                     : kNoPort;
+    joint_move_[i] = L.status(out_.data(), i) != RobotStatus::active ? kNoPort
+                     : arrival_port_[i] == kTravelling                 ? kTravelling
+                                                                       : L.next_port(out_.data(), i);
 }
 
 }  // namespace mrdfs

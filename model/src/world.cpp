@@ -35,6 +35,14 @@ Model::Model(Graph graph, std::size_t robots, Rules rules)
                      ": at least one must survive (crash:f needs f <= k - 1)");
   if (rules_.async && rules_.interleaved)
     throw InputError("async with interleaved: interleaved orders one synchronous step, and async has no steps");
+  if (rules_.durations != 0 && !rules_.timed())
+    throw InputError("durations:" + std::to_string(rules_.durations) + " times traversals with a clock, and " +
+                     (rules_.async ? "async" : "erase-finished") + " has none");
+  if (rules_.durations != 0)
+    for (Vertex v = 0; v < graph_.vertex_count(); ++v)
+      if (graph_.degree(v) >= kMaxDegree)
+        throw InputError("durations:D needs degrees below " + std::to_string(kMaxDegree) + ", and vertex " +
+                         std::to_string(v) + " has degree " + std::to_string(graph_.degree(v)));
   layout_ = WorldLayout(graph_.vertex_count(), graph_.slot_count(), robots);
 }
 

@@ -1,5 +1,6 @@
 mrdfs_test(model_tests LABEL unit
   SOURCES graph_test.cpp rules_test.cpp step_test.cpp runs_test.cpp bounds_test.cpp policy_test.cpp mutation_test.cpp
+          durations_test.cpp
   LIBS mrdfs::model)
 mrdfs_test(model_successor_tests LABEL exhaustive
   SOURCES successors_test.cpp

@@ -35,6 +35,8 @@ enum class Mutation : unsigned char {
   crash_marks_finished,   // crash-tolerance: a robot crashing on edge x leaves x finished behind it
   erasure_ignored,        // erasure-nontermination: an erasure uses up the budget, clears nothing
   retreat_forgets,        // lemma3-subtree: a retreat after a return forgets the visit there
+  // Issue 25, durations:D:
+  durations_overrun,      // the scaled time claims: a traversal may take D + 1 time units
 };
 
 struct MutationInfo {
@@ -75,6 +77,10 @@ struct Rules {
   // erase-finished:m: an adversary clears at most m finished marks
   // (kUnboundedErasures: erase-finished:inf, no limit and no budget in the state).
   std::uint8_t erase_finished = 0;
+  // durations:D (D >= 1; 0: not this reading): the clock of the synchronous
+  // model, but every traversal takes 1..D time units, chosen per traversal
+  // (SEMANTICS.md, "durations:D"). durations:1 is the synchronous model.
+  std::uint8_t durations = 0;
 
   static constexpr std::uint8_t kUnboundedErasures = 0xFF;
 
@@ -84,6 +90,9 @@ struct Rules {
   // erasures. Without one the state space may have cycles (SEMANTICS.md:
   // "The clock is then no part of the state").
   bool timed() const { return !async && erase_finished == 0; }
+
+  // Returns the most time units one traversal takes: D under durations:D, else 1.
+  std::uint32_t longest_traversal() const { return durations == 0 ? 1 : durations; }
 
   // The variant's name as listed in rule_variants(), e.g. "canonical",
   // "literal-bounce", or "literal-bounce+interleaved" or "async+crash:1" for a
@@ -95,18 +104,21 @@ struct RuleVariant {
   std::string_view name;
   std::string_view summary;
   bool Rules::*flag;                      // nullptr for "canonical" and the counted readings
-  std::uint8_t Rules::*count = nullptr;   // crash:f, erase-finished:m
+  std::uint8_t Rules::*count = nullptr;   // crash:f, erase-finished:m, durations:D
   std::string_view example = {};          // a name that parses, e.g. "crash:1" (empty: `name`)
+  std::uint8_t least = 0;                 // the least count (durations:D: 1)
 };
 
 // The table of named rule variants (SEMANTICS.md, "Named rule variants").
 std::span<const RuleVariant> rule_variants();
 
 // Parses "canonical" or a '+'-separated list of variant names ("crash:F",
-// "erase-finished:M" or "erase-finished:inf" for the counted readings); nullopt
-// if a name is unknown, a count is not a number from 0 to 254, or the
-// combination has no meaning (async with interleaved). If `error` is given it
-// receives a sentence naming the offending text.
+// "erase-finished:M" or "erase-finished:inf", "durations:D" for the counted
+// readings); nullopt if a name is unknown, a count is not a number from its
+// least (0; durations: 1) to 254, or the combination has no meaning (async
+// with interleaved; durations, which has a clock, with async or erase-finished,
+// which have none). If `error` is given it receives a sentence naming the
+// offending text.
 std::optional<Rules> parse_variant(std::string_view text, Algorithm algorithm = Algorithm::graph,
                                    std::string* error = nullptr);
 

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,14 @@ namespace mrdfs {
 // A joint-move entry for a robot that crashes before the step (crash:f): it
 // takes no edge, now or ever.
 inline constexpr Port kCrashed = 0xFD;
+// durations:D: a joint-move entry (and an arrival port) for a robot that is
+// still on its way at the end of the step: it neither arrives nor chooses.
+inline constexpr Port kTravelling = 0xFC;
+
+// Returns true iff the joint-move entry p says that the robot traversed its
+// edge to the end in the step (it had one: a port was chosen before it):
+// neither a crash before the step nor a traversal still under way.
+inline bool completes_traversal(Port p) { return p != kCrashed && p != kTravelling; }
 
 // How a robot's arrival at a vertex is classified (SEMANTICS.md step 2).
 enum class Arrival : std::uint8_t {
@@ -38,15 +47,25 @@ enum class Choice : std::uint8_t {
 // arrive event).
 Port move_robot(const Model& model, std::uint8_t* world, RobotId i);
 
+// durations:D: returns true iff active robot i may still be on its way after
+// the next step (its traversal has taken less than D - 1 time units so far);
+// otherwise the next step ends its traversal. False under every other reading.
+bool may_travel_on(const Model& model, const std::uint8_t* world, RobotId i);
+
 // Step 1. Requires a world that is not final. Moves every active robot through
 // its next port, advances time by one (not without a clock: Rules::timed(); a
 // genesis world only becomes running, at time 0, and its robots do not move) and writes each robot's arrival port
 // (kNoPort for a robot that did not traverse an edge) into arrival_ports[0..k).
-void move_robots(const Model& model, std::uint8_t* world, Port* arrival_ports);
+// durations:D: a robot with travel_on[i] != 0 (requires may_travel_on) goes on
+// travelling instead (one time unit more, arrival port kTravelling); without
+// travel_on every traversal ends now.
+void move_robots(const Model& model, std::uint8_t* world, Port* arrival_ports,
+                 const std::uint8_t* travel_on = nullptr);
 
 // Step 2 for robot i, standing at the vertex it arrived at through port x
-// (kNoPort: the time-0 start at root). Updates the device; a bounce also sets
-// the robot's next port. Returns the classification.
+// (kNoPort: the time-0 start at root; kTravelling: it is still on its way, and
+// nothing happens). Updates the device; a bounce also sets the robot's next
+// port. Returns the classification.
 Arrival arrive(const Model& model, std::uint8_t* world, RobotId i, Port x);
 
 // Steps 1 and 2 for every robot: move_robots, then arrive for each robot in
@@ -54,6 +73,14 @@ Arrival arrive(const Model& model, std::uint8_t* world, RobotId i, Port x);
 // only the choices between them depend on the order). Fills arrival_ports and
 // arrivals (k entries each).
 void move_and_arrive(const Model& model, std::uint8_t* world, Port* arrival_ports, Arrival* arrivals);
+
+// durations:D: given the joint moves of an execution (kTravelling where a
+// robot is still on its way), returns per step and robot the duration of the
+// traversal the robot begins there (its entry is a port: a choice or a
+// bounce's way back), from 1 to D; 0 where it begins none, or where the
+// traversal has not ended by the last joint move (or the robot crashed on
+// its way).
+std::vector<std::vector<std::uint8_t>> traversal_durations(std::span<const std::vector<Port>> joint_moves);
 
 // Returns true iff robot i, after the arrival `kind`, must announce.
 inline bool announces(Arrival kind) { return kind == Arrival::first_visit || kind == Arrival::return_; }
@@ -105,10 +132,12 @@ struct StepViolation {
 // Performs one whole step of `world`, in place, with the given announcements,
 // checking each against the rules. Requires a world that is not final.
 // Returns a violation (and leaves `world` unspecified) if a robot that must
-// announce is missing or listed twice, or takes a port the rules do not allow.
+// announce is missing or listed twice, or takes a port the rules do not allow,
+// or (durations:D) travel_on keeps a robot on its way that may not be.
 // If `arrivals` is given it receives each robot's arrival classification.
 std::optional<StepViolation> perform_step(const Model& model, std::uint8_t* world,
                                           const StepChoices& choices,
-                                          std::vector<Arrival>* arrivals = nullptr);
+                                          std::vector<Arrival>* arrivals = nullptr,
+                                          const std::uint8_t* travel_on = nullptr);
 
 }  // namespace mrdfs

@@ -21,6 +21,15 @@
 //    eligible port. Interleaved rules always use `literal`.
 // The two are cross-checked in tests/model/successors_test.cpp.
 //
+// Under durations:D every robot whose traversal has taken less than D - 1 time
+// units may go on travelling in the step or arrive (SEMANTICS.md: each
+// traversal takes 1..D, every choice enumerated): every subset of those robots
+// that travels on is listed (kTravelling in the joint move), each with every
+// joint move of the others. Deciding at each step whether a traversal ends,
+// instead of fixing its duration when it begins, lists the same executions
+// (one per choice of durations) and keeps the robot's time travelled, not its
+// time remaining, in the world, so that worlds merge until a duration matters.
+//
 // Under crash:f and erase-finished:m the faults come before a step
 // (SEMANTICS.md): every set of crashes within the budget and every erasure (or
 // none) is listed, each followed by every joint move of the step. A robot
@@ -52,8 +61,9 @@ class SuccessorEnumerator {
   // Calls visit(joint_move, successor) once per distinct joint move (and
   // faults) from `world` (none if it is final). joint_move[i] is the port
   // robot i takes in the next step (kNoPort: it has terminated or crashed
-  // earlier; kCrashed: it crashes now). Both spans are valid only during the
-  // call. Returns the number of successors. Requires a synchronous model.
+  // earlier; kCrashed: it crashes now; kTravelling: it is still on its way).
+  // Both spans are valid only during the call. Returns the number of
+  // successors. Requires a synchronous model.
   template <class Visit>
   std::size_t for_each(const std::uint8_t* world, Visit&& visit);
 
@@ -89,9 +99,14 @@ class SuccessorEnumerator {
     std::uint32_t option_count;
   };
 
-  // Moves and arrives into post_, groups the announcing robots by vertex and
-  // fills each group's distinct local assignments. Returns false if final.
+  // Moves and arrives into post_ (the robots of travel_on_ going on
+  // travelling), groups the announcing robots by vertex and fills each
+  // group's distinct local assignments. Returns false if final.
   bool prepare(const std::uint8_t* world);
+  // durations:D: lists in travellers_ the robots that may travel on from `world`.
+  void find_travellers(const std::uint8_t* world);
+  // Sets travel_on_ to the subset `mask` of travellers_.
+  void set_travel_on(std::uint64_t mask);
   void fast_options(Group& group);
   void no_preference_options(Group& group);
   void literal_options(const std::uint8_t* world, Group& group);
@@ -131,8 +146,13 @@ class SuccessorEnumerator {
   std::vector<std::uint8_t> faulted_;
   StepFaults faults_;
   std::vector<RobotId> live_;
-  // The world prepare() last prepared, and its result.
+  // durations:D: the robots that may travel on, and those that do in the
+  // successors being built (per robot, 0 or 1).
+  std::vector<RobotId> travellers_;
+  std::vector<std::uint8_t> travel_on_;
+  // The world prepare() last prepared (with its travel_on_), and its result.
   std::vector<std::uint8_t> prepared_;
+  std::vector<std::uint8_t> prepared_travel_on_;
   bool prepared_valid_ = false;
   bool prepared_result_ = false;
 };
@@ -184,21 +204,25 @@ std::size_t SuccessorEnumerator::for_each(const std::uint8_t* world, Visit&& vis
 
 template <class Visit>
 std::size_t SuccessorEnumerator::for_each_step(const std::uint8_t* world, Visit& visit) {
-  if (!prepare(world)) return 0;
+  find_travellers(world);
   std::size_t count = 0;
-  const std::size_t groups = groups_.size();
-  std::fill(odometer_.begin(), odometer_.begin() + static_cast<std::ptrdiff_t>(groups), 0u);
-  while (true) {
-    build(world);
-    ++count;
-    visit(std::span<const Port>(joint_move_.data(), k_),
-          std::span<const std::uint8_t>(out_.data(), out_.size()));
-    std::size_t g = 0;
-    for (; g < groups; ++g) {
-      if (++odometer_[g] < groups_[g].option_count) break;
-      odometer_[g] = 0;
+  for (std::uint64_t mask = 0; mask < (std::uint64_t{1} << travellers_.size()); ++mask) {
+    set_travel_on(mask);
+    if (!prepare(world)) return 0;
+    const std::size_t groups = groups_.size();
+    std::fill(odometer_.begin(), odometer_.begin() + static_cast<std::ptrdiff_t>(groups), 0u);
+    while (true) {
+      build(world);
+      ++count;
+      visit(std::span<const Port>(joint_move_.data(), k_),
+            std::span<const std::uint8_t>(out_.data(), out_.size()));
+      std::size_t g = 0;
+      for (; g < groups; ++g) {
+        if (++odometer_[g] < groups_[g].option_count) break;
+        odometer_[g] = 0;
+      }
+      if (g == groups) break;
     }
-    if (g == groups) break;
   }
   return count;
 }

@@ -7,8 +7,10 @@
 //                          erasures so far (u8; 0 under erase-finished:inf), async: 1 iff the last
 //                          event was an erasure (one erasure per point), else 0
 //   ports    4e bytes      per port slot (2e slots, see Graph::first_slot): flags (u8), departures (u8)
-//   robots   k * (12 + 2n) per robot: vertex (u32), next port (u8), status (u8), 2 zero bytes,
-//                          finish time (u32); then per vertex: original entrance (u8), last left (u8)
+//   robots   k * (12 + 2n) per robot: vertex (u32), next port (u8), status (u8), time travelled
+//                          (u8: durations:D, the time units of its current traversal done so far;
+//                          else 0), 1 zero byte, finish time (u32); then per vertex: original
+//                          entrance (u8), last left (u8)
 //
 // "Genesis" is time 0 before the robots at root announce (SEMANTICS.md, step 4);
 // every execution starts there. A robot's per-vertex pair is the part of the
@@ -106,6 +108,10 @@ struct WorldLayout {
   void set_status(std::uint8_t* w, std::size_t robot, RobotStatus s) const {
     block(w, robot)[5] = static_cast<std::uint8_t>(s);
   }
+  // durations:D: the time units of robot i's current traversal done so far
+  // (0 while it stands at a vertex or has just set out), always below D.
+  std::uint8_t travelled(const std::uint8_t* w, std::size_t robot) const { return block(w, robot)[6]; }
+  void set_travelled(std::uint8_t* w, std::size_t robot, std::uint8_t t) const { block(w, robot)[6] = t; }
   std::uint32_t finish_time(const std::uint8_t* w, std::size_t robot) const {
     return load32(block(w, robot) + 8);
   }
@@ -135,8 +141,10 @@ using World = std::vector<std::uint8_t>;
 class Model {
  public:
   // Requires nothing; throws InputError if robots < 1 or > 254, if
-  // Algorithm 2 is asked for on a graph that is not a tree, or if crash:f has
-  // f >= robots (at least one robot survives).
+  // Algorithm 2 is asked for on a graph that is not a tree, if crash:f has
+  // f >= robots (at least one robot survives), or if durations:D meets a
+  // reading without a clock or a vertex of degree 253 (port 252 is its
+  // joint-move mark kTravelling).
   Model(Graph graph, std::size_t robots, Rules rules = {});
 
   const Graph& graph() const { return graph_; }
