@@ -123,6 +123,7 @@ void Automorphisms::write_key(const std::uint8_t* state, const Class& cls, std::
     keys_.push_back(L.entrance(state, j, u) == q);
     keys_.push_back(L.last_left(state, j, u) == q);
     keys_.push_back(L.vertex(state, j) == u && L.next_port(state, j) == q);
+    keys_.push_back(L.vertex(state, j) == u && L.next_port(state, j) == q ? L.travelled(state, j) : 0);
   }
   const std::uint32_t begin = position_[c], end = begin + size_[c];
   for (std::uint32_t t = begin; t < end; ++t) {
@@ -144,6 +145,7 @@ void Automorphisms::write_key(const std::uint8_t* state, const Class& cls, std::
     keys_.push_back(static_cast<std::uint8_t>(at));
     keys_.push_back(static_cast<std::uint8_t>(at >> 8));
     keys_.push_back(inside ? role(role_of_port_[v], L.next_port(state, j)) : 0);
+    keys_.push_back(inside ? L.travelled(state, j) : 0);  // durations:D: how far along its edge
   }
 }
 

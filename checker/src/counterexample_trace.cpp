@@ -32,6 +32,9 @@ World replay_counterexample(const Model& model, const checker::Counterexample& c
   SuccessorEnumerator enumerator(model);
   World faulted;
   std::size_t steps = 0;
+  // durations:D: each traversal's duration, recorded on the line where it begins.
+  const std::vector<std::vector<std::uint8_t>> durations =
+      model.rules().durations != 0 ? traversal_durations(cx.joint_moves) : std::vector<std::vector<std::uint8_t>>{};
   for (std::size_t t = 0; t < cx.joint_moves.size(); ++t) {
     const std::vector<Port>& move = cx.joint_moves[t];
     const std::uint32_t erased = cx.erasures.empty() ? kNoSlot : cx.erasures[t];
@@ -58,6 +61,7 @@ World replay_counterexample(const Model& model, const checker::Counterexample& c
         TraceStep step;
         step.time = static_cast<std::uint32_t>(steps++);
         for (Port p : move) step.moves.push_back(p == kCrashed ? kNoPort : p);
+        if (!durations.empty()) step.durations = durations[t];
         write_trace_step(*out, step);
       }
     }

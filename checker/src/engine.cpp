@@ -19,8 +19,10 @@ Engine::Engine(const Model& model, std::span<const Property* const> properties, 
   // SEMANTICS.md; a seeded fault (mutation analysis) is searched in full.
   por_ = model.rules().async && options.reductions.partial_order && model.rules().erase_finished == 0 &&
          model.rules().mutation == Mutation::none;
-  horizon_ = options.limits.max_time != 0 ? options.limits.max_time
-                                          : 16 * std::uint64_t{model.graph().edge_count()} + 64;
+  // durations:D: a traversal takes up to D steps of time, so the default horizon is D times longer.
+  horizon_ = options.limits.max_time != 0
+                 ? options.limits.max_time
+                 : (16 * std::uint64_t{model.graph().edge_count()} + 64) * model.rules().longest_traversal();
   const std::size_t workers = options.pool ? options.pool->workers() : std::max<std::size_t>(1, options.threads);
   contexts_.resize(std::max(workers, options.worker + 1));
 }

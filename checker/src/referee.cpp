@@ -96,25 +96,32 @@ void Referee::sync_previous() {
     previous_ = world_;
   } else {
     // The same announcements in the same order give the same world.
-    std::optional<StepViolation> violation = perform_step(model_, previous_.data(), pending_choices_);
+    std::optional<StepViolation> violation = perform_step(
+        model_, previous_.data(), pending_choices_, nullptr,
+        pending_travel_on_.empty() ? nullptr : pending_travel_on_.data());
     MRDFS_INVARIANT(!violation, "a refereed step does not perform again");
   }
   previous_behind_ = copy_previous_ = false;
 }
 
-void Referee::begin_step() {
+std::optional<RobotId> Referee::begin_step(std::span<const std::uint8_t> travel_on) {
   MRDFS_INVARIANT(!in_step_, "a step is already in progress");
   MRDFS_INVARIANT(!final(), "every robot has terminated");
   sync_previous();
   const WorldLayout& L = model_.layout();
   const std::size_t k = model_.robots();
   std::uint8_t* w = world_.data();
+  travel_on_.assign(travel_on.begin(), travel_on.end());
+  for (std::size_t i = 0; i < travel_on_.size(); ++i)
+    if (travel_on_[i] != 0 && !may_travel_on(model_, w, static_cast<RobotId>(i))) return static_cast<RobotId>(i);
   const bool running = L.phase(w) == Phase::running;
   for (std::size_t i = 0; i < k; ++i) {
     record_.from[i] = L.vertex(w, i);
-    record_.moved[i] = running && L.status(w, i) == RobotStatus::active ? L.next_port(w, i) : kNoPort;
+    record_.moved[i] = running && L.status(w, i) == RobotStatus::active && (travel_on_.empty() || !travel_on_[i])
+                           ? L.next_port(w, i)
+                           : kNoPort;
   }
-  move_robots(model_, w, record_.arrival_port.data());
+  move_robots(model_, w, record_.arrival_port.data(), travel_on_.empty() ? nullptr : travel_on_.data());
   const bool interleaved = model_.rules().interleaved;
   for (std::size_t i = 0; i < k; ++i)
     record_.arrival[i] =
@@ -123,7 +130,8 @@ void Referee::begin_step() {
   std::vector<RobotId> active;
   for (std::size_t i = 0; i < k; ++i) {
     state_[i] = State::idle;
-    if (L.status(w, i) == RobotStatus::active) active.push_back(static_cast<RobotId>(i));
+    if (L.status(w, i) == RobotStatus::active && record_.arrival_port[i] != kTravelling)
+      active.push_back(static_cast<RobotId>(i));
   }
   std::stable_sort(active.begin(), active.end(),
                    [&](RobotId a, RobotId b) { return L.vertex(w, a) < L.vertex(w, b); });
@@ -137,6 +145,7 @@ void Referee::begin_step() {
   record_.choices.clear();
   has_turn_ = false;
   in_step_ = true;
+  return std::nullopt;
 }
 
 void Referee::turn(RobotId r) {
@@ -293,12 +302,15 @@ void Referee::end_step() {
   const WorldLayout& L = model_.layout();
   for (std::size_t i = 0; i < state_.size(); ++i) {
     MRDFS_INVARIANT(state_[i] == State::idle || state_[i] == State::decided, "a robot has not decided");
-    joint_move_[i] = L.status(world_.data(), i) == RobotStatus::active ? L.next_port(world_.data(), i) : kNoPort;
+    joint_move_[i] = L.status(world_.data(), i) != RobotStatus::active ? kNoPort
+                     : record_.arrival_port[i] == kTravelling         ? kTravelling
+                                                                      : L.next_port(world_.data(), i);
   }
   record_.time = L.time(world_.data());
   crashed_before_step_.clear();
   erased_before_step_ = false;
   pending_choices_ = record_.choices;
+  pending_travel_on_ = travel_on_;
   previous_behind_ = true;
   copy_previous_ = false;
   in_step_ = false;
@@ -309,7 +321,7 @@ void Referee::restart_step() {
   MRDFS_INVARIANT(in_step_, "no step is in progress");
   world_ = previous_;
   in_step_ = false;
-  begin_step();
+  begin_step(std::vector<std::uint8_t>(travel_on_));
 }
 
 void Referee::adopt(std::span<const std::uint8_t> successor) {
@@ -318,7 +330,9 @@ void Referee::adopt(std::span<const std::uint8_t> successor) {
   // The arrivals, for the record (they do not depend on the order).
   World scratch = previous_;
   std::vector<Arrival> arrivals(model_.robots());
-  move_and_arrive(model_, scratch.data(), arrival_scratch_.data(), arrivals.data());
+  move_robots(model_, scratch.data(), arrival_scratch_.data(), travel_on_.empty() ? nullptr : travel_on_.data());
+  for (std::size_t i = 0; i < arrivals.size(); ++i)
+    arrivals[i] = arrive(model_, scratch.data(), static_cast<RobotId>(i), arrival_scratch_[i]);
   record_.arrival = std::move(arrivals);
   record_.choices.clear();
   for (std::size_t i = 0; i < state_.size(); ++i)

@@ -238,6 +238,8 @@ nlohmann::json joint_moves_json(const std::vector<std::vector<Port>>& joint_move
         m.push_back(nullptr);
       else if (p == kCrashed)
         m.push_back("crash");
+      else if (p == kTravelling)
+        m.push_back("travel");
       else
         m.push_back(static_cast<int>(p));
     }

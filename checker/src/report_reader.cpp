@@ -146,6 +146,8 @@ class Reader {
           ports.push_back(kNoPort);
         else if (move[i].is_string() && move[i].get<std::string>() == "crash")
           ports.push_back(kCrashed);
+        else if (move[i].is_string() && move[i].get<std::string>() == "travel")
+          ports.push_back(kTravelling);
         else
           ports.push_back(static_cast<Port>(natural(move[i], child(at, i), kMaxDegree - 1)));
       }

@@ -89,8 +89,7 @@ RunResult run_once(const Model& model, std::span<const Property* const> properti
     if (observed) before = world;
     policy_step(model, world.data(), *policy, record);
     ++out.steps;
-    for (std::size_t i = 0; i < k; ++i)
-      move[i] = L.status(world.data(), i) == RobotStatus::active ? L.next_port(world.data(), i) : kNoPort;
+    move = joint_move_of(model, record, world.data());
     out.joint_moves.push_back(move);
     out.times.push_back(L.time(world.data()));
     if (observed) monitor.step(before.data(), move, world.data());

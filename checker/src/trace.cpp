@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <istream>
 #include <nlohmann/json.hpp>
@@ -17,7 +18,7 @@ using nlohmann::json;
 
 namespace {
 
-json port_json(Port p) { return p == kNoPort ? json(nullptr) : json(p); }
+json port_json(Port p) { return p == kNoPort ? json(nullptr) : p == kTravelling ? json("travel") : json(p); }
 
 json choices_json(const StepChoices& choices) {
   json out = json::array();
@@ -32,7 +33,7 @@ json choices_json(const StepChoices& choices) {
 }  // namespace
 
 int trace_version_for(const Rules& rules) {
-  return rules.async || rules.crash > 0 || rules.erase_finished > 0 ? 2 : 1;
+  return rules.async || rules.crash > 0 || rules.erase_finished > 0 || rules.durations > 0 ? 2 : 1;
 }
 
 void write_trace_header(std::ostream& out, const TraceHeader& h) {
@@ -54,6 +55,11 @@ void write_trace_step(std::ostream& out, const TraceStep& step) {
   json moves = json::array();
   for (Port p : step.moves) moves.push_back(port_json(p));
   json line = {{"t", step.time}, {"moves", moves}};
+  if (!step.durations.empty()) {
+    json durations = json::array();
+    for (std::uint8_t d : step.durations) durations.push_back(d == 0 ? json(nullptr) : json(d));
+    line["durations"] = durations;
+  }
   if (step.choices) line["choices"] = choices_json(*step.choices);
   out << line.dump() << '\n';
 }
@@ -141,6 +147,63 @@ struct Reader {
     return static_cast<Port>(natural(j, what, kMaxDegree - 1));
   }
 };
+
+// durations:D: a traversal begun at step t with duration d has "travel" on
+// the d - 1 step lines after t and ends on line t + d (a null duration: it
+// does not end within the trace); a robot is on its way only during a
+// traversal it began; a crash line ends it without an arrival.
+void check_durations(const Trace& trace, const std::string& source) {
+  const std::size_t k = trace.header.robots;
+  std::vector<std::size_t> begun(k, 0);       // the step index where the current traversal began
+  std::vector<std::uint8_t> duration(k, 0);   // its recorded duration (0: null)
+  std::vector<bool> travelling(k, false);
+  std::size_t next_event = 0;
+  for (std::size_t s = 0; s < trace.steps.size(); ++s) {
+    for (; next_event < trace.events.size() && trace.events[next_event].steps_before <= s; ++next_event)
+      if (trace.events[next_event].event.kind == EventKind::crash) travelling[trace.events[next_event].event.robot] = false;
+    const TraceStep& step = trace.steps[s];
+    auto fail = [&](const std::string& what) {
+      throw InputError(fmt::format("{}:{}: {}", source, step.line, what));
+    };
+    for (std::size_t i = 0; i < k; ++i) {
+      const Port p = step.moves[i];
+      if (travelling[i]) {
+        const std::size_t elapsed = s - begun[i];
+        if (p == kTravelling) {
+          if (duration[i] != 0 && elapsed >= duration[i])
+            fail(fmt::format("robot {} is still on its way at t = {}, but the traversal it began at t = {} takes {} "
+                             "time unit{}",
+                             i, step.time, trace.steps[begun[i]].time, duration[i], duration[i] == 1 ? "" : "s"));
+        } else {
+          if (duration[i] == 0)
+            fail(fmt::format("robot {}'s traversal begun at t = {} ends at t = {}, but its duration is null (null is "
+                             "for a traversal that does not end within the trace)",
+                             i, trace.steps[begun[i]].time, step.time));
+          if (elapsed != duration[i])
+            fail(fmt::format("robot {}'s traversal begun at t = {} takes {} time unit{}, but it ends at t = {}", i,
+                             trace.steps[begun[i]].time, duration[i], duration[i] == 1 ? "" : "s", step.time));
+          travelling[i] = false;
+        }
+      } else if (p == kTravelling) {
+        fail(fmt::format("robot {} is on its way at t = {} (\"travel\"), but it began no traversal before", i,
+                         step.time));
+      }
+      const bool begins = p != kTravelling && p != kNoPort;
+      if (!begins && p != kTravelling && step.durations[i] != 0)
+        fail(fmt::format("robot {} begins no traversal at t = {}, but \"durations\" gives it {}", i, step.time,
+                         step.durations[i]));
+      if (begins) {
+        travelling[i] = true;
+        begun[i] = s;
+        duration[i] = step.durations[i];
+      } else if (p == kTravelling && step.durations[i] != 0) {
+        fail(fmt::format("robot {} is on its way at t = {}; \"durations\" is null for it there (the duration is "
+                         "recorded where the traversal begins)",
+                         i, step.time));
+      }
+    }
+  }
+}
 
 }  // namespace
 
@@ -295,7 +358,32 @@ Trace read_trace(std::istream& in, const std::string& source) {
     const json& moves = r.field(j, "moves", "a list with one port (or null) per robot");
     if (!moves.is_array() || moves.size() != k)
       r.fail(fmt::format("\"moves\" must list exactly {} entries, one per robot", k));
-    for (const json& m : moves) step.moves.push_back(r.port(m, "a move"));
+    for (const json& m : moves) {
+      if (m.is_string() && m.get<std::string>() == "travel") {
+        if (rules.durations == 0)
+          r.fail(fmt::format("\"travel\" (a robot still on its way) needs the reading durations:D, not {}",
+                             rules.variant_name()));
+        step.moves.push_back(kTravelling);
+        continue;
+      }
+      step.moves.push_back(r.port(m, "a move"));
+    }
+    if (j.contains("durations")) {
+      if (rules.durations == 0)
+        r.fail(fmt::format("\"durations\" need the reading durations:D, not {}", rules.variant_name()));
+      const json& list = r.list(j["durations"], "\"durations\"");
+      if (list.size() != k)
+        r.fail(fmt::format("\"durations\" must list exactly {} entries, one per robot", k));
+      for (const json& d : list) {
+        const std::uint64_t n = d.is_null() ? 0 : r.natural(d, "a duration in \"durations\" (1 to D, or null)", rules.durations);
+        if (!d.is_null() && n == 0) r.fail("a duration in \"durations\" is at least 1 (null: none, or unknown)");
+        step.durations.push_back(static_cast<std::uint8_t>(n));
+      }
+    } else if (rules.durations != 0) {
+      r.fail(fmt::format("under {} a step line records \"durations\": per robot the duration (1 to {}) of the "
+                         "traversal it begins at t, or null",
+                         rules.variant_name(), rules.longest_traversal()));
+    }
     if (j.contains("choices")) {
       StepChoices choices;
       for (const json& c : r.list(j["choices"], "\"choices\"")) {
@@ -323,6 +411,7 @@ Trace read_trace(std::istream& in, const std::string& source) {
   if (trace.loop && trace.loop->steps == trace.steps.size() && trace.loop->events == trace.events.size())
     throw InputError(fmt::format("{}:{}: the loop after the marker is empty (a lasso's loop has at least one line)",
                                  source, trace.loop->line));
+  if (trace.header.rules.durations != 0) check_durations(trace, source);
   return trace;
 }
 

@@ -32,7 +32,7 @@ std::string moves_text(std::span<const Port> moves) {
   std::string s = "[";
   for (std::size_t i = 0; i < moves.size(); ++i) {
     if (i) s += ", ";
-    s += moves[i] == kNoPort ? std::string("null") : std::to_string(moves[i]);
+    s += moves[i] == kNoPort ? std::string("null") : moves[i] == kTravelling ? std::string("travel") : std::to_string(moves[i]);
   }
   return s + "]";
 }
@@ -92,7 +92,17 @@ std::optional<Departure> TraceEvaluator::step(const TraceStep& line) {
                                    i, L.vertex(w, i), L.finish_time(w, i), now, line.moves[i])};
     }
   std::vector<RobotId> crashed(referee_.crashed_before_step().begin(), referee_.crashed_before_step().end());
-  referee_.begin_step();
+  // durations:D: the robots the line keeps on their way ("travel").
+  std::vector<std::uint8_t> travel_on;
+  if (model_.rules().durations != 0)
+    for (Port p : line.moves) travel_on.push_back(p == kTravelling ? 1 : 0);
+  if (std::optional<RobotId> r = referee_.begin_step(travel_on))
+    return Departure{now, *r, L.vertex(w, *r), "", "its arrival",
+                     "a traversal takes 1 to D time units (SEMANTICS.md, \"durations:D\")",
+                     fmt::format("robot {} is still on its way at t = {}, but its traversal has taken {} time units "
+                                 "and durations:{} allows at most {}",
+                                 *r, now, L.travelled(w, *r) + 1, model_.rules().durations,
+                                 model_.rules().longest_traversal())};
   if (std::optional<Departure> d = line.choices ? recorded_step(line) : free_step(line)) return d;
   // The joint move the announcements gave must be the one the line records.
   std::span<const Port> made = referee_.joint_move();

@@ -78,8 +78,11 @@ class Referee {
 
   // Starts the next step: every active robot moves (SEMANTICS.md step 1)
   // and, except under interleaved, every arrival is applied (step 2).
-  // Requires !final() and no step in progress.
-  void begin_step();
+  // durations:D: the robots with travel_on[i] != 0 stay on their way instead
+  // (they neither arrive nor act; empty: none). Returns the first robot the
+  // rules do not allow to travel on (its traversal would last more than D),
+  // and then starts no step. Requires !final() and no step in progress.
+  std::optional<RobotId> begin_step(std::span<const std::uint8_t> travel_on = {});
   // Returns the groups of the step in progress, by increasing vertex.
   const std::vector<Group>& groups() const { return groups_; }
   // Returns the port robot r arrived through in this step (kNoPort at time 0).
@@ -147,6 +150,8 @@ class Referee {
   // recorded choices (pending_choices_), or by a copy (after adopt()).
   bool previous_behind_ = false, copy_previous_ = false;
   StepChoices pending_choices_;
+  // durations:D: who travels on in the step in progress, and in the last one.
+  std::vector<std::uint8_t> travel_on_, pending_travel_on_;
   std::uint64_t steps_ = 0;
   bool in_step_ = false;
   std::vector<Group> groups_;

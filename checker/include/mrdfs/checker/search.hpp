@@ -79,7 +79,7 @@ struct SearchLimits {
   std::optional<std::chrono::steady_clock::time_point> deadline;
   const std::atomic<bool>* stop = nullptr;  // set from outside (SIGINT): stop as at a limit
   // Timed readings: the most steps of time searched ("step-limit" beyond);
-  // 0: 16e + 64. A synchronous run that has not terminated by then may never:
+  // 0: 16e + 64 (times D under durations:D). A synchronous run that has not terminated by then may never:
   // the search says so as incomplete, never as "holds".
   std::uint64_t max_time = 0;
 };

@@ -37,9 +37,13 @@ struct TraceHeader {
 // announcements made at T.
 struct TraceStep {
   std::uint32_t time = 0;
-  std::vector<Port> moves;
+  std::vector<Port> moves;  // durations:D: kTravelling for a robot still on its way at T
   std::optional<StepChoices> choices;
   std::size_t line = 0;  // where it was read (0: not read from a file)
+  // durations:D: per robot, the duration of the traversal it begins at T
+  // (1..D; 0: it begins none, or the traversal does not end within the
+  // trace). Empty under the other readings.
+  std::vector<std::uint8_t> durations = {};
 };
 
 // The closing line: what the trace says the execution ended with. Timed
