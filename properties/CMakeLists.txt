@@ -34,6 +34,7 @@ add_library(mrdfs_properties
   theorem3_work.cpp
   remark2_sharper_multiplicity.cpp
   worst_cases.cpp
+  section5_linear_bound.cpp
 )
 add_library(mrdfs::properties ALIAS mrdfs_properties)
 target_include_directories(mrdfs_properties PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -22,7 +22,28 @@ enum Needs : unsigned {
   kNoErasure = 4,  // speaks of the fault-free marks
   kFaultFree = kNoCrash | kNoErasure,
   kTimeAndFaultFree = kClock | kNoCrash | kNoErasure,
+  kDurations = 8,  // the scaled reading of a time claim: durations:D only
 };
+
+// The two readings of a time claim under durations:D (issue 25): with the
+// paper's bound as it stands (the claim's own id), and with the bound
+// multiplied by D (the id with "-scaled"): every traversal taking D time units
+// would stretch every synchronous execution by exactly D.
+enum class TimeReading : std::uint8_t { literal, scaled };
+
+// Returns the factor the reading multiplies a bound by: D under durations:D
+// for the scaled reading, else 1.
+inline std::uint64_t time_scale(const Model& model, TimeReading reading) {
+  return reading == TimeReading::scaled ? model.rules().longest_traversal() : 1;
+}
+
+// Returns the needs of a time claim with `needs` in `reading`.
+inline unsigned reading_needs(unsigned needs, TimeReading reading) {
+  return reading == TimeReading::scaled ? needs | kDurations : needs;
+}
+
+// Returns "D * " for the scaled reading (for explanations), else "".
+std::string scale_words(const Model& model, TimeReading reading);
 
 // Returns why the model's reading lies outside what a claim needs, or "" if it
 // does not.
@@ -63,6 +84,32 @@ const checker::Property& sync_in_async_property();
 const checker::Property& remark1_work_property();
 const checker::Property& theorem3_work_property();
 const checker::Property& remark2_property();
+const checker::Property& lemma2_scaled_property();
+const checker::Property& theorem1_scaled_property();
+const checker::Property& remark1_scaled_property();
+const checker::Property& lower_bound_scaled_property();
+const checker::Property& lemma4_scaled_property();
+const checker::Property& theorem2_scaled_property();
+const checker::Property& theorem2_strict_scaled_property();
+const checker::Property& theorem2_abstract_scaled_property();
+const checker::Property& theorem3_scaled_property();
+const checker::Property& theorem3_competitive_scaled_property();
+const checker::Property& remark3_scaled_property();
+const checker::Property& nary_symmetry_scaled_property();
+const checker::Property& linear_bound_slack_property();
+const checker::Property& linear_bound_lex_property();
+const checker::Property& linear_bound_slack_scaled_property();
+const checker::Property& linear_bound_lex_scaled_property();
+
+// Section V's linear bounds as recorded (section5_linear_bound.cpp): t_c <=
+// (a_p/a_q) e/k + (b_p/b_q) r + c_p/c_q, the fits of `mrdfs prove
+// linear-bound` on every tree with 1..12 edges.
+struct LinearBoundCoefficients {
+  std::uint64_t a_p, a_q, b_p, b_q, c_p, c_q;
+};
+enum class LinearBoundObjective { least_slack, lexicographic };
+// Returns the recorded bound for k robots (k = 2..4), or nullopt.
+std::optional<LinearBoundCoefficients> recorded_linear_bound(std::size_t robots, LinearBoundObjective objective);
 
 // Lemma 5's recursion f(k, r) (mrdfs::lemma5_recursion); the tests pass a
 // broken one to see the claim fail.

@@ -38,7 +38,7 @@ class Lemma1 final : public checker::Property {
     if (L.phase(before) != Phase::running) return true;  // genesis: nobody moves
     bool holds = true;
     for (std::size_t i = 0; i < model.robots(); ++i)
-      if (L.status(before, i) == RobotStatus::active && joint_move[i] != kCrashed)
+      if (L.status(before, i) == RobotStatus::active && completes_traversal(joint_move[i]))
         holds = traverse(model, before, i, monitor) && holds;
     return holds;
   }
@@ -75,7 +75,7 @@ class Lemma1 final : public checker::Property {
     std::string repeated;
     for (std::size_t i = 0; i < model.robots(); ++i) {
       if (L.status(before, i) != RobotStatus::active) continue;
-      if (i < joint_move.size() && joint_move[i] == kCrashed) continue;
+      if (i < joint_move.size() && !completes_traversal(joint_move[i])) continue;
       const Vertex u = L.vertex(before, i);
       const std::size_t slot = model.graph().first_slot(u) + L.next_port(before, i);
       if (!(monitor.robot(i)[slot / 8] & (1u << (slot % 8)))) continue;

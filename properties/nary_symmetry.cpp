@@ -9,6 +9,9 @@
 // exploration time", the quantity the paper's figures plot.
 // Holds: the least and the largest t_c agree. Not applicable on other graphs.
 // A failure's counterexample is an execution of the largest t_c.
+// The scaled reading (issue 25, id nary-symmetry-scaled): "the same
+// exploration time" is a difference below one step; under durations:D a step
+// stretches to D time units, so the times must differ by less than D.
 #include <fmt/format.h>
 
 #include "claims.hpp"
@@ -30,27 +33,43 @@ bool is_full_nary(const Graph& g) {
 
 class NarySymmetry final : public checker::Property {
  public:
-  std::string_view id() const override { return "nary-symmetry"; }
+  explicit NarySymmetry(TimeReading reading) : reading_(reading) {}
+  std::string_view id() const override {
+    return reading_ == TimeReading::scaled ? "nary-symmetry-scaled" : "nary-symmetry";
+  }
   bool applies(const Model& model) const override {
-    return within(model, kTimeAndFaultFree) && (is_full_nary(model.graph()));
+    return within(model, needs()) && (is_full_nary(model.graph()));
   }
   std::string not_applicable_reason(const Model& model) const override {
-    return not_applicable(model, kTimeAndFaultFree, "the claim speaks of full N-ary trees");
+    return not_applicable(model, needs(), "the claim speaks of full N-ary trees");
   }
 
-  bool over_all_executions(const Model&, const checker::InstanceSummary& summary) const override {
-    return summary.min_exploration_time == summary.max_exploration_time;
+  bool over_all_executions(const Model& model, const checker::InstanceSummary& summary) const override {
+    return summary.max_exploration_time - summary.min_exploration_time < time_scale(model, reading_);
   }
-  std::string explain_over_all(const Model&, const checker::InstanceSummary& summary) const override {
+  std::string explain_over_all(const Model& model, const checker::InstanceSummary& summary) const override {
+    if (reading_ == TimeReading::scaled)
+      return fmt::format("exploration times differ by D = {} or more: the least t_c is {}, the largest {}",
+                         model.rules().longest_traversal(), summary.min_exploration_time,
+                         summary.max_exploration_time);
     return fmt::format("exploration times differ between tie-break orders: the least t_c is {}, the largest {}",
                        summary.min_exploration_time, summary.max_exploration_time);
   }
+
+ private:
+  unsigned needs() const { return reading_needs(kTimeAndFaultFree, reading_); }
+  TimeReading reading_;
 };
 
 }  // namespace
 
 const checker::Property& nary_symmetry_property() {
-  static const NarySymmetry property;
+  static const NarySymmetry property(TimeReading::literal);
+  return property;
+}
+
+const checker::Property& nary_symmetry_scaled_property() {
+  static const NarySymmetry property(TimeReading::scaled);
   return property;
 }
 

@@ -20,7 +20,7 @@ constexpr std::string_view kStepAndEnd = "per step and at the end of each execut
 constexpr std::string_view kOverAll = "over all executions of an instance";
 constexpr std::string_view kArithmetic = "per instance, arithmetic of its k and r";
 
-const std::array<Claim, 28> kClaims{{
+const std::array<Claim, 44> kClaims{{
     {"lemma1", "Each edge is used by each robot at most once in either direction.", Scope::graphs, kPerStep,
      &lemma1_property},
     {"lemma2", "All robots finish their exploration at the same time step.", Scope::graphs, kAtEnd,
@@ -106,6 +106,50 @@ const std::array<Claim, 28> kClaims{{
      "Theorem 3 in work form: on a tree with k = 2 robots, sum mu(e_i) <= r (\"the subtree used by both robots "
      "does not branch\"), so the robots do at most 2(e + r) traversals.",
      Scope::trees, kAtEnd, &theorem3_work_property},
+    {"linear-bound-slack",
+     "Section V: \"a linear function of k, r and e that [...] upperbounds it more tightly\": on a tree with k = 2..4, "
+     "t_c <= a e/k + b r + c with the least-slack fit of `mrdfs prove linear-bound` on trees up to 12 edges "
+     "(k = 2: e + r; 3: e + r; 4: 2e/3 + 4r/3).",
+     Scope::trees, kAtEnd, &linear_bound_slack_property},
+    {"linear-bound-lex",
+     "Section V's linear bound, the lexicographically least fit (a, b, c) on trees up to 12 edges: k = 2: e + r; "
+     "3: 2e/3 + 4r/3 + 8/3; 4: e/2 + 3r/2 + 3/2.",
+     Scope::trees, kAtEnd, &linear_bound_lex_property},
+    // The time claims' scaled readings under durations:D (issue 25): the
+    // literal reading is the claim's own id, evaluated under durations:D too.
+    {"lemma2-scaled", "Lemma 2 scaled by D (durations:D): all robots finish within D - 1 time units of each other.",
+     Scope::graphs, kAtEnd, &lemma2_scaled_property},
+    {"theorem1-scaled",
+     "Theorem 1 scaled by D (durations:D): every edge traversed, every robot at the root, t_c <= 2eD.",
+     Scope::graphs, kStepAndEnd, &theorem1_scaled_property},
+    {"remark1-scaled", "Remark 1 scaled by D (durations:D): every vertex visited and t_c <= 2eD.", Scope::graphs,
+     kAtEnd, &remark1_scaled_property},
+    {"lower-bound-scaled", "The lower bound scaled by D (durations:D): t_c >= D max(2e/k, 2r) on trees, D max(e/k, 2r) on graphs.",
+     Scope::graphs, kAtEnd, &lower_bound_scaled_property},
+    {"lemma4-scaled", "Lemma 4 scaled by D (durations:D), as an upper bound: k t_c <= D (2e + 2 sum mu(e_i)).",
+     Scope::trees, kAtEnd, &lemma4_scaled_property},
+    {"theorem2-scaled", "Theorem 2 scaled by D (durations:D): t_c <= D min(2e, 2e/k + (2/k) C(k+r, k-1)).",
+     Scope::trees, kAtEnd, &theorem2_scaled_property},
+    {"theorem2-strict-scaled",
+     "Theorem 2's strict form scaled by D (durations:D): t_c < D (2e/k + (1 + k/r)^(k-1) (2/k!) r^(k-1)).",
+     Scope::trees, kAtEnd, &theorem2_strict_scaled_property},
+    {"theorem2-abstract-scaled", "The abstract's bound scaled by D (durations:D): r > k, t_c <= D (2e/k + 2 r^(k-1)).",
+     Scope::trees, kAtEnd, &theorem2_abstract_scaled_property},
+    {"theorem3-scaled", "Theorem 3 scaled by D (durations:D): k = 2, t_c <= D (e + r).", Scope::trees, kAtEnd,
+     &theorem3_scaled_property},
+    {"theorem3-competitive-scaled",
+     "Theorem 3's ratio scaled by D (durations:D): k = 2, max t_c <= D 3/2 OPT_2 (OPT with unit traversals).",
+     Scope::trees, kOverAll, &theorem3_competitive_scaled_property},
+    {"remark3-scaled", "Remark 3's check scaled by D (durations:D): min t_c >= D OPT_k.", Scope::trees, kOverAll,
+     &remark3_scaled_property},
+    {"nary-symmetry-scaled",
+     "Section V's symmetry scaled by D (durations:D): on a full N-ary tree the exploration times of all tie-break "
+     "orders differ by less than D.",
+     Scope::trees, kOverAll, &nary_symmetry_scaled_property},
+    {"linear-bound-slack-scaled", "Section V's least-slack linear bound scaled by D (durations:D).", Scope::trees,
+     kAtEnd, &linear_bound_slack_scaled_property},
+    {"linear-bound-lex-scaled", "Section V's lexicographically least linear bound scaled by D (durations:D).",
+     Scope::trees, kAtEnd, &linear_bound_lex_scaled_property},
 }};
 
 }  // namespace

@@ -6,6 +6,8 @@
 // it takes 2e steps; every execution of MR-DFS must (a) visit every vertex
 // (some robot has been there) and (b) take t_c <= 2e.
 // Holds: every execution satisfies (a) and (b).
+// The scaled reading (issue 25, id remark1-scaled): under durations:D single-
+// robot DFS takes up to 2eD, and (b) is t_c <= 2eD.
 #include <fmt/format.h>
 
 #include "claims.hpp"
@@ -15,10 +17,11 @@ namespace {
 
 class Remark1 final : public checker::Property {
  public:
-  std::string_view id() const override { return "remark1"; }
-  bool applies(const Model& model) const override { return within(model, kTimeAndFaultFree); }
+  explicit Remark1(TimeReading reading) : reading_(reading) {}
+  std::string_view id() const override { return reading_ == TimeReading::scaled ? "remark1-scaled" : "remark1"; }
+  bool applies(const Model& model) const override { return within(model, reading_needs(kTimeAndFaultFree, reading_)); }
   std::string not_applicable_reason(const Model& model) const override {
-    return not_applicable(model, kTimeAndFaultFree, "outside the claim's scope");
+    return not_applicable(model, reading_needs(kTimeAndFaultFree, reading_), "outside the claim's scope");
   }
 
   bool at_end(const Model& model, const std::uint8_t* world, checker::ConstMonitor) const override {
@@ -29,7 +32,9 @@ class Remark1 final : public checker::Property {
   }
 
  private:
-  static std::string problem(const Model& model, const std::uint8_t* world) {
+  TimeReading reading_;
+
+  std::string problem(const Model& model, const std::uint8_t* world) const {
     const WorldLayout& L = model.layout();
     std::string out;
     for (Vertex v = 0; v < model.graph().vertex_count(); ++v) {
@@ -37,10 +42,10 @@ class Remark1 final : public checker::Property {
       for (std::size_t i = 0; i < model.robots() && !visited; ++i) visited = L.entrance(world, i, v) != kNotVisited;
       if (!visited) out += fmt::format("{}vertex {} is never visited", out.empty() ? "" : "; ", v);
     }
-    const std::uint64_t dfs_time = 2 * model.graph().edge_count();
+    const std::uint64_t dfs_time = 2 * model.graph().edge_count() * time_scale(model, reading_);
     if (model.exploration_time(world) > dfs_time)
-      out += fmt::format("{}t_c = {} is worse than single-robot DFS, 2e = {}", out.empty() ? "" : "; ",
-                         model.exploration_time(world), dfs_time);
+      out += fmt::format("{}t_c = {} is worse than single-robot DFS, {}2e = {}", out.empty() ? "" : "; ",
+                         model.exploration_time(world), scale_words(model, reading_), dfs_time);
     return out;
   }
 };
@@ -48,7 +53,12 @@ class Remark1 final : public checker::Property {
 }  // namespace
 
 const checker::Property& remark1_property() {
-  static const Remark1 property;
+  static const Remark1 property(TimeReading::literal);
+  return property;
+}
+
+const checker::Property& remark1_scaled_property() {
+  static const Remark1 property(TimeReading::scaled);
   return property;
 }
 

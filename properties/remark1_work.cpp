@@ -40,7 +40,7 @@ class Remark1Work final : public checker::Property {
     if (L.phase(before) != Phase::running) return true;
     bool holds = true;
     for (std::size_t i = 0; i < model.robots(); ++i)
-      if (L.status(before, i) == RobotStatus::active && joint_move[i] != kCrashed)
+      if (L.status(before, i) == RobotStatus::active && completes_traversal(joint_move[i]))
         holds = work(model, i, monitor) && holds;
     return holds;
   }

@@ -39,7 +39,7 @@ bool Success::step(const Model& model, const std::uint8_t* before, std::span<con
   const WorldLayout& L = model.layout();
   if (L.phase(before) != Phase::running) return true;
   for (std::size_t i = 0; i < model.robots(); ++i)
-    if (L.status(before, i) == RobotStatus::active && joint_move[i] != kCrashed) traversed(model, before, i, monitor);
+    if (L.status(before, i) == RobotStatus::active && completes_traversal(joint_move[i])) traversed(model, before, i, monitor);
   return true;
 }
 

@@ -14,6 +14,9 @@
 // any does: a robot whose port is least used now goes first); under
 // `interleaved` each robot arrives and chooses in turn, in some order. The
 // events must end in the asynchronous world of the world after the step.
+// Under durations:D a robot still on its way (kTravelling) has no event in
+// the step, and the time travelled is clock too: so every durations:D
+// execution must be an asynchronous one as well.
 // Holds: every step of every synchronous execution passes.
 #include <fmt/format.h>
 
@@ -35,6 +38,7 @@ const Model& async_twin(const Model& model) {
   Rules rules = model.rules();
   rules.async = true;
   rules.interleaved = false;
+  rules.durations = 0;
   if (!twin || twin->robots() != model.robots() || !(twin->rules() == rules) || !(twin->graph() == model.graph())) {
     twin = std::make_unique<Model>(model.graph(), model.robots(), rules);
   }
@@ -53,7 +57,10 @@ void unclocked(const Model& sync, const Model& async, const std::uint8_t* w, std
   L.set_time(out, 0);
   L.set_erasures(out, 0);
   L.set_just_erased(out, false);
-  for (std::size_t i = 0; i < L.robots; ++i) L.set_finish_time(out, i, 0);
+  for (std::size_t i = 0; i < L.robots; ++i) {
+    L.set_finish_time(out, i, 0);
+    L.set_travelled(out, i, 0);
+  }
 }
 
 // Tries to order the choices (each robot arriving first under interleaved) so
@@ -107,7 +114,7 @@ std::string replay(const Model& sync, const std::uint8_t* before, std::span<cons
         crash_robot(async, w.data(), static_cast<RobotId>(i));
       }
     for (std::size_t i = 0; i < L.robots; ++i) {
-      if (L.status(w.data(), i) != RobotStatus::active) continue;
+      if (L.status(w.data(), i) != RobotStatus::active || joint_move[i] == kTravelling) continue;
       if (sync.rules().interleaved) {
         pending.push_back(static_cast<RobotId>(i));
       } else if (arrive_event(async, w.data(), static_cast<RobotId>(i)) != Arrival::bounce) {
@@ -127,8 +134,10 @@ std::string replay(const Model& sync, const std::uint8_t* before, std::span<cons
 std::string move_text(std::span<const Port> joint_move) {
   std::string out;
   for (Port p : joint_move)
-    out += (out.empty() ? "" : ",") + (p == kNoPort ? std::string("-") : p == kCrashed ? std::string("crash")
-                                                                                       : std::to_string(p));
+    out += (out.empty() ? "" : ",") + (p == kNoPort      ? std::string("-")
+                                       : p == kCrashed   ? std::string("crash")
+                                       : p == kTravelling ? std::string("travel")
+                                                          : std::to_string(p));
   return "(" + out + ")";
 }
 

@@ -7,6 +7,8 @@
 // yet", cleared when a robot traverses it: joined over the histories that
 // reach a state (bitwise or) a bit says "some history has not traversed it".
 // Holds: every execution satisfies (a), (b) and (c).
+// The scaled reading (issue 25, id theorem1-scaled): under durations:D,
+// (c) is t_c <= 2eD; (a) and (b) are unchanged.
 #include <fmt/format.h>
 
 #include <cstring>
@@ -18,10 +20,11 @@ namespace {
 
 class Theorem1 final : public checker::Property {
  public:
-  std::string_view id() const override { return "theorem1"; }
-  bool applies(const Model& model) const override { return within(model, kTimeAndFaultFree); }
+  explicit Theorem1(TimeReading reading) : reading_(reading) {}
+  std::string_view id() const override { return reading_ == TimeReading::scaled ? "theorem1-scaled" : "theorem1"; }
+  bool applies(const Model& model) const override { return within(model, reading_needs(kTimeAndFaultFree, reading_)); }
   std::string not_applicable_reason(const Model& model) const override {
-    return not_applicable(model, kTimeAndFaultFree, "outside the claim's scope");
+    return not_applicable(model, reading_needs(kTimeAndFaultFree, reading_), "outside the claim's scope");
   }
   bool observes_steps() const override { return true; }
   std::size_t shared_monitor_bytes(const Model& model) const override {
@@ -38,7 +41,7 @@ class Theorem1 final : public checker::Property {
     const WorldLayout& L = model.layout();
     if (L.phase(before) != Phase::running) return true;
     for (std::size_t i = 0; i < model.robots(); ++i) {
-      if (L.status(before, i) != RobotStatus::active || joint_move[i] == kCrashed) continue;
+      if (L.status(before, i) != RobotStatus::active || !completes_traversal(joint_move[i])) continue;
       EdgeId edge = model.graph().target(L.vertex(before, i), L.next_port(before, i)).edge;
       monitor.shared[edge / 8] = static_cast<std::uint8_t>(monitor.shared[edge / 8] & ~(1u << (edge % 8)));
     }
@@ -65,8 +68,10 @@ class Theorem1 final : public checker::Property {
   }
 
  private:
+  TimeReading reading_;
+
   // Returns what is wrong with the final world, or "" if nothing.
-  static std::string problem(const Model& model, const std::uint8_t* world, checker::ConstMonitor monitor) {
+  std::string problem(const Model& model, const std::uint8_t* world, checker::ConstMonitor monitor) const {
     const WorldLayout& L = model.layout();
     const Graph& g = model.graph();
     std::string out;
@@ -77,9 +82,10 @@ class Theorem1 final : public checker::Property {
     for (std::size_t i = 0; i < model.robots(); ++i)
       if (L.vertex(world, i) != g.root())
         out += fmt::format("{}robot {} ends at {}, not at the root", out.empty() ? "" : "; ", i, L.vertex(world, i));
-    if (model.exploration_time(world) > 2 * g.edge_count())
-      out += fmt::format("{}t_c = {} > 2e = {}", out.empty() ? "" : "; ", model.exploration_time(world),
-                         2 * g.edge_count());
+    const std::uint64_t bound = 2 * g.edge_count() * time_scale(model, reading_);
+    if (model.exploration_time(world) > bound)
+      out += fmt::format("{}t_c = {} > {}2e = {}", out.empty() ? "" : "; ", model.exploration_time(world),
+                         scale_words(model, reading_), bound);
     return out;
   }
 };
@@ -87,7 +93,12 @@ class Theorem1 final : public checker::Property {
 }  // namespace
 
 const checker::Property& theorem1_property() {
-  static const Theorem1 property;
+  static const Theorem1 property(TimeReading::literal);
+  return property;
+}
+
+const checker::Property& theorem1_scaled_property() {
+  static const Theorem1 property(TimeReading::scaled);
   return property;
 }
 

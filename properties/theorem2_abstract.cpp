@@ -4,6 +4,8 @@
 // every execution has t_c <= 2e/k + 2 r^(k-1) (exact rationals;
 // mrdfs::theorem2_abstract_bound). Not applicable where r <= k.
 // Holds: no execution exceeds the bound.
+// The scaled reading (issue 25; claims.hpp, TimeReading), id "-scaled":
+// under durations:D, t_c against D times the bound.
 #include "claims.hpp"
 #include "upper_bound_claim.hpp"
 
@@ -19,6 +21,11 @@ std::optional<Rational> bound_of(const Model& model) {
 
 const checker::Property& theorem2_abstract_property() {
   static const UpperBoundClaim property("theorem2-abstract", &bound_of, false, "2e/k + 2r^(k-1) =");
+  return property;
+}
+
+const checker::Property& theorem2_abstract_scaled_property() {
+  static const UpperBoundClaim property("theorem2-abstract-scaled", &bound_of, false, "2e/k + 2r^(k-1) =", TimeReading::scaled);
   return property;
 }
 

@@ -9,6 +9,8 @@
 // strict bound is not implied by Theorem 2 there; the executions may still
 // meet it, and this claim checks whether they do.
 // Holds: no execution reaches the bound.
+// The scaled reading (issue 25; claims.hpp, TimeReading), id "-scaled":
+// under durations:D, t_c against D times the bound.
 #include "claims.hpp"
 #include "upper_bound_claim.hpp"
 
@@ -25,6 +27,12 @@ std::optional<Rational> bound_of(const Model& model) {
 const checker::Property& theorem2_strict_property() {
   static const UpperBoundClaim property("theorem2-strict", &bound_of, true,
                                         "2e/k + (1+k/r)^(k-1) (2/k!) r^(k-1) =");
+  return property;
+}
+
+const checker::Property& theorem2_strict_scaled_property() {
+  static const UpperBoundClaim property("theorem2-strict-scaled", &bound_of, true,
+                                        "2e/k + (1+k/r)^(k-1) (2/k!) r^(k-1) =", TimeReading::scaled);
   return property;
 }
 

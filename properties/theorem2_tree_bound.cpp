@@ -8,6 +8,8 @@
 // "at most" is checked.)
 // Holds: no execution exceeds the bound. Not applicable if C(k+r, k-1)
 // overflows 64 bits (never for the instances the checker can search).
+// The scaled reading (issue 25; claims.hpp, TimeReading), id "-scaled":
+// under durations:D, t_c against D times the bound.
 #include "claims.hpp"
 #include "upper_bound_claim.hpp"
 
@@ -23,6 +25,11 @@ std::optional<Rational> bound_of(const Model& model) {
 
 const checker::Property& theorem2_property() {
   static const UpperBoundClaim property("theorem2", &bound_of, false, "Theorem 2's bound");
+  return property;
+}
+
+const checker::Property& theorem2_scaled_property() {
+  static const UpperBoundClaim property("theorem2-scaled", &bound_of, false, "Theorem 2's bound", TimeReading::scaled);
   return property;
 }
 

@@ -5,6 +5,8 @@
 // (mrdfs::theorem3_bound). The theorem's competitive half is the claim
 // theorem3-competitive (theorem3_competitive.cpp).
 // Holds: no execution exceeds e + r. Not applicable for k != 2 or a non-tree.
+// The scaled reading (issue 25; claims.hpp, TimeReading), id "-scaled":
+// under durations:D, t_c against D times the bound.
 #include "claims.hpp"
 #include "upper_bound_claim.hpp"
 
@@ -20,6 +22,11 @@ std::optional<Rational> bound_of(const Model& model) {
 
 const checker::Property& theorem3_property() {
   static const UpperBoundClaim property("theorem3", &bound_of, false, "e + r =");
+  return property;
+}
+
+const checker::Property& theorem3_scaled_property() {
+  static const UpperBoundClaim property("theorem3-scaled", &bound_of, false, "e + r =", TimeReading::scaled);
   return property;
 }
 

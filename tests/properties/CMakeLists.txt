@@ -1,5 +1,5 @@
 mrdfs_test(properties_claims_tests LABEL unit
-  SOURCES claims_test.cpp mutants_test.cpp remark2_test.cpp
+  SOURCES claims_test.cpp mutants_test.cpp remark2_test.cpp durations_claims_test.cpp
   LIBS mrdfs::properties mrdfs::checker mrdfs::model)
 # The tests build claims from the private shapes of properties/ (broken counterparts).
 target_include_directories(properties_claims_tests PRIVATE ${PROJECT_SOURCE_DIR}/properties)

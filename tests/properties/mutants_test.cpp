@@ -75,6 +75,39 @@ TEST(MutantsOfTheNewReadings, EachClaimHoldsCanonicallyAndFailsUnderItsFault) {
       // Issue 25. Two robots that prefer the most-used edge do not distribute
       // over the root's two leaves.
       {"remark2", "canonical", "cherry", cherry(), 2, "most-used", "have taken its two outgoing edges 2 and 0 times"},
+      // Section V's linear bounds (e + r for k = 2): both robots walk both leaves.
+      {"linear-bound-slack", "canonical", "cherry", cherry(), 2, "most-used", "t_c = 4 > the least-slack linear bound"},
+      {"linear-bound-lex", "canonical", "cherry", cherry(), 2, "most-used",
+       "t_c = 4 > the lexicographically least linear bound"},
+      // The scaled time claims under durations:D: a traversal of D + 1 time
+      // units (durations-overrun) exceeds D times the bound where it is tight
+      // (a path), and under durations:1, where the scaled claim is the
+      // literal one, it desynchronises robots that the clock kept together.
+      {"theorem1-scaled", "durations:2", "single edge", test::path(1), 1, "durations-overrun", "> 2 * 2e = 4"},
+      {"remark1-scaled", "durations:2", "single edge", test::path(1), 1, "durations-overrun",
+       "worse than single-robot DFS, 2 * 2e = 4"},
+      {"theorem2-scaled", "durations:2", "single edge", test::path(1), 1, "durations-overrun",
+       "> 2 * Theorem 2's bound"},
+      {"theorem2-strict-scaled", "durations:2", "path of 3 edges", test::path(3), 1, "durations-overrun",
+       "t_c = 16 >= 2 * 2e/k"},
+      {"theorem2-abstract-scaled", "durations:2", "path of 3 edges", test::path(3), 1, "durations-overrun",
+       "t_c = 17 > 2 * 2e/k + 2r^(k-1)"},
+      {"theorem3-scaled", "durations:2", "single edge", test::path(1), 2, "durations-overrun", "t_c = 5 > 2 * e + r"},
+      {"theorem3-competitive-scaled", "durations:1", "single edge", test::path(1), 2, "durations-overrun",
+       "the largest t_c = 4 > 1 * 3/2 OPT_2"},
+      {"lemma2-scaled", "durations:1", "cherry", cherry(), 2, "durations-overrun", "not less than D = 1"},
+      {"lemma4-scaled", "durations:1", "single edge", test::path(1), 1, "durations-overrun",
+       "> 1 * (2e + 2 sum mu)"},
+      {"nary-symmetry-scaled", "durations:1", "cherry", cherry(), 2, "durations-overrun", "differ by D = 1 or more"},
+      {"linear-bound-slack-scaled", "durations:1", "cherry", cherry(), 2, "durations-overrun",
+       "> 1 * the least-slack linear bound"},
+      {"linear-bound-lex-scaled", "durations:1", "cherry", cherry(), 2, "durations-overrun",
+       "> 1 * the lexicographically least linear bound"},
+      // The lower bounds: a robot that terminates at the leaf is back "home" too early.
+      {"lower-bound-scaled", "durations:1", "path of 2 edges", test::path(2), 1, "terminate-anywhere",
+       "t_c = 2 < 1 * lower bound = 4/1"},
+      {"remark3-scaled", "durations:1", "path of 2 edges", test::path(2), 1, "terminate-anywhere",
+       "before 1 * the offline optimum OPT_1 = 4"},
   };
   for (const Row& row : rows) {
     const std::string at = std::string(row.claim) + " under " + row.reading + " on the " + row.instance +
