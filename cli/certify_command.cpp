@@ -122,6 +122,10 @@ int run_live(const CertifyOptions& o) {
     throw InputError("--variant " + o.variant + ": live certification does not take erase-finished (its runs need "
                      "not end, so a run could not be told from an implementation that never stops); certify its "
                      "traces instead");
+  if (rules.durations > 0)
+    throw InputError("--variant " + o.variant + ": live certification does not take durations:D (the protocol "
+                     "asks robots for decisions, and a traversal's duration is no robot's decision); certify its "
+                     "traces instead (trace format v2 records each traversal's duration)");
   generators::InstanceSource source = generators::InstanceSource::parse(o.traces);
   const std::vector<const checker::Property*> claims = properties::properties_of(properties::parse_claims(o.claims));
   std::unique_ptr<SubprocessImplementation> started;

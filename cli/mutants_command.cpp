@@ -38,7 +38,8 @@ namespace {
 struct MutantsOptions {
   std::vector<std::string> specs{"trees:e=1..4", "graphs:n=2..3"};
   std::string robots = "1..3";
-  std::string variants = "canonical,async,crash:1,async+crash:1,erase-finished:1,async+erase-finished:inf";
+  std::string variants =
+      "canonical,async,crash:1,async+crash:1,erase-finished:1,async+erase-finished:inf,durations:1,durations:2";
   std::uint64_t max_states = 200000;
   std::string json_out;
 };
@@ -51,10 +52,7 @@ Trace policy_trace(const Model& model, Policy& policy) {
   run_policy(model, policy, 8 * model.graph().edge_count() + 16, world,
              [&](const StepRecord& record, const std::uint8_t* w) {
                TraceStep step{record.time, {}, std::nullopt};
-               for (std::size_t i = 0; i < model.robots(); ++i)
-                 step.moves.push_back(model.layout().status(w, i) == RobotStatus::active
-                                          ? model.layout().next_port(w, i)
-                                          : kNoPort);
+               for (Port p : joint_move_of(model, record, w)) step.moves.push_back(p == kCrashed ? kNoPort : p);
                trace.steps.push_back(std::move(step));
              });
   return trace;

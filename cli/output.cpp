@@ -65,6 +65,10 @@ void print_step_table_row(std::ostream& out, const Model& model, const StepRecor
     std::string cell;
     if (L.status(w, i) == RobotStatus::terminated) {
       cell = L.finish_time(w, i) == record.time ? fmt::format("{} done", v) : "-";
+    } else if (i < record.arrival_port.size() && record.arrival_port[i] == kTravelling) {
+      // durations:D: still on its way through its edge.
+      cell = fmt::format("{}~{} p{} {}", v, g.target(v, L.next_port(w, i)).neighbour, L.next_port(w, i),
+                         L.travelled(w, i));
     } else {
       Port p = L.next_port(w, i);
       char kind = 'e';

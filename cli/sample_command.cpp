@@ -70,13 +70,14 @@ void write_counterexample(const std::string& path, const checker::FoundCounterex
   write_trace_header(file.stream(), header);
   World world = model.genesis();
   StepRecord record;
-  for (const std::vector<Port>& expected : found.counterexample.joint_moves) {
+  // durations:D: each traversal's duration, on the line where it begins.
+  const std::vector<std::vector<std::uint8_t>> durations = traversal_durations(found.counterexample.joint_moves);
+  for (std::size_t t = 0; t < found.counterexample.joint_moves.size(); ++t) {
     policy_step(model, world.data(), *policy, record);
-    TraceStep step{record.time, {}, record.choices};
-    for (std::size_t i = 0; i < model.robots(); ++i)
-      step.moves.push_back(L.status(world.data(), i) == RobotStatus::active ? L.next_port(world.data(), i)
-                                                                             : kNoPort);
-    MRDFS_INVARIANT(step.moves == expected, "a sampled run drawn again from its seed took another joint move");
+    TraceStep step{record.time, joint_move_of(model, record, world.data()), record.choices};
+    if (found.rules.durations != 0) step.durations = durations[t];
+    MRDFS_INVARIANT(step.moves == found.counterexample.joint_moves[t],
+                    "a sampled run drawn again from its seed took another joint move");
     write_trace_step(file.stream(), step);
   }
   if (model.is_final(world.data())) {

@@ -111,6 +111,14 @@ int run_simulate(const SimulateOptions& o) {
   World world;
   std::vector<std::uint64_t> work(model.robots(), 0);
   std::size_t steps_written = 0;
+  // durations:D: a step line records the duration of each traversal it
+  // begins, known only when the traversal ends, so the lines wait until the
+  // run is over (each with the fault lines before it).
+  struct PendingLine {
+    std::vector<Event> faults;
+    TraceStep step;
+  };
+  std::vector<PendingLine> pending;
   RunSummary summary = run_policy(model, *policy, max_steps, world, [&](const StepRecord& record,
                                                                         const std::uint8_t* w) {
     if (table) {
@@ -122,15 +130,12 @@ int run_simulate(const SimulateOptions& o) {
       if (record.moved[i] != kNoPort) ++work[i];
     if (trace) {
       // The faults made before this step come first (trace format v2).
-      for (RobotId r : record.crashed) write_trace_event(trace->stream(), Event{EventKind::crash, r, kNoPort, 0});
-      if (record.erased_slot != kNoSlot)
-        write_trace_event(trace->stream(), erasure_of_slot(model.graph(), record.erased_slot));
-      TraceStep step{static_cast<std::uint32_t>(steps_written++), {}, record.choices};
-      for (std::size_t i = 0; i < model.robots(); ++i)
-        step.moves.push_back(model.layout().status(w, i) == RobotStatus::active
-                                 ? model.layout().next_port(w, i)
-                                 : kNoPort);
-      write_trace_step(trace->stream(), step);
+      PendingLine line;
+      for (RobotId r : record.crashed) line.faults.push_back(Event{EventKind::crash, r, kNoPort, 0});
+      if (record.erased_slot != kNoSlot) line.faults.push_back(erasure_of_slot(model.graph(), record.erased_slot));
+      line.step = TraceStep{static_cast<std::uint32_t>(steps_written++), {}, record.choices};
+      for (Port p : joint_move_of(model, record, w)) line.step.moves.push_back(p == kCrashed ? kNoPort : p);
+      pending.push_back(std::move(line));
     }
     if (!o.dot_dir.empty()) {
       std::string path = fmt::format("{}/step-{:05}.dot", o.dot_dir, record.time);
@@ -140,6 +145,14 @@ int run_simulate(const SimulateOptions& o) {
     }
   }, faults && o.policy == "random" ? &fault_rng : nullptr);
   if (trace) {
+    std::vector<std::vector<Port>> moves;
+    for (const PendingLine& line : pending) moves.push_back(line.step.moves);
+    const std::vector<std::vector<std::uint8_t>> durations = traversal_durations(moves);
+    for (std::size_t t = 0; t < pending.size(); ++t) {
+      for (const Event& e : pending[t].faults) write_trace_event(trace->stream(), e);
+      if (rules.durations != 0) pending[t].step.durations = durations[t];
+      write_trace_step(trace->stream(), pending[t].step);
+    }
     if (summary.complete && rules.timed())
       write_trace_end(trace->stream(), summary.exploration_time, summary.finish_times);
     else if (summary.complete)
@@ -166,7 +179,9 @@ void register_simulate(CLI::App& app) {
       "The step table shows, for each time t, every robot's vertex and the move it makes\n"
       "(v>w pP k: from v to w through port P; k = e explore, r retreat by the original\n"
       "entrance edge, b bounce; 'done' = terminates now) and the finished marks made at t\n"
-      "(v:v-w = edge v-w finished at v). The summary gives e, r, k, t_c, each robot's\n"
+      "(v:v-w = edge v-w finished at v; under durations:D, v~w pP n: on its way from v to w,\n"
+      "n time units done, --policy random drawing each traversal's duration uniformly from\n"
+      "1..D and first taking 1). The summary gives e, r, k, t_c, each robot's\n"
       "finishing time, each edge's multiplicity and the paper's bounds for the instance.\n"
       "Exit status: 0 the run finished, 2 bad input, 3 the step limit was hit.");
   cmd->add_option("--graph", o->graph_file, "Graph file: Graphviz DOT (.dot, .gv) or edge list")

@@ -144,7 +144,7 @@ void run_verify(const VerifyOptions& o) {
     if (options.shard_count == 0 || options.shard_index >= options.shard_count)
       throw InputError("--shard " + o.shard + ": expected i/N with 0 <= i < N");
   }
-  if (o.tightness) options.tightness = properties::tightness_measures();
+  if (o.tightness) options.tightness = properties::tightness_measures(options.variants);
   if (!o.counterexamples_dir.empty()) make_directory(o.counterexamples_dir);
   std::optional<std::map<checker::RowKey, checker::Row>> baseline;
   if (!o.baseline.empty()) baseline = read_baseline(o.baseline);

@@ -31,3 +31,8 @@ add_test(NAME cli.certify
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli.certify PROPERTIES LABELS unit
                      ENVIRONMENT "MRDFS=$<TARGET_FILE:mrdfs>;MRDFS_SOURCE=${PROJECT_SOURCE_DIR}")
+# Issue 25: durations:D, Remark 2 and Section V's linear bound, end to end.
+add_test(NAME cli.findings_beyond
+         COMMAND ${Python3_EXECUTABLE} -m unittest -v findings_beyond_test
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli.findings_beyond PROPERTIES LABELS unit ENVIRONMENT "MRDFS=$<TARGET_FILE:mrdfs>")
