@@ -151,13 +151,18 @@ nlohmann::json fit_json(const proofs::LinearFit& fit, const std::vector<properti
     j["b"] = proofs::fraction_text(fit.bound->b);
     j["c"] = proofs::fraction_text(fit.bound->c);
     j["total_slack"] = proofs::fraction_text(fit.total_slack);
+    // The first kTightListed tight trees with their executions, and how many there are.
+    constexpr std::size_t kTightListed = 20;
+    j["tight_count"] = fit.tight.size();
     nlohmann::json tight = nlohmann::json::array();
-    for (std::size_t i : fit.tight)
+    for (std::size_t n = 0; n < fit.tight.size() && n < kTightListed; ++n) {
+      const std::size_t i = fit.tight[n];
       tight.push_back({{"instance", raw[i].instance},
                        {"edges", raw[i].edges},
                        {"radius", raw[i].radius},
                        {"time", raw[i].time},
                        {"joint_moves", checker::joint_moves_json(raw[i].execution)}});
+    }
     j["tight"] = tight;
   }
   return j;

@@ -5,6 +5,7 @@ add_library(mrdfs_findings
   src/reports.cpp
   src/counterexample.cpp
   src/page.cpp
+  src/beyond.cpp
 )
 add_library(mrdfs::findings ALIAS mrdfs_findings)
 target_include_directories(mrdfs_findings PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -71,6 +71,11 @@ ReplayedCounterexample replay_counterexample(const nlohmann::json& cx, const std
     if (!moves[t].is_array() || moves[t].size() != out.model.robots())
       throw InputError(fmt::format("{}: joint move {} is not a list of {} ports", source, t, out.model.robots()));
     for (const nlohmann::json& p : moves[t]) {
+      // The marks of the readings beyond the synchronous model (report-format.md).
+      if (p == "travel" || p == "crash") {
+        step.moves.push_back(p == "travel" ? kTravelling : kCrashed);
+        continue;
+      }
       const std::size_t port = p.is_null() ? kNoPort : natural(p, source + ": a port");
       if (!p.is_null() && port >= kMaxDegree)
         throw InputError(fmt::format("{}: joint move {}: port {} is not below {}", source, t, port, kMaxDegree));

@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "beyond.hpp"
 #include "mrdfs/findings/counterexample.hpp"
 
 namespace mrdfs::findings {
@@ -239,6 +240,8 @@ std::string findings_page(const Reports& reports, const PageLinks& links) {
   write_verdicts(page, reports.verify, links);
   if (reports.variants) write_variants(page, *reports.variants);
   write_tightness(page, reports.verify);
+  if (reports.durations) write_durations(page, *reports.durations, links.durations_html);
+  write_linear_bounds(page, reports.linear_bounds);
   if (reports.proofs) write_proofs(page, *reports.proofs);
   return page.str();
 }

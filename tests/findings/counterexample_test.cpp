@@ -62,7 +62,34 @@ TEST(Counterexample, EveryCommittedFindingReplaysToItsTime) {
       EXPECT_EQ(x.model.layout().finish_time(x.worlds.back().data(), 1), 12u);
     }
   }
-  EXPECT_EQ(replayed, 3u);  // lemma2, lemma3-statement, nary-symmetry
+  EXPECT_EQ(replayed, 4u);  // lemma2, lemma3-statement, remark2, nary-symmetry
+}
+
+TEST(Counterexample, DurationsCounterexamplesReplayWithTheirTravelMarks) {
+  // docs/findings/durations.json: under durations:D a robot on its way has
+  // "travel" in the joint move; every counterexample replays to its time.
+  const Report r = test::read_report(test::docs("findings/durations.json"));
+  std::size_t replayed = 0;
+  for (const nlohmann::json& c : r.json["claims"]) {
+    const nlohmann::json& cx = c["smallest_counterexample"];
+    if (cx.is_null()) continue;
+    const ReplayedCounterexample x = replay_counterexample(cx, c["id"]);
+    EXPECT_EQ(x.model.layout().time(x.worlds.back().data()), cx["time"].get<std::uint32_t>()) << c["id"];
+    ++replayed;
+  }
+  EXPECT_EQ(replayed, 23u);
+  // theorem3-scaled on the root with two leaves, k = 2, durations:2: t_c = 7.
+  const nlohmann::json cx = nlohmann::json::parse(R"({"instance": "trees:e=2,index=1", "family": "trees", "size": 2,
+    "robots": 2, "variant": "durations:2", "time": 7,
+    "joint_moves": [[0, 1], ["travel", 0], [0, "travel"], ["travel", 0], [null, "travel"], [null, 0],
+                    [null, "travel"], [null, null]]})");
+  const ReplayedCounterexample x = replay_counterexample(cx, "theorem3-scaled");
+  EXPECT_EQ(x.model.layout().time(x.worlds.back().data()), 7u);
+  EXPECT_EQ(x.model.layout().finish_time(x.worlds.back().data(), 0), 4u);
+  // Without the reading, "travel" is named as the error.
+  nlohmann::json sync = cx;
+  sync["variant"] = "canonical";
+  EXPECT_THROW(replay_counterexample(sync, "theorem3-scaled"), InputError);
 }
 
 TEST(Counterexample, TheDrawingIsTheLastWorldTitledWithTheClaim) {

@@ -12,12 +12,17 @@ namespace {
 Reports committed() {
   return Reports{test::read_report(test::docs("findings/verify.json")),
                  test::read_report(test::docs("findings/variants.json")),
-                 test::read_report(test::docs("findings/prove.json"))};
+                 test::read_report(test::docs("findings/prove.json")),
+                 test::read_report(test::docs("findings/durations.json")),
+                 {test::read_report(test::docs("findings/linear-bound-k2.json")),
+                  test::read_report(test::docs("findings/linear-bound-k3.json")),
+                  test::read_report(test::docs("findings/linear-bound-k4.json"))}};
 }
 
 TEST(Page, DocsFindingsIsWhatTheCommittedReportsGive) {
   // As scripts/findings writes it: drawings in findings/, the HTML version beside the page.
-  const std::string page = findings_page(committed(), PageLinks{true, "findings", "findings.html"});
+  const std::string page =
+      findings_page(committed(), PageLinks{true, "findings", "findings.html", "findings-durations.html"});
   EXPECT_EQ(page, test::read_text(test::docs("findings.md"))) << "docs/findings.md is stale: run scripts/findings";
 }
 
@@ -31,22 +36,65 @@ TEST(Page, LinksAppearOnlyWhenAsked) {
 }
 
 TEST(Page, SectionsFollowTheReports) {
-  Reports only_verify{committed().verify, {}, {}};
+  Reports only_verify{committed().verify, {}, {}, {}, {}};
   const std::string page = findings_page(only_verify, PageLinks{});
   EXPECT_NE(page.find("## Verdicts, claim by claim"), std::string::npos);
   EXPECT_NE(page.find("### `lemma2`"), std::string::npos);
   EXPECT_NE(page.find("## Tightness"), std::string::npos);
   EXPECT_EQ(page.find("## Under the rule variants"), std::string::npos);
   EXPECT_EQ(page.find("## Z3 proofs"), std::string::npos);
-  const std::string variants = findings_page(Reports{committed().verify, test::two_variant_report(), {}}, PageLinks{});
+  EXPECT_EQ(page.find("## Time under durations:D"), std::string::npos);
+  EXPECT_EQ(page.find("## Section V's linear bound"), std::string::npos);
+  const std::string variants =
+      findings_page(Reports{committed().verify, test::two_variant_report(), {}, {}, {}}, PageLinks{});
   EXPECT_NE(variants.find("| `lemma1` | holds | **fails** (2) |"), std::string::npos) << variants;
 }
 
 TEST(Page, DrawingsAreOnePerRefutedClaim) {
   const std::vector<Drawing> drawings = counterexample_drawings(committed().verify);
-  ASSERT_EQ(drawings.size(), 3u);
+  ASSERT_EQ(drawings.size(), 4u);
   EXPECT_EQ(drawings[0].claim, "lemma2");
+  EXPECT_EQ(drawings[2].claim, "remark2");
+  EXPECT_EQ(drawings[2].dot, test::read_text(test::docs("findings/remark2.dot")));
   EXPECT_EQ(drawings[0].dot, test::read_text(test::docs("findings/lemma2.dot")));
+}
+
+TEST(Page, DurationsSectionGivesTheScaledReadingsAndTheWorstRatioPerRow) {
+  const std::string page = findings_page(committed(), PageLinks{});
+  ASSERT_NE(page.find("## Time under durations:D"), std::string::npos);
+  // The cherry (the root with two leaves), k = 2: 2 time units synchronously,
+  // 7 under durations:2, more than D (e + r) = 6.
+  EXPECT_NE(page.find("| `theorem3-scaled` | **fails** (20) | **fails** (20) | `trees:e=2,index=1`, k = 2, durations:2, "
+                      "t = 7: t_c = 7 > 2 * e + r = 6/1 = 6.000 |"),
+            std::string::npos);
+  EXPECT_NE(page.find("| `theorem1-scaled` | holds | holds | — |"), std::string::npos);
+  EXPECT_NE(page.find("| trees | 2 | 2 | 3.500 (7 / 2) `trees:e=2,index=1` | 5.500 (11 / 2) `trees:e=2,index=1` |"),
+            std::string::npos);
+  EXPECT_NE(page.find("| trees | 5 | 1 | 2.000 (20 / 10) `trees:e=5,index=0` | 3.000 (30 / 10) `trees:e=5,index=0` |"),
+            std::string::npos);
+  // A report without the sync measure has no ratio table.
+  Reports r = committed();
+  r.durations->json.erase("tightness");
+  const std::string without = findings_page(r, PageLinks{});
+  EXPECT_NE(without.find("## Time under durations:D"), std::string::npos);
+  EXPECT_EQ(without.find("t_c / sync t_c"), std::string::npos);
+}
+
+TEST(Page, LinearBoundSectionGivesTheFitsTheirChecksAndTheComparison) {
+  const std::string page = findings_page(committed(), PageLinks{});
+  EXPECT_NE(page.find("| 2 | 20298 trees, 1..12 edges | least total slack | t_c ≤ (2) e/k + (1) r + (0) | 17442 | "
+                      "optimal | 8078 trees: `trees:e=3,index=3` (e = 3, r = 1, t_c = 4)"),
+            std::string::npos);
+  EXPECT_NE(page.find("**fails** on `trees:e=13,index=31281` (e = 13, r = 3): t_c = 16 > 46/3 (13..15 edges checked)"),
+            std::string::npos);
+  EXPECT_NE(page.find("| 3 | 3.000 (e = 3, r = 1) | 8.000 (e = 12, r = 5) |"), std::string::npos);
+  EXPECT_NE(page.find("| 2 | 1 | 1 | 2 | 2 | 4 | 3 | 3 |"), std::string::npos) << "fractions in lowest terms";
+  Reports r = committed();
+  r.linear_bounds[1].json["comparison"][0]["lower_bound"] = "x/2";
+  EXPECT_THROW(findings_page(r, PageLinks{}), InputError);
+  r = committed();
+  r.linear_bounds[0].json.erase("checks");
+  EXPECT_THROW(findings_page(r, PageLinks{}), InputError);
 }
 
 TEST(Page, AReportOfAnotherVersionIsRefused) {

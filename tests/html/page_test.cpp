@@ -34,7 +34,7 @@ TEST(Page, IsOneFileThatLoadsNothing) {
     EXPECT_EQ(page.compare(at, 26, "http://www.w3.org/2000/svg"), 0) << page.substr(at, 40);
     ++http;
   }
-  EXPECT_EQ(http, 3u + 1u) << "one svg per refuted claim, and the script";
+  EXPECT_EQ(http, 4u + 1u) << "one svg per refuted claim, and the script";
   EXPECT_NE(page.find("<style>\n/* The style of mrdfs's HTML report"), std::string::npos);
   EXPECT_NE(page.find("<script>\n// The player of mrdfs's HTML report"), std::string::npos);
 }
@@ -52,10 +52,12 @@ TEST(Page, HoldsTheTablesOfTheReport) {
 TEST(Page, HasOnePlayerPerRefutedClaimWithItsFrames) {
   const std::string page = committed_page();
   const nlohmann::json data = page_data(page);
-  ASSERT_EQ(data["animations"].size(), 3u);
+  ASSERT_EQ(data["animations"].size(), 4u);
   EXPECT_EQ(data["animations"][0]["claim"], "lemma2");
   EXPECT_EQ(data["animations"][0]["frames"].size(), 13u);
-  for (const char* id : {"cx-lemma2", "cx-lemma3-statement", "cx-nary-symmetry"})
+  EXPECT_EQ(data["animations"][2]["claim"], "remark2");
+  EXPECT_EQ(data["animations"][2]["frames"].size(), 7u) << "trees:e=4,index=5, t = 6";
+  for (const char* id : {"cx-lemma2", "cx-lemma3-statement", "cx-remark2", "cx-nary-symmetry"})
     EXPECT_NE(page.find(std::string("<article class=\"counterexample\" id=\"") + id), std::string::npos) << id;
   EXPECT_NE(page.find("<code>mrdfs verify graphs:n=5,index=46 --robots 2 --variant canonical --claims lemma2 "
                       "--counterexamples DIR</code>"),
@@ -69,6 +71,23 @@ TEST(Page, HasOnePlayerPerRefutedClaimWithItsFrames) {
   EXPECT_EQ(vertices, 5u);
   EXPECT_EQ(edges, 7u);
   EXPECT_NE(article.find("<g class=\"vertex root\" data-vertex=\"4\""), std::string::npos);
+}
+
+TEST(Page, DurationsCounterexamplesAreAnimated) {
+  // docs/findings-durations.html: the durations:D sweep's counterexamples,
+  // robots on their way included.
+  const std::string page = report_page(
+      PageInput{findings::test::read_report(findings::test::docs("findings/durations.json")), std::nullopt, "test"});
+  const nlohmann::json data = page_data(page);
+  EXPECT_EQ(data["animations"].size(), 23u);
+  bool found = false;
+  for (const nlohmann::json& a : data["animations"])
+    if (a["claim"] == "theorem3-scaled") {
+      found = true;
+      EXPECT_EQ(a["frames"].size(), 8u) << "the root with two leaves, t = 0..7";
+    }
+  EXPECT_TRUE(found);
+  EXPECT_NE(page.find("<article class=\"counterexample\" id=\"cx-theorem3-scaled\""), std::string::npos);
 }
 
 TEST(Page, TextFromTheReportIsEscaped) {

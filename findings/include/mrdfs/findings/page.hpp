@@ -21,6 +21,11 @@ struct Reports {
   Report verify;                    // canonical, with --tightness
   std::optional<Report> variants;   // the same sweep under several --variant values
   std::optional<Report> proofs;     // mrdfs prove --json
+  // The same kind of sweep under durations:D (--variant durations:2,durations:3
+  // --tightness): the time claims read literally and scaled, and per (e, k) the
+  // worst ratio of durations:D time to synchronous time (the "sync" measure).
+  std::optional<Report> durations;
+  std::vector<Report> linear_bounds;  // mrdfs prove linear-bound --json, one per k
 };
 
 // Where the page links to, relative to the page's directory.
@@ -28,6 +33,8 @@ struct PageLinks {
   bool drawings = false;  // link each refuted claim's drawing, <figures>/<claim>.dot and .svg
   std::string figures;    // the directory of the drawings
   std::string html;       // the HTML version of the page; empty: none
+  // The HTML report of the durations:D sweep (its counterexamples animated); empty: none.
+  std::string durations_html = {};
 };
 
 // Returns the page. Throws InputError naming the report and the field if a
