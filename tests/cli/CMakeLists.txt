@@ -35,4 +35,5 @@ set_tests_properties(cli.certify PROPERTIES LABELS unit
 add_test(NAME cli.findings_beyond
          COMMAND ${Python3_EXECUTABLE} -m unittest -v findings_beyond_test
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties(cli.findings_beyond PROPERTIES LABELS unit ENVIRONMENT "MRDFS=$<TARGET_FILE:mrdfs>")
+set_tests_properties(cli.findings_beyond PROPERTIES LABELS unit
+                     ENVIRONMENT "MRDFS=$<TARGET_FILE:mrdfs>;MRDFS_SOURCE=${PROJECT_SOURCE_DIR}")

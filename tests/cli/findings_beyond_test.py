@@ -89,7 +89,8 @@ class DurationsSweeps(unittest.TestCase):
     def test_durations_one_gives_the_synchronous_results_on_a_whole_sweep(self):
         with tempfile.TemporaryDirectory() as d:
             out = os.path.join(d, "r.json")
-            r = run("verify", "trees:e=1..6", "graphs:n=2..4", "--robots", "1..3", "--variant",
+            # The default sweep (every tree up to 8 edges, every graph up to 5 vertices, k = 1..3).
+            r = run("verify", "trees:e=1..8", "graphs:n=2..5", "--robots", "1..3", "--variant",
                     "canonical,durations:1", "--json", out)
             self.assertIn(r.returncode, (0, 1), r.stderr)
             with open(out) as f:
@@ -97,7 +98,7 @@ class DurationsSweeps(unittest.TestCase):
         rows = {}
         for row in report["rows"]:
             rows.setdefault((row["family"], row["size"], row["robots"]), {})[row["variant"]] = row
-        self.assertTrue(rows)
+        self.assertEqual(len(rows), (8 + 4) * 3, "every (family, size, k) of the default sweep")
         for key, by in rows.items():
             sync, one = by["canonical"], by["durations:1"]
             for field in ("instances", "executions", "states", "sum_min_time", "sum_max_time"):
@@ -143,6 +144,34 @@ class LinearBound(unittest.TestCase):
         r = run("prove", "linear-bound", "--robots", "2", "--max-edges", "0")
         self.assertEqual(r.returncode, 2)
         self.assertIn("--max-edges 0 is out of range", r.stderr)
+
+
+class FindingsPage(unittest.TestCase):
+    def test_the_page_gains_durations_and_the_linear_bound_and_the_durations_page_is_written(self):
+        docs = os.path.join(os.environ.get("MRDFS_SOURCE", "../.."), "docs", "findings")
+        lb = [os.path.join(docs, f"linear-bound-k{k}.json") for k in (2, 3, 4)]
+        with tempfile.TemporaryDirectory() as d:
+            page, html = os.path.join(d, "findings.md"), os.path.join(d, "findings.html")
+            r = run("findings", os.path.join(docs, "verify.json"), "--durations", os.path.join(docs, "durations.json"),
+                    "--linear-bound", *lb, "--html", html, "--out", page)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(page) as f:
+                text = f.read()
+            self.assertIn("## Time under durations:D", text)
+            self.assertIn("[findings-durations.html](findings-durations.html)", text)
+            self.assertIn("- durations:2: the worst ratio is 3.500", text)
+            self.assertIn("| 4 | 20298 trees, 1..12 edges | least total slack | t_c ≤ (8/3) e/k + (4/3) r + (0) |", text)
+            with open(os.path.join(d, "findings-durations.html")) as f:
+                self.assertIn('id="cx-theorem3-scaled"', f.read())
+            # A linear-bound report without its fields is named, and nothing is written.
+            bad = os.path.join(d, "bad.json")
+            with open(bad, "w") as f:
+                json.dump({"robots": 2}, f)
+            out2 = os.path.join(d, "second.md")
+            r = run("findings", os.path.join(docs, "verify.json"), "--linear-bound", bad, "--out", out2)
+            self.assertEqual(r.returncode, 2, r.stdout)
+            self.assertIn("bad.json: missing", r.stderr)
+            self.assertFalse(os.path.exists(out2))
 
 
 if __name__ == "__main__":
