@@ -90,6 +90,17 @@ TEST(Sweep, ClaimsTotalsAndSmallestCounterexample) {
       EXPECT_EQ(t.smallest->graph.edge_count(), 2u);
       EXPECT_EQ(t.smallest->robots, 1u);
       EXPECT_EQ(t.smallest->counterexample.time, 4u);
+    } else if (t.id == "remark2") {
+      // Remark 2's multiplicities (docs/claims.md): the root with a leaf and a
+      // child with two leaves, k = 2, the second robot arriving at the first return.
+      EXPECT_EQ(t.verdict(), Verdict::fails);
+      ASSERT_TRUE(t.smallest);
+      EXPECT_EQ(t.smallest->graph.edge_count(), 4u);
+      EXPECT_EQ(t.smallest->robots, 2u);
+      EXPECT_EQ(t.smallest->counterexample.time, 6u);
+    } else if (t.id.ends_with("-scaled")) {
+      EXPECT_EQ(t.verdict(), Verdict::not_applicable) << t.id;  // canonical: no durations:D
+      EXPECT_FALSE(t.not_applicable_reason.empty()) << t.id;
     } else if (t.id == "crash-tolerance" || t.id == "erasure-nontermination") {
       EXPECT_EQ(t.verdict(), Verdict::not_applicable) << t.id;  // canonical: no crashes, no erasures
       EXPECT_FALSE(t.not_applicable_reason.empty()) << t.id;
@@ -176,7 +187,7 @@ TEST(Sweep, JsonRowsAndTable) {
   std::ostringstream table;
   print_claims_table(table, r, s.labels);
   EXPECT_NE(table.str().find("claim"), std::string::npos);
-  EXPECT_NE(table.str().find("lemma3-statement       | trees"), std::string::npos) << table.str();
+  EXPECT_NE(table.str().find("lemma3-statement            | trees"), std::string::npos) << table.str();
 }
 
 TEST(Sweep, CounterexampleRecordsItsGraph) {
@@ -211,9 +222,10 @@ TEST(Sweep, JunitAndBaseline) {
   SweepReport r = sweep(feed_of(all), s.props, SweepOptions{});
   std::ostringstream xml;
   write_junit(xml, r, s.labels);
-  EXPECT_NE(xml.str().find("tests=\"" + std::to_string(properties::claims().size()) + "\" failures=\"1\""), std::string::npos)
+  EXPECT_NE(xml.str().find("tests=\"" + std::to_string(properties::claims().size()) + "\" failures=\"2\""), std::string::npos)
       << xml.str();
   EXPECT_NE(xml.str().find("name=\"lemma3-statement\"><failure"), std::string::npos) << xml.str();
+  EXPECT_NE(xml.str().find("name=\"remark2\"><failure"), std::string::npos) << xml.str();
   EXPECT_TRUE(compare_rows(r.rows, r.rows).empty());
   std::map<RowKey, Row> changed = r.rows;
   changed.begin()->second.executions = 12345;

@@ -338,15 +338,16 @@ class Mutants(unittest.TestCase):
         with tempfile.TemporaryDirectory() as d:
             out = os.path.join(d, "mutants.json")
             r = run("mutants", "trees:e=1..3", "graphs:n=2..3", "--robots", "1..2", "--variants",
-                    "canonical,async,crash:1,async+erase-finished:inf", "--json", out)
+                    "canonical,async,crash:1,async+erase-finished:inf,durations:2", "--json", out)
             self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
-            self.assertIn("mutants: 12 of 12 killed", r.stdout)
+            self.assertIn("mutants: 13 of 13 killed", r.stdout)
             with open(out) as f:
                 report = json.load(f)
             self.assertEqual(report["version"], 2)
-            self.assertEqual(report["variants"], ["canonical", "async", "crash:1", "async+erase-finished:inf"])
+            self.assertEqual(report["variants"],
+                             ["canonical", "async", "crash:1", "async+erase-finished:inf", "durations:2"])
             by_name = {row["mutant"]: row for row in report["mutants"]}
-            self.assertEqual(len(by_name), 12)
+            self.assertEqual(len(by_name), 13)
             for row in report["mutants"]:
                 self.assertFalse(row["survives"], row["mutant"])
             # Each is caught where the issue expects it, with the rule named.
@@ -360,6 +361,10 @@ class Mutants(unittest.TestCase):
             def kills(mutant, reading, claim):
                 return by_name[mutant]["readings"][reading]["killed_by"][claim]
             self.assertGreater(kills("never-terminate", "async", "termination"), 0)
+            # Issue 25: a traversal of D + 1 time units breaks the time bounds scaled by D.
+            self.assertGreater(kills("durations-overrun", "durations:2", "theorem1-scaled"), 0)
+            self.assertGreater(kills("durations-overrun", "durations:2", "lemma4-scaled"), 0)
+            self.assertFalse(by_name["durations-overrun"]["readings"]["canonical"]["killed"])
             self.assertGreater(kills("bounce-chooses", "canonical", "sync-in-async"), 0)
             self.assertGreater(kills("crash-marks-finished", "crash:1", "crash-tolerance"), 0)
             self.assertGreater(kills("erasure-ignored", "async+erase-finished:inf", "erasure-nontermination"), 0)
@@ -471,13 +476,16 @@ class Findings(unittest.TestCase):
             r = run("findings", os.path.join(self.REPORTS, "verify.json"),
                     "--variants", os.path.join(self.REPORTS, "variants.json"),
                     "--proofs", os.path.join(self.REPORTS, "prove.json"),
+                    "--durations", os.path.join(self.REPORTS, "durations.json"),
+                    "--linear-bound", *[os.path.join(self.REPORTS, f"linear-bound-k{k}.json") for k in (2, 3, 4)],
                     "--figures", os.path.join(d, "findings"), "--html", os.path.join(d, "findings.html"),
                     "--out", page)
             self.assertEqual(r.returncode, 0, r.stderr)
             with open(page) as f, open(os.path.join(self.DOCS, "findings.md")) as g:
                 self.assertEqual(f.read(), g.read(), "docs/findings.md is stale: run scripts/findings")
-            with open(os.path.join(d, "findings.html")) as f, open(os.path.join(self.DOCS, "findings.html")) as g:
-                self.assertEqual(f.read(), g.read(), "docs/findings.html is stale: run scripts/findings")
+            for html in ("findings.html", "findings-durations.html"):
+                with open(os.path.join(d, html)) as f, open(os.path.join(self.DOCS, html)) as g:
+                    self.assertEqual(f.read(), g.read(), f"docs/{html} is stale: run scripts/findings")
             for dot in os.listdir(os.path.join(d, "findings")):
                 with open(os.path.join(d, "findings", dot)) as f, open(os.path.join(self.REPORTS, dot)) as g:
                     self.assertEqual(f.read(), g.read(), dot)

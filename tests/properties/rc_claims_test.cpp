@@ -113,7 +113,9 @@ checker::ExecutionVerdict verdict_on(const Claim& claim, const Model& model, con
 // instances: they are skipped in the generic tests below, and the tests
 // KnownRefutation.* assert that the refutation is still found.
 bool known_refuted(std::string_view id, bool graphs) {
-  return id == "lemma3-statement" || (graphs && id == "lemma2");
+  // remark2 fails from 4 edges on (trees:e=4,index=5), linear-bound-lex from 13
+  // edges on and on sampled random trees of 40 (docs/claims.md).
+  return id == "lemma3-statement" || id == "remark2" || id == "linear-bound-lex" || (graphs && id == "lemma2");
 }
 
 // How far a claim is tested: the most robots, tree edges and graph vertices.
@@ -319,6 +321,32 @@ TEST(KnownRefutation, Lemma2FailsOnSampledRunsOfK4WithAPendantEdge) {
   EXPECT_EQ(again.report.claims[0].fails, report.claims[0].fails);
   EXPECT_EQ(again.counterexample_seeds[0], result.counterexample_seeds[0]);
   EXPECT_EQ(again.report.states, report.states);
+}
+
+TEST(KnownRefutation, Remark2FailsOnSampledRunsOfItsSmallestCounterexample) {
+  // trees:e=4,index=5: the root with a leaf (4) and a child 1 with two leaves.
+  const Graph g = Graph::from_edges(5, {{0, 1}, {0, 4}, {1, 2}, {1, 3}});
+  bool given = false;
+  checker::InstanceFeed feed = [&](checker::SweepInstance& out) {
+    if (given) return false;
+    given = true;
+    out = checker::SweepInstance{"file", 4, "remark2-smallest", g, {}};
+    return true;
+  };
+  std::vector<const checker::Property*> properties{&find_claim("remark2")->property()};
+  checker::SampleOptions options;
+  options.robots = {2};
+  options.runs = 400;
+  options.seed = 1;
+  options.jobs = 2;
+  const checker::SampleResult result = checker::sample(feed, properties, options);
+  ASSERT_EQ(result.report.claims.size(), 1u);
+  // Every run fails: the robots split at the root (least-used), the one at the
+  // leaf is back at t = 2 and reaches 1 at t = 3, when the other returns from a leaf of 1.
+  EXPECT_EQ(result.report.claims[0].fails, 400u);
+  EXPECT_EQ(result.report.claims[0].holds, 0u);
+  ASSERT_TRUE(result.report.claims[0].smallest);
+  EXPECT_EQ(result.report.claims[0].smallest->counterexample.time, 6u);
 }
 
 }  // namespace
