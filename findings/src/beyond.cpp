@@ -85,7 +85,7 @@ void write_durations(std::ostream& out, const Report& r, const std::string& html
                                        cx.at("robots").dump(), cx.at("variant").get<std::string>(), cx.at("time").dump(),
                                        cx.at("explanation").get<std::string>()));
   }
-  out << "\nClaims that apply to no search of this sweep are left out (the variants table says why).";
+  out << "\nClaims decided on no search of this sweep (those about crashes and erasures) are left out.";
   if (!html.empty())
     out << fmt::format(" Every smallest counterexample of this sweep, animated step by step (robots on their way "
                        "included): [{0}]({0}).",
