@@ -123,7 +123,9 @@ void register_simulate(CLI::App& app) {
       "The step table shows, for each time t, every robot's vertex and the move it makes\n"
       "(v>w pP k: from v to w through port P; k = e explore, r retreat by the original\n"
       "entrance edge, b bounce; 'done' = terminates now) and the finished marks made at t\n"
-      "(v:v-w = edge v-w finished at v). The summary gives e, r, k, t_c, each robot's\n"
+      "(v:v-w = edge v-w finished at v; under durations:D, v~w pP n: on its way from v to w,\n"
+      "n time units done, --policy random drawing each traversal's duration uniformly from\n"
+      "1..D and first taking 1). The summary gives e, r, k, t_c, each robot's\n"
       "finishing time, each edge's multiplicity and the paper's bounds for the instance.");
   cmd->footer(exit_status({{0, "the run finished (every robot terminated or crashed)"},
                            {2, "bad usage or input (the message names what and where)"},

@@ -15,6 +15,7 @@
 #include "mrdfs/checker/trace_evaluator.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/events.hpp"
+#include "mrdfs/model/step.hpp"
 
 namespace mrdfs {
 
@@ -30,9 +31,10 @@ class LineWriter {
     check(evaluator_.event(TraceEvent{e, 0, line_}));
     if (out_) write_trace_event(*out_, e);
   }
-  void step(const std::vector<Port>& move) {
+  // durations: each traversal's duration, on the line where it begins (durations:D).
+  void step(const std::vector<Port>& move, std::vector<std::uint8_t> durations) {
     ++line_;
-    TraceStep step{static_cast<std::uint32_t>(steps_++), move, std::nullopt, line_};
+    TraceStep step{static_cast<std::uint32_t>(steps_++), move, std::nullopt, line_, std::move(durations)};
     check(evaluator_.step(step));
     if (out_) write_trace_step(*out_, step);
   }
@@ -68,6 +70,8 @@ void write_lines(LineWriter& writer, const Model& model, const checker::Countere
     }
   } else {
     const Graph& g = model.graph();
+    const std::vector<std::vector<std::uint8_t>> durations =
+        model.rules().durations != 0 ? traversal_durations(cx.joint_moves) : std::vector<std::vector<std::uint8_t>>{};
     for (std::size_t t = 0; t < cx.joint_moves.size(); ++t) {
       if (cx.loop_start == t) writer.loop();
       // The faults made before the step come first (trace format v2): the
@@ -91,7 +95,7 @@ void write_lines(LineWriter& writer, const Model& model, const checker::Countere
       // Crashes that stop the last robots leave a step that moves nobody:
       // the trace ends with the crash lines instead.
       if (faults && writer.evaluator().complete()) continue;
-      writer.step(move);
+      writer.step(move, durations.empty() ? std::vector<std::uint8_t>{} : durations[t]);
     }
   }
   if (cx.loop_start) writer.close_loop();
