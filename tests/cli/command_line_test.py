@@ -103,7 +103,7 @@ class LongCommands(unittest.TestCase):
             self.assertRegex(out, r"incomplete: interrupted after \d+ instances")
             matrix = load(path)
             self.assertEqual((matrix["complete"], matrix["stopped_by"]), (False, "interrupted"))
-            self.assertEqual(len(matrix["mutants"]), 12)
+            self.assertEqual(len(matrix["mutants"]), 13)  # every seeded fault, durations-overrun (issue 25) the 13th
 
     def test_prove_stopped_leaves_its_rows_and_report_marked_incomplete(self):
         with tempfile.TemporaryDirectory() as d:

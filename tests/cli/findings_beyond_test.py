@@ -40,14 +40,14 @@ class SimulateDurations(unittest.TestCase):
     def test_random_durations_come_from_the_seed_and_the_trace_replays_and_certifies(self):
         base = ["simulate", "--family", "nary:N=2,r=2", "--robots", "3", "--variant", "durations:3",
                 "--policy", "random"]
-        a = json.loads(run(*base, "--seed", "4", "--json").stdout)
-        b = json.loads(run(*base, "--seed", "4", "--json").stdout)
+        a = json.loads(run(*base, "--seed", "4", "--json", "-").stdout)
+        b = json.loads(run(*base, "--seed", "4", "--json", "-").stdout)
         self.assertEqual(a, b)
-        times = {json.loads(run(*base, "--seed", str(s), "--json").stdout)["exploration_time"] for s in range(1, 9)}
+        times = {json.loads(run(*base, "--seed", str(s), "--json", "-").stdout)["exploration_time"] for s in range(1, 9)}
         self.assertGreater(len(times), 1, "the seed draws the durations")
-        sync = json.loads(run("simulate", "--family", "nary:N=2,r=2", "--robots", "3", "--json").stdout)
+        sync = json.loads(run("simulate", "--family", "nary:N=2,r=2", "--robots", "3", "--json", "-").stdout)
         first = json.loads(run("simulate", "--family", "nary:N=2,r=2", "--robots", "3", "--variant", "durations:3",
-                               "--json").stdout)
+                               "--json", "-").stdout)
         self.assertEqual(first["exploration_time"], sync["exploration_time"], "first takes every traversal in 1")
         with tempfile.TemporaryDirectory() as d:
             trace = os.path.join(d, "run.jsonl")
@@ -62,7 +62,7 @@ class SimulateDurations(unittest.TestCase):
             self.assertTrue(all("durations" in s for s in steps))
             self.assertTrue(any("travel" in s["moves"] for s in steps))
             self.assertTrue(all(d is None or 1 <= d <= 3 for s in steps for d in s["durations"]))
-            rep = run("replay", trace, "--json")
+            rep = run("replay", trace, "--json", "-")
             self.assertEqual(rep.returncode, 0, rep.stderr)
             self.assertEqual(json.loads(rep.stdout)["exploration_time"], a["exploration_time"])
             cert = run("certify", trace)

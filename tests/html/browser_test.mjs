@@ -261,14 +261,14 @@ function finish(opened, name) {
   check(opened.loads.length === 0, `${name}: the page loads nothing: ${opened.loads.join(', ')}`);
 }
 
-// 1. The default sweep: two synchronous counterexamples.
+// 1. The default sweep: three synchronous counterexamples (Remark 2's sharper multiplicity, issue 25, the third).
 {
   const {page: file, cx} = verifyPage('default', ['verify'], 1);
   const opened = await open(file);
   const {page} = opened;
   const claims = await animated(page);
-  check(JSON.stringify(claims) === JSON.stringify(['lemma2', 'lemma3-statement']),
-        `the default sweep's page animates lemma2 and lemma3-statement, not ${claims}`);
+  check(JSON.stringify(claims) === JSON.stringify(['lemma2', 'lemma3-statement', 'remark2']),
+        `the default sweep's page animates lemma2, lemma3-statement and remark2, not ${claims}`);
   const order = await page.evaluate(() => [...document.querySelectorAll('main > section')].map(s => s.id));
   check(JSON.stringify(order) === JSON.stringify(['counterexamples', 'claims', 'variants']),
         `the counterexamples come before the tables: ${order}`);

@@ -34,7 +34,7 @@ TEST(Page, IsOneFileThatLoadsNothing) {
     EXPECT_EQ(page.compare(at, 26, "http://www.w3.org/2000/svg"), 0) << page.substr(at, 40);
     ++http;
   }
-  EXPECT_EQ(http, 4u + 1u) << "one svg per refuted claim (nary-symmetry: two), and the script";
+  EXPECT_EQ(http, 5u + 1u) << "one svg per refuted claim (nary-symmetry: two; remark2, issue 25), and the script";
   EXPECT_NE(page.find("<style>\n/* The style of mrdfs's HTML report"), std::string::npos);
   EXPECT_NE(page.find("<script>\n// The player of mrdfs's HTML report"), std::string::npos);
 }
