@@ -48,13 +48,6 @@ StopSignals::~StopSignals() {
 
 const std::atomic<bool>& StopSignals::flag() const { return stop_requested; }
 
-std::uint64_t resident_memory() {
-  std::ifstream statm("/proc/self/statm");
-  std::uint64_t size = 0, resident = 0;
-  if (!(statm >> size >> resident)) return 0;
-  return resident * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
-}
-
 namespace {
 
 // Returns 1234567 as "1.23 M", 950 as "950".

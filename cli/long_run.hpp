@@ -12,6 +12,8 @@
 #include <string>
 #include <thread>
 
+#include "mrdfs/checker/search.hpp"
+
 namespace mrdfs::cli {
 
 // Catches SIGINT and SIGTERM while it lives. The first one sets flag() (the
@@ -28,9 +30,7 @@ class StopSignals {
   bool raised() const { return flag().load(); }
 };
 
-// Returns this process's resident memory (RSS) in bytes, or 0 where the
-// system does not say (/proc/self/statm).
-std::uint64_t resident_memory();
+using checker::resident_memory;
 
 // A progress report on stderr, printed by its own thread: items done and in
 // all, work per second, memory, estimated time left. On a terminal one line

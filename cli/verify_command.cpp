@@ -51,6 +51,7 @@ struct VerifyOptions {
   std::string json_out;
   std::string reductions = "robot-symmetry,automorphisms,partial-order";
   std::uint64_t max_states = 0;
+  std::optional<std::string> max_memory;
   double time_limit = 0;
   std::string counterexamples_dir;
   std::string shard = "0/1";
@@ -134,6 +135,8 @@ void run_verify(const VerifyOptions& o) {
   }
   options.reductions = *reductions;
   options.max_states = o.max_states;
+  if (o.max_memory && !(options.max_memory = checker::parse_memory_size(*o.max_memory).value_or(0)))
+    throw InputError("--max-memory " + *o.max_memory + ": expected a positive size such as 800M or 2G");
   options.deadline = deadline_after(o.time_limit);
   options.jobs = o.jobs != 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   {
@@ -215,6 +218,7 @@ void register_verify(CLI::App& app) {
   cmd->add_option("--reductions", o->reductions, "Reductions: 'none' or a comma-separated list of robot-symmetry, automorphisms, partial-order (async only; "
                   "execution counts are then not counted)")->capture_default_str();
   cmd->add_option("--max-states", o->max_states, "Stop a search after this many states (0: no limit)");
+  cmd->add_option("--max-memory", o->max_memory, "Stop a search once the resident memory passes this size (e.g. 2G)");
   cmd->add_option("--time-limit", o->time_limit, "Stop the sweep after this many seconds (0: no limit)");
   cmd->add_option("--counterexamples", o->counterexamples_dir,
                   "Write each failing claim's smallest counterexample into this directory: CLAIM.trace.jsonl\n"

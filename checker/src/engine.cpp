@@ -1,7 +1,12 @@
 // What the timed and the untimed search share (see engine.hpp).
 #include "engine.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
 
 #include "mrdfs/checker/pool.hpp"
 #include "mrdfs/model/errors.hpp"
@@ -216,11 +221,48 @@ std::optional<Counterexample> Engine::exact_counterexample(std::size_t p) const 
   return cx;
 }
 
+std::uint64_t resident_memory() {
+  std::ifstream statm("/proc/self/statm");
+  std::uint64_t size = 0, resident = 0;
+  if (!(statm >> size >> resident)) return 0;
+  return resident * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
+}
+
+std::optional<std::uint64_t> parse_memory_size(std::string_view text) {
+  double value = 0;
+  const char* end = text.data() + text.size();
+  auto [at, error] = std::from_chars(text.data(), end, value);
+  if (error != std::errc() || at == text.data() || !std::isfinite(value) || value <= 0) return std::nullopt;
+  double unit = 1;
+  if (at != end) {
+    constexpr std::string_view kUnits = "KMGT";
+    const std::size_t u = kUnits.find(static_cast<char>(*at & ~0x20));
+    if (u == std::string_view::npos || at + 1 != end) return std::nullopt;
+    unit = std::pow(1024.0, static_cast<double>(u + 1));
+  }
+  const double bytes = value * unit;
+  if (bytes < 1 || bytes > 9.0e18) return std::nullopt;
+  return static_cast<std::uint64_t>(bytes);
+}
+
+bool Engine::memory_exceeded() {
+  const std::uint64_t limit = options_.limits.max_memory;
+  if (limit == 0) return false;
+  // Reading /proc costs a system call: at most once every 10 ms per search.
+  const std::int64_t now = std::chrono::steady_clock::now().time_since_epoch().count();
+  std::int64_t due = next_memory_check_.load(std::memory_order_relaxed);
+  if (now < due || !next_memory_check_.compare_exchange_strong(due, now + 10'000'000)) return memory_over_;
+  memory_over_ = resident_memory() > limit;
+  return memory_over_;
+}
+
 bool Engine::limit_hit(std::uint64_t states_stored, std::uint64_t depth) {
   const SearchLimits& limits = options_.limits;
   const char* why = nullptr;
   if (limits.max_states != 0 && states_stored > limits.max_states)
     why = "max-states";
+  else if (memory_exceeded())
+    why = "max-memory";
   else if (limits.deadline && std::chrono::steady_clock::now() > *limits.deadline)
     why = "time-limit";
   else if (limits.stop && limits.stop->load(std::memory_order_relaxed))

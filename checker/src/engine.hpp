@@ -7,6 +7,7 @@
 #pragma once
 
 #include <boost/multiprecision/cpp_int.hpp>
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -137,6 +138,9 @@ class Engine {
 
   // Returns true iff a limit stops the search now (stopped_by_ says which).
   bool limit_hit(std::uint64_t states_stored, std::uint64_t depth);
+  // Returns true iff the process's resident memory is past max_memory (read
+  // at most every 10 ms).
+  bool memory_exceeded();
 
   // The verdicts and counterexamples once the search is over; `seen` per
   // property; `witness` reads back the execution of an over-all failure.
@@ -155,6 +159,8 @@ class Engine {
   std::mutex stop_lock_;
   bool por_ = false;  // partial-order reduction in effect for this model
   std::uint64_t horizon_ = 0;
+  std::atomic<std::int64_t> next_memory_check_{0};
+  std::atomic<bool> memory_over_{false};
 };
 
 template <class Visit>

@@ -1,6 +1,7 @@
 // The worker pool (see pool.hpp). Loops are taken chunk by chunk through an
 // atomic counter; the mutex guards only the list of posted loops and the
-// run_on_all hand-over.
+// run_on_all hand-over. A chunk's exception is kept in its loop, never let
+// out of a helper thread (which would call std::terminate).
 #include "mrdfs/checker/pool.hpp"
 
 #include "mrdfs/model/errors.hpp"
@@ -37,9 +38,25 @@ bool WorkerPool::help_once(std::size_t self) {
     }
   }
   if (!loop) return false;
-  loop->body(chunk, self);
-  if (loop->finished.fetch_add(1) + 1 == loop->chunks) wake_.notify_all();
+  run_chunk(*loop, chunk, self);
   return true;
+}
+
+void WorkerPool::run_chunk(Loop& loop, std::size_t chunk, std::size_t self) {
+  if (!loop.failed.load()) {
+    try {
+      loop.body(chunk, self);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(loop.error_lock);
+      if (!loop.error) loop.error = std::current_exception();
+      loop.failed.store(true);
+    }
+  }
+  // The poster may free what the loop touches once the last chunk counts.
+  if (loop.finished.fetch_add(1) + 1 == loop.chunks) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    wake_.notify_all();
+  }
 }
 
 void WorkerPool::parallel_for(std::size_t chunks, std::size_t self,
@@ -60,8 +77,7 @@ void WorkerPool::parallel_for(std::size_t chunks, std::size_t self,
   while (true) {
     std::size_t chunk = loop->next.fetch_add(1);
     if (chunk >= chunks) break;
-    body(chunk, self);
-    loop->finished.fetch_add(1);
+    run_chunk(*loop, chunk, self);
   }
   // Wait for chunks taken by others, helping with other loops meanwhile.
   while (loop->finished.load() < chunks) {
@@ -70,6 +86,7 @@ void WorkerPool::parallel_for(std::size_t chunks, std::size_t self,
     wake_.wait_for(lock, std::chrono::microseconds(200),
                    [&] { return loop->finished.load() >= chunks || !loops_.empty(); });
   }
+  if (loop->error) std::rethrow_exception(loop->error);
 }
 
 void WorkerPool::help_until(std::size_t self, const std::function<bool()>& done) {
@@ -88,7 +105,12 @@ void WorkerPool::run_on_all(const std::function<void(std::size_t)>& body) {
     ++all_generation_;
   }
   wake_.notify_all();
-  body(0);
+  std::exception_ptr mine;
+  try {
+    body(0);
+  } catch (...) {
+    mine = std::current_exception();
+  }
   {
     std::lock_guard<std::mutex> lock(mutex_);
     --all_running_;
@@ -98,8 +120,14 @@ void WorkerPool::run_on_all(const std::function<void(std::size_t)>& body) {
     std::lock_guard<std::mutex> lock(mutex_);
     return all_running_ == 0;
   });
-  std::lock_guard<std::mutex> lock(mutex_);
-  all_body_ = nullptr;
+  std::exception_ptr error;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    all_body_ = nullptr;
+    error = mine ? mine : all_error_;
+    all_error_ = nullptr;
+  }
+  if (error) std::rethrow_exception(error);
 }
 
 void WorkerPool::helper_main(std::size_t self) {
@@ -116,9 +144,15 @@ void WorkerPool::helper_main(std::size_t self) {
       }
     }
     if (body) {
-      body(self);
+      std::exception_ptr error;
+      try {
+        body(self);
+      } catch (...) {
+        error = std::current_exception();
+      }
       {
         std::lock_guard<std::mutex> lock(mutex_);
+        if (error && !all_error_) all_error_ = error;
         --all_running_;
       }
       wake_.notify_all();

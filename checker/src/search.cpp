@@ -699,24 +699,30 @@ SearchResult timed_search(const Model& model, std::span<const Property* const> p
 }
 
 SearchResult search(const Model& model, std::span<const Property* const> properties, const SearchOptions& options) {
+  // A search that cannot go on is incomplete, and says why: the model cannot
+  // represent a world of this instance (a departure counter past 255), or
+  // memory ran out (the search's memory is freed as the exception unwinds,
+  // so the sweep goes on with its other searches).
+  std::string why;
   try {
     if (model.rules().timed()) return timed_search(model, properties, options);
     return untimed_search(model, properties, options);
   } catch (const ModelLimit& limit) {
-    // The model cannot represent a world of this instance (a departure
-    // counter past 255): the search is incomplete, and says why.
-    SearchResult result;
-    result.complete = false;
-    result.stopped_by = std::string("model-limit: ") + limit.what();
-    result.reductions = options.reductions;
-    result.properties.resize(properties.size());
-    for (std::size_t p = 0; p < properties.size(); ++p)
-      if (!properties[p]->applies(model)) {
-        result.properties[p].verdict = Verdict::not_applicable;
-        result.properties[p].not_applicable_reason = properties[p]->not_applicable_reason(model);
-      }
-    return result;
+    why = std::string("model-limit: ") + limit.what();
+  } catch (const std::bad_alloc&) {
+    why = "memory";
   }
+  SearchResult result;
+  result.complete = false;
+  result.stopped_by = why;
+  result.reductions = options.reductions;
+  result.properties.resize(properties.size());
+  for (std::size_t p = 0; p < properties.size(); ++p)
+    if (!properties[p]->applies(model)) {
+      result.properties[p].verdict = Verdict::not_applicable;
+      result.properties[p].not_applicable_reason = properties[p]->not_applicable_reason(model);
+    }
+  return result;
 }
 
 }  // namespace mrdfs::checker

@@ -209,6 +209,7 @@ SweepReport search_instance(const SweepInstance& instance, std::uint64_t positio
       SearchOptions search_options;
       search_options.reductions = options.reductions;
       search_options.limits.max_states = options.max_states;
+      search_options.limits.max_memory = options.max_memory;
       search_options.limits.deadline = options.deadline;
       search_options.limits.stop = options.stop;
       search_options.record_largest = !options.tightness.empty();
@@ -348,6 +349,11 @@ class Sweep final : public SweepDispatch {
       std::uint64_t position = 0;
       while (take(instance, position))
         finish(position, search_instance(instance, position, properties_, options_, pool_, worker));
+    } catch (const std::bad_alloc&) {
+      // Out of memory outside a search (which stops by itself, "memory"):
+      // the sweep stops as at a limit, and its partial report is kept.
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop("memory");
     } catch (...) {
       fail(std::current_exception());
     }

@@ -2,7 +2,13 @@
 // counterexample paths, limits and the per-instance hook.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
+#include <new>
+#include <thread>
+
 #include "../model/fixtures.hpp"
+#include "mrdfs/checker/pool.hpp"
 #include "mrdfs/checker/search.hpp"
 #include "mrdfs/properties/registry.hpp"
 
@@ -163,6 +169,56 @@ TEST(Search, ParseReductions) {
   EXPECT_EQ(parse_reductions("none")->robot_symmetry, false);
   EXPECT_EQ(parse_reductions("robot-symmetry")->robot_symmetry, true);
   EXPECT_FALSE(parse_reductions("graph-automorphism"));
+}
+
+// Issue 20, defect 7: an exception in a parallel loop's body (std::bad_alloc
+// under a memory limit) reaches the caller, and only after every chunk begun
+// on another worker has ended (before, the exception killed a helper thread
+// with std::terminate, and the caller freed what helpers still wrote into).
+TEST(WorkerPool, AnExceptionInABodyWaitsForTheOtherChunksAndReachesTheCaller) {
+  WorkerPool pool(2);
+  for (int round = 0; round < 20; ++round) {
+    std::atomic<int> running{0}, begun{0};
+    bool threw = false;
+    try {
+      pool.parallel_for(200, 0, [&](std::size_t chunk, std::size_t) {
+        ++begun;
+        ++running;
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+        --running;
+        if (chunk == 5 + static_cast<std::size_t>(round)) throw std::bad_alloc();
+      });
+    } catch (const std::bad_alloc&) {
+      threw = true;
+      EXPECT_EQ(running.load(), 0) << "a chunk still runs after parallel_for returned";
+    }
+    EXPECT_TRUE(threw);
+    EXPECT_LT(begun.load(), 200) << "the chunks after the failure should be skipped";
+  }
+  // The pool still works.
+  std::atomic<int> done{0};
+  pool.parallel_for(50, 0, [&](std::size_t, std::size_t) { ++done; });
+  EXPECT_EQ(done.load(), 50);
+}
+
+TEST(WorkerPool, AnExceptionOnAHelperOfRunOnAllReachesTheCaller) {
+  WorkerPool pool(1);
+  EXPECT_THROW(pool.run_on_all([](std::size_t worker) {
+    if (worker == 1) throw std::bad_alloc();
+  }),
+               std::bad_alloc);
+  std::atomic<int> ran{0};
+  pool.run_on_all([&](std::size_t) { ++ran; });
+  EXPECT_EQ(ran.load(), 2);
+}
+
+TEST(Search, ParseMemorySize) {
+  EXPECT_EQ(parse_memory_size("512"), 512u);
+  EXPECT_EQ(parse_memory_size("2K"), 2048u);
+  EXPECT_EQ(parse_memory_size("1.5G"), 1536u * 1024 * 1024);
+  EXPECT_EQ(parse_memory_size("800m"), 800u * 1024 * 1024);
+  for (const char* bad : {"", "0", "-1", "G", "1GB", "nan", "inf", "1e30T"})
+    EXPECT_FALSE(parse_memory_size(bad).has_value()) << bad;
 }
 
 }  // namespace

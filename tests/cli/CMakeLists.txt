@@ -14,6 +14,10 @@ add_test(NAME cli.sample
          COMMAND ${Python3_EXECUTABLE} -m unittest -v sample_test
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli.sample PROPERTIES LABELS unit ENVIRONMENT "MRDFS=$<TARGET_FILE:mrdfs>")
+add_test(NAME cli.memory
+         COMMAND ${Python3_EXECUTABLE} -m unittest -v memory_test
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli.memory PROPERTIES LABELS unit ENVIRONMENT "MRDFS=$<TARGET_FILE:mrdfs>")
 add_test(NAME cli.survive
          COMMAND ${Python3_EXECUTABLE} -m unittest -v survive_test
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

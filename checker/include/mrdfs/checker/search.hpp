@@ -74,8 +74,20 @@ std::optional<Reductions> parse_reductions(std::string_view text);
 // The names of all reductions, for help texts.
 std::span<const std::string_view> reduction_names();
 
+// Parses a memory size: a positive number of bytes, or of K, M, G or T
+// (powers of 1024), e.g. "512M", "1.5G"; nullopt for anything else.
+std::optional<std::uint64_t> parse_memory_size(std::string_view text);
+
+// Returns this process's resident memory (RSS) in bytes, or 0 where the
+// system does not say (/proc/self/statm).
+std::uint64_t resident_memory();
+
 struct SearchLimits {
   std::uint64_t max_states = 0;  // 0: no limit
+  // The process's resident memory (resident_memory()) past which a search
+  // stops ("max-memory"), in bytes; 0: no limit. Whatever the limit, a search
+  // that cannot allocate stops as at a limit ("memory"), never crashes.
+  std::uint64_t max_memory = 0;
   std::optional<std::chrono::steady_clock::time_point> deadline;
   const std::atomic<bool>* stop = nullptr;  // set from outside (SIGINT): stop as at a limit
   // Timed readings: the most steps of time searched ("step-limit" beyond);
@@ -141,7 +153,9 @@ struct PropertyResult {
 
 struct SearchResult {
   bool complete = false;        // false: a limit stopped the search
-  std::string stopped_by;       // "max-states", "time-limit" or "interrupted" when incomplete
+  // When incomplete: "max-states", "max-memory", "memory" (an allocation
+  // failed), "time-limit", "interrupted", "step-limit" or "model-limit: ...".
+  std::string stopped_by;
   InstanceSummary summary;      // executions, states, min/max exploration time
   std::vector<PropertyResult> properties;  // in the order given
   Reductions reductions;

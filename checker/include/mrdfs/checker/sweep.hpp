@@ -82,6 +82,7 @@ struct SweepOptions {
   std::vector<Rules> variants{Rules{}};
   Reductions reductions;
   std::uint64_t max_states = 0;  // per search; 0: no limit
+  std::uint64_t max_memory = 0;  // the process's resident bytes past which searches stop; 0: no limit
   std::optional<std::chrono::steady_clock::time_point> deadline;  // for the whole sweep
   std::size_t jobs = 1;
   // Robot counts that a reading cannot have (crash:f with f >= k) are skipped
