@@ -187,6 +187,22 @@ Counterexample Engine::counterexample_of(const ConcretePath& path, std::optional
   return cx;
 }
 
+bool Engine::concretely_fair(const Counterexample& cx) const {
+  if (!model_.rules().async || !cx.loop_start) return true;
+  World w = model_.genesis();
+  std::vector<std::uint8_t> acts(model_.robots(), 0), live(model_.robots(), 0);
+  for (std::size_t e = 0; e < cx.events.size(); ++e) {
+    if (e == *cx.loop_start)
+      for (std::size_t i = 0; i < model_.robots(); ++i) live[i] = model_.live(w.data(), i);
+    const Event& event = cx.events[e];
+    if (e >= *cx.loop_start && event.kind != EventKind::erase) acts[event.robot] = 1;
+    apply_event(model_, w.data(), event);
+  }
+  for (std::size_t i = 0; i < model_.robots(); ++i)
+    if (live[i] && !acts[i]) return false;
+  return true;
+}
+
 std::string Engine::explain(std::size_t p, const ConcretePath& path, bool at_step) const {
   const Property& property = *properties_[p];
   if (!at_step) return property.explain_end(model_, path.last.data(), layout_.monitor(path.last.data(), p, exact()));

@@ -120,6 +120,11 @@ class Engine {
   // whose next event commutes with all others forever), or -1.
   int local_robot(Context& c, const std::uint8_t* world) const;
 
+  // Returns true iff the lasso `cx` (concrete, async) is a fair run: every
+  // robot live where its loop starts acts in the loop. Synchronous lassos
+  // are fair (every live robot moves in every step).
+  bool concretely_fair(const Counterexample& cx) const;
+
   // Fills a Counterexample from a concrete path.
   Counterexample counterexample_of(const ConcretePath& path, std::optional<std::size_t> loop_start) const;
 

@@ -75,6 +75,7 @@ class UntimedSearch final : public Engine {
   std::vector<std::uint32_t> cycle_;
   std::uint32_t cycle_entry_ = kNone;
   bool inconclusive_ = false;  // a cycle exists but its fairness is hidden by robot symmetry
+  std::optional<Counterexample> lasso_;  // the fair lasso, concrete, once read back
 };
 
 std::uint32_t UntimedSearch::find(const std::uint8_t* state, std::uint64_t h) const {
@@ -448,9 +449,18 @@ SearchResult UntimedSearch::run() {
       for (std::uint32_t s = 0; s < size_; ++s)
         if (leftover_[s] && model_.is_final(at(s))) ++summary.final_states;
       if (!stopped) summary.nonterminating = fair_cycle(cycle_, cycle_entry_);
+      // A cycle of representatives that is fair by their robots' positions
+      // need not lift to a fair concrete run (a position is no robot): the
+      // lasso is read back now and judged on the concrete run.
+      if (summary.nonterminating) {
+        lasso_ = lasso();
+        if (!concretely_fair(*lasso_)) inconclusive_ = true;
+      }
     }
     if (inconclusive_ && !stopped) {
       // Robot symmetry hides which robot acts on a cycle: decide without it.
+      MRDFS_INVARIANT(options_.reductions.robot_symmetry && layout_.robots > 1,
+                      "a lasso read back without robot symmetry is not fair");
       SearchOptions o = options_;
       o.reductions.robot_symmetry = false;
       return untimed_search(model_, properties_, o);
@@ -477,7 +487,7 @@ SearchResult UntimedSearch::run() {
         return cx;
       },
       [&](Property::Witness w) -> std::optional<Counterexample> {
-        if (w == Property::Witness::lasso) return lasso();
+        if (w == Property::Witness::lasso) return lasso_;
         return std::nullopt;
       });
   return result;

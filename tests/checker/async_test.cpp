@@ -19,6 +19,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <set>
 
 #include "instances.hpp"
 #include "mrdfs/checker/search.hpp"
@@ -241,6 +242,60 @@ TEST(AsyncReadings, ErasureGivesALasso) {
       EXPECT_LT(*cx.loop_start, length) << at;
     }
   }
+}
+
+// Replays a lasso's events from genesis: every event must be possible where
+// it happens, the loop must return to the world where it started, and every
+// robot live there must act in it (SEMANTICS.md: a run where a robot is never
+// scheduled again is not an execution). Returns "" or what was wrong.
+std::string unfair_or_broken(const Model& model, const Counterexample& cx) {
+  if (!cx.loop_start) return "not a lasso";
+  World w = model.genesis();
+  World start;
+  std::set<std::size_t> acting;
+  for (std::size_t e = 0; e < cx.events.size(); ++e) {
+    if (e == *cx.loop_start) start = w;
+    if (std::optional<std::string> why = check_event(model, w.data(), cx.events[e]))
+      return "event " + std::to_string(e) + " is impossible: " + *why;
+    if (e >= *cx.loop_start && cx.events[e].kind != EventKind::erase) acting.insert(cx.events[e].robot);
+    apply_event(model, w.data(), cx.events[e]);
+  }
+  if (w != start) return "the loop does not return to the world where it started";
+  for (std::size_t i = 0; i < model.robots(); ++i)
+    if (model.live(start.data(), i) && !acting.contains(i))
+      return "robot " + std::to_string(i) + " is live in the loop but never acts";
+  return "";
+}
+
+// Issue 20, defect 8: under robot symmetry the lasso's fairness was judged by
+// the robots' positions in the representatives, which are no robots of the
+// concrete run: path:n=1 with k = 2 printed a loop in which robot 1 stayed
+// ready at the root for ever. Every printed lasso is checked on the concrete
+// run, under every combination of reductions.
+TEST(AsyncReadings, EveryLassoIsAFairRunOfTheSemantics) {
+  const Property* termination = &properties::find_claim("termination")->property();
+  const Property* prediction = &properties::find_claim("erasure-nontermination")->property();
+  const Property* props[] = {termination, prediction};
+  std::vector<std::pair<Graph, std::size_t>> instances;
+  for (std::size_t e = 1; e <= 3; ++e) instances.emplace_back(test::path(e), 2);
+  instances.emplace_back(test::path(1), 3);
+  for (const auto& [g, k] : instances)
+    for (const char* name : {"async+erase-finished:inf", "async+erase-finished:inf+no-preference"})
+      for (Reductions red : {Reductions{false, false, false}, Reductions{true, false, false},
+                             Reductions{false, true, false}, Reductions{}}) {
+        const Model model(g, k, reading(name));
+        SearchOptions options;
+        options.reductions = red;
+        const SearchResult r = search(model, props, options);
+        const std::string at = test::describe(g, k, model.rules()) + " reductions " + red.names();
+        ASSERT_TRUE(r.complete) << at << " " << r.stopped_by;
+        ASSERT_EQ(r.properties[0].verdict, Verdict::fails) << at;
+        ASSERT_EQ(r.properties[1].verdict, Verdict::holds) << at;
+        for (const PropertyResult& pr : r.properties) {
+          ASSERT_TRUE(pr.counterexample) << at;
+          EXPECT_EQ(unfair_or_broken(model, *pr.counterexample), "") << at;
+        }
+      }
 }
 
 }  // namespace
