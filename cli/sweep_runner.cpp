@@ -39,9 +39,10 @@ void add_long_run_options(CLI::App& command, LongRunOptions& o) {
                      "Write the report, without timings, as a baseline for --baseline (only if complete)");
   command.add_option("--distribute", o.distribute,
                      "Under mpirun: 'instances' hands whole instances to the ranks as they ask (many\n"
-                     "instances); 'states' searches each instance on all ranks together, every time layer\n"
-                     "split between them by state hash and exchanged once per layer (one instance too\n"
-                     "large for one machine; timed readings only). Without mpirun both are the same")
+                     "instances); 'states' searches each instance on all ranks together, every layer (time,\n"
+                     "or progress without a clock) split between them by state hash and exchanged once per\n"
+                     "layer (one instance too large for one machine; not erase-finished:inf). Without mpirun\n"
+                     "both are the same")
       ->capture_default_str();
 }
 
@@ -144,9 +145,9 @@ std::optional<checker::SweepReport> run_long_sweep(const std::vector<std::string
     throw InputError(fmt::format("--distribute {}: expected 'instances' or 'states'", o.distribute));
   if (o.distribute == "states")
     for (const Rules& rules : options.variants)
-      if (!rules.timed())
-        throw InputError(fmt::format("--distribute states: the reading '{}' has no time layers to split (it is "
-                                     "searched untimed); use --distribute instances",
+      if (rules.erase_finished == Rules::kUnboundedErasures)
+        throw InputError(fmt::format("--distribute states: the reading '{}' has no layers to split (its space "
+                                     "has cycles: the stored search takes it whole); use --distribute instances",
                                      rules.variant_name()));
   StopSignals signals;
   options.stop = &signals.flag();

@@ -307,8 +307,11 @@ void Engine::assemble(SearchResult& result, std::vector<Seen>& seen, bool comple
       r.not_applicable_reason = property.not_applicable_reason(model_);
       continue;
     }
+    // A fair lasso found in the part of a space searched before a limit is
+    // a run of the semantics: it decides the claims whose witness it is.
+    const bool decided = complete || (result.summary.nonterminating && property.over_all_witness() == Property::Witness::lasso);
     if (property.quantifier() == Quantifier::existential) {
-      if (complete && property.over_all_executions(model_, result.summary)) {
+      if (decided && property.over_all_executions(model_, result.summary)) {
         r.verdict = Verdict::holds;
         r.counterexample = witness(property.over_all_witness());
         if (r.counterexample) r.counterexample->explanation = property.explain_over_all(model_, result.summary);
@@ -325,7 +328,7 @@ void Engine::assemble(SearchResult& result, std::vector<Seen>& seen, bool comple
       }
       seen[p].found = false;  // not confirmed in exact mode: no violation
     }
-    if (complete && any_final && !property.over_all_executions(model_, result.summary)) {
+    if (decided && any_final && !property.over_all_executions(model_, result.summary)) {
       r.verdict = Verdict::fails;
       r.counterexample = witness(property.over_all_witness());
       if (r.counterexample) r.counterexample->explanation = property.explain_over_all(model_, result.summary);

@@ -216,8 +216,18 @@ std::size_t Engine::expand(Context& c, const std::uint8_t* state, bool reduce, b
   });
 }
 
-// The search of a timed space (search.cpp) and of an untimed one (untimed_search.cpp).
-SearchResult timed_search(const Model& model, std::span<const Property* const> properties, const SearchOptions& options);
+// Returns the layer key of a world: under the timed readings its time (one
+// more once running, so that the first step from genesis at time 0 raises it
+// too), under the others the progress measure (model/events.hpp). Every
+// transition of an acyclic reading raises it; a future clocked reading (a
+// traversal of several time units) keys its layers by the time the same way.
+std::uint32_t layer_key(const Model& model, const std::uint8_t* world);
+
+// The layered search (search.cpp), and the stored search for spaces that may
+// have cycles (untimed_search.cpp), which the layered one calls when a
+// transition does not raise the layer key.
+SearchResult layered_search(const Model& model, std::span<const Property* const> properties,
+                            const SearchOptions& options);
 SearchResult untimed_search(const Model& model, std::span<const Property* const> properties,
                             const SearchOptions& options);
 

@@ -1,23 +1,38 @@
-// The exhaustive search of one instance under a timed reading: layers by
-// time, memory bounded by the widest layer (see search.hpp for the method).
+// The layered search of one instance, for every acyclic reading: see
+// search.hpp for the method and docs/checker.md, "The layered search".
+//
+// Every state has a layer key that every transition raises: the time under
+// the synchronous readings, the progress measure (model/events.hpp) under the
+// readings without a clock. Layers are expanded in increasing key, so a state
+// is expanded once every state that reaches it has been: its count of
+// histories is exact and its joined monitors final, and it can only recur
+// within its own layer. Only the layers not yet expanded are kept (a window:
+// the next key is at most kWindow - 1 above the current one), plus 16 bytes
+// per expanded state for the parent links (the parent's layer and index and
+// the state's hash) that read a counterexample back.
 //
 // A layer is stored in kPartitions partitions chosen by the state's hash,
 // each an arena of fixed-length records (the state: world, identity monitors,
 // join monitors) with an open-addressing table of record indices, the number
 // of histories reaching each state (128 bits, or arbitrary precision past
-// that), and the least key (parent's index in its layer, successor ordinal)
-// that reached it. Threads expand slices of the current layer and insert into
-// the next layer's partitions under a lock per partition; sorting each
-// partition by key afterwards makes the next layer's order, and so every
-// index, parent link and first violation, independent of the threads.
-// Once a layer is expanded only its parent links (index and hash, 12 bytes a
-// state) are kept.
+// that), and the least key (parent's layer, parent's index in it, successor
+// ordinal) that reached it. Threads expand slices of the current layer and
+// insert into the partitions of the later layers under a lock per partition;
+// sorting each partition by key afterwards makes every layer's order, and so
+// every index, parent link and first violation, independent of the threads.
+// Split between processes, partition p belongs to rank p mod N: successors are
+// merged locally first, then sent to their owners once per layer.
+//
+// A transition that does not raise the key (erase-finished:inf, a seeded
+// fault) is detected where it happens: the space may have cycles, and the
+// instance is searched again by the stored search (untimed_search.cpp).
 #include "mrdfs/checker/search.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <numeric>
@@ -79,6 +94,12 @@ std::optional<Reductions> parse_reductions(std::string_view text) {
   return r;
 }
 
+std::uint32_t layer_key(const Model& model, const std::uint8_t* world) {
+  const WorldLayout& L = model.layout();
+  if (!model.rules().timed()) return progress(model, world);
+  return L.time(world) + (L.phase(world) == Phase::running ? 1 : 0);
+}
+
 namespace {
 
 using BigInt = boost::multiprecision::cpp_int;
@@ -89,6 +110,9 @@ constexpr std::uint32_t kEmpty = kEmptySlot;
 // Layers smaller than this are expanded by one thread.
 constexpr std::size_t kParallelLayer = 2048;
 constexpr std::size_t kStatesPerChunk = 512;
+// The layers a transition may reach beyond the current one (the progress
+// measure rises by at most 5 per event, and by a few per robot and step).
+constexpr std::uint32_t kWindow = 64;
 
 // The number of histories into a state: 128 bits while it fits.
 struct CountView {
@@ -101,6 +125,14 @@ BigInt big_of(Uint128 n) {
   return (high << 64) + static_cast<std::uint64_t>(n);
 }
 
+// Where a state was first reached from, in the search's deterministic order:
+// the parent's layer key, then (the parent's index in it << 32 | ordinal).
+struct From {
+  std::uint32_t layer = 0;
+  std::uint64_t key = 0;
+  friend auto operator<=>(const From&, const From&) = default;
+};
+
 // One partition of a layer.
 struct Part {
   std::size_t record = 0;
@@ -110,7 +142,8 @@ struct Part {
   std::size_t mask = 0;
   std::vector<Uint128> paths;
   std::unordered_map<std::uint32_t, BigInt> big;
-  std::vector<std::uint64_t> key, hash;
+  std::vector<From> from;
+  std::vector<std::uint64_t> hash;
   std::mutex lock;
 
   std::uint8_t* at(std::uint32_t i) { return chunks[i / kChunkStates].get() + (i % kChunkStates) * record; }
@@ -132,7 +165,7 @@ struct Part {
     size = 0;
     paths.clear();
     big.clear();
-    key.clear();
+    from.clear();
     hash.clear();
   }
   void add(std::uint32_t i, const CountView& c) {
@@ -156,9 +189,52 @@ struct Part {
   void grow() { rebuild_table(table, mask, table.empty() ? 16 : table.size() * 2, hash.data(), size); }
 };
 
-class TimedSearch final : public Engine {
+// A layer: the states of one key, this rank's partitions (the others are
+// empty), and once complete its states in the layer's global order and where
+// each partition starts.
+struct Layer {
+  std::uint32_t key = 0;
+  std::array<Part, kPartitions> parts;
+  std::vector<std::uint64_t> order;  // local position -> (partition << 32 | local index), in global order
+  std::array<std::uint32_t, kPartitions + 1> offset{};  // the global index of partition p's first state; [kPartitions]: all
+  std::array<std::uint32_t, kPartitions + 1> first{};   // the local position of partition p's first state
+  std::uint8_t* state(std::uint32_t at) { return parts[order[at] >> 32].at(static_cast<std::uint32_t>(order[at])); }
+  CountView count(std::uint32_t at) const {
+    return parts[order[at] >> 32].count(static_cast<std::uint32_t>(order[at]));
+  }
+  std::uint32_t global(std::uint32_t at) const {
+    const std::size_t p = order[at] >> 32;
+    return offset[p] + (at - first[p]);
+  }
+  std::uint32_t local_size() const { return static_cast<std::uint32_t>(order.size()); }
+  std::size_t size() const { return offset[kPartitions]; }
+  std::size_t stored() const {
+    std::size_t n = 0;
+    for (const Part& p : parts) n += p.size;
+    return n;
+  }
+  void reset() {
+    for (Part& p : parts) p.reset();
+    order.clear();
+    offset.fill(0);
+    first.fill(0);
+  }
+};
+
+// What is kept of an expanded layer: per state this rank owns (by local
+// position) its parent's layer and global index, and its hash.
+struct Links {
+  std::vector<std::uint32_t> parent_layer, parent;
+  std::vector<std::uint64_t> hash;
+  std::array<std::uint32_t, kPartitions + 1> offset{}, first{};
+};
+
+// The sizes of a layer's partitions, summed over the ranks.
+using Sizes = std::array<std::uint32_t, kPartitions>;
+
+class LayeredSearch final : public Engine {
  public:
-  TimedSearch(const Model& model, std::span<const Property* const> properties, const SearchOptions& options)
+  LayeredSearch(const Model& model, std::span<const Property* const> properties, const SearchOptions& options)
       : Engine(model, properties, options),
         exchange_(options.exchange && options.exchange->ranks() > 1 ? options.exchange : nullptr),
         rank_(exchange_ ? exchange_->rank() : 0),
@@ -168,31 +244,6 @@ class TimedSearch final : public Engine {
   SearchResult run();
 
  private:
-  // A layer: this rank's partitions (the others are empty), its states in
-  // the layer's global order, and where each partition starts.
-  struct Layer {
-    std::array<Part, kPartitions> parts;
-    std::vector<std::uint64_t> order;  // local position -> (partition << 32 | local index), in global order
-    std::array<std::uint32_t, kPartitions + 1> offset{};  // the global index of partition p's first state; [kPartitions]: all
-    std::array<std::uint32_t, kPartitions + 1> first{};   // the local position of partition p's first state
-    std::uint8_t* state(std::uint32_t at) { return parts[order[at] >> 32].at(static_cast<std::uint32_t>(order[at])); }
-    CountView count(std::uint32_t at) const {
-      return parts[order[at] >> 32].count(static_cast<std::uint32_t>(order[at]));
-    }
-    std::uint32_t global(std::uint32_t at) const {
-      const std::size_t p = order[at] >> 32;
-      return offset[p] + (at - first[p]);
-    }
-    std::uint32_t local_size() const { return static_cast<std::uint32_t>(order.size()); }
-    std::size_t size() const { return offset[kPartitions]; }
-  };
-  // What is kept of an expanded layer: per state this rank owns (by local
-  // position) its parent's global index and its hash.
-  struct Links {
-    std::vector<std::uint32_t> parent;
-    std::vector<std::uint64_t> hash;
-    std::array<std::uint32_t, kPartitions + 1> offset{}, first{};
-  };
   // What one worker (and then one rank) found while expanding a layer.
   struct Local {
     BigInt executions = 0;
@@ -202,37 +253,73 @@ class TimedSearch final : public Engine {
     std::uint32_t min_state = 0, max_state = 0;
     std::vector<Seen> seen;
     bool stopped = false;
-    std::string stopped_by;   // why it stopped (from another rank)
+    bool unlayered = false;  // a transition did not raise the layer key
+    bool reduced = false;    // some state was expanded by its persistent set only
+    std::string stopped_by;  // why it stopped (from another rank)
     std::string model_limit;  // the first ModelLimit met, if any
   };
   static void merge(Local& into, const Local& from);
-  Bytes encode(const Local& local, const std::array<std::uint32_t, kPartitions>& sizes) const;
-  void decode(const Bytes& bytes, Local& local, std::array<std::uint32_t, kPartitions>& sizes) const;
+  Bytes encode(const Local& local, const std::vector<std::pair<std::uint32_t, Sizes>>& pending) const;
+  void decode(const Bytes& bytes, Local& local, std::vector<std::pair<std::uint32_t, Sizes>>& pending) const;
+
+  // The phases of run().
+  // Starts the threads of the search's own pool, if it has none given.
+  void start_pool();
+  // Puts genesis (canonical) into its layer, on the rank that owns it, and completes that layer.
+  void seed_genesis();
+  // Expands every state of the current layer on every thread, into the later layers.
+  Local expand_layer();
+  // Sends the states other ranks own to them, and agrees on what every rank found.
+  Local exchange_layer(Local found);
+  // Folds a layer's findings into the search's: executions, times, violations.
+  void fold(const Local& found);
+  // Makes the least pending layer the current one (agreed by every rank); false if none is left.
+  bool advance();
 
   std::size_t owner(std::size_t partition) const { return partition % ranks_; }
-  void insert(Layer& next, const std::uint8_t* state, const CountView& count, std::uint64_t key);
-  void insert_here(Part& part, std::uint64_t h, const std::uint8_t* state, const CountView& count, std::uint64_t key);
-  void expand_range(Layer& current, Layer& next, std::uint32_t layer, std::uint32_t begin, std::uint32_t end,
-                    std::size_t worker, Local& local);
-  void receive(Layer& next);
+  // Returns the layer of key `key`, a window slot, creating it on first use.
+  Layer& layer(std::uint32_t key);
+  // The pending layers (keys above the current one), in increasing key.
+  std::vector<Layer*> pending();
+  void insert(const std::uint8_t* state, const CountView& count, From from, Local& local);
+  void insert_here(Part& part, std::uint64_t h, const std::uint8_t* state, const CountView& count, From from);
+  void expand_range(std::uint32_t begin, std::uint32_t end, std::size_t worker, Local& local);
+  void receive();
   // Agrees with the other ranks on whether to stop (`mine`: this rank would),
   // and on why.
   bool agree_stop(bool mine);
-  void finish_layer(Layer& next, const std::array<std::uint32_t, kPartitions>& sizes);
-  // The hashes of the states on the chain of parents to `state` of `layer`,
-  // by layer (collective).
-  std::vector<std::uint64_t> chain(std::uint32_t layer, std::uint32_t state);
-  ConcretePath read_chain(std::uint32_t layer, std::uint32_t state, std::optional<std::uint32_t> ordinal);
+  // Sorts the complete layer `l` by key, fixes its global order and keeps its parent links.
+  void finish_layer(Layer& l, const Sizes& sizes);
+  // The hashes of the states on the chain of parents to `state` of layer
+  // `key`, from genesis (collective).
+  std::vector<std::uint64_t> chain(std::uint32_t key, std::uint32_t state);
+  ConcretePath read_chain(std::uint32_t key, std::uint32_t state, std::optional<std::uint32_t> ordinal);
   std::optional<Counterexample> read_seen(std::size_t p, const Seen& s);
+  std::optional<Counterexample> witness(Property::Witness w);
+  SearchResult finish(bool complete);
 
   Exchange* exchange_;  // null: this process alone
   std::size_t rank_, ranks_;
-  std::vector<Links> links_;
-  std::uint64_t stored_ = 0;
+  std::unique_ptr<WorkerPool> own_pool_;
+  std::size_t workers_ = 1;
+  std::array<Layer*, kWindow> window_{};  // by key % kWindow
+  std::mutex window_lock_;
+  std::vector<std::unique_ptr<Layer>> layers_, free_;
+  Layer* current_ = nullptr;
+  std::unordered_map<std::uint32_t, Links> links_;
   std::vector<std::vector<std::uint32_t>> sorted_;
+  std::uint64_t stored_ = 0, expanded_ = 0;
+  // What the search found so far.
+  SearchResult result_;
+  std::vector<Seen> seen_;
+  BigInt executions_ = 0;
+  bool any_final_ = false, reduced_ = false;
+  std::uint32_t min_layer_ = 0, max_layer_ = 0, min_state_ = 0, max_state_ = 0;
+  // After a layer: the sizes of the pending layers' partitions over every rank, by key.
+  std::map<std::uint32_t, Sizes> pending_sizes_;
 };
 
-void TimedSearch::merge(Local& into, const Local& from) {
+void LayeredSearch::merge(Local& into, const Local& from) {
   into.executions += from.executions;
   into.final_states += from.final_states;
   if (from.any_final) {
@@ -245,25 +332,31 @@ void TimedSearch::merge(Local& into, const Local& from) {
   }
   for (std::size_t p = 0; p < into.seen.size(); ++p) into.seen[p].merge(from.seen[p]);
   into.stopped = into.stopped || from.stopped;
+  into.unlayered = into.unlayered || from.unlayered;
+  into.reduced = into.reduced || from.reduced;
   if (into.model_limit.empty()) into.model_limit = from.model_limit;
 }
 
-Bytes TimedSearch::encode(const Local& l, const std::array<std::uint32_t, kPartitions>& sizes) const {
+Bytes LayeredSearch::encode(const Local& l, const std::vector<std::pair<std::uint32_t, Sizes>>& pending) const {
   nlohmann::json seen = nlohmann::json::array();
   for (const Seen& s : l.seen) seen.push_back({s.found, s.at_step, s.layer, s.key, s.state, s.ordinal});
+  nlohmann::json sizes = nlohmann::json::array();
+  for (const auto& [key, s] : pending) sizes.push_back({key, s});
   const nlohmann::json j = {{"executions", l.executions.str()},
                             {"final_states", l.final_states},
                             {"any_final", l.any_final},
                             {"time", {l.min_time, l.min_state, l.max_time, l.max_state}},
                             {"seen", std::move(seen)},
                             {"stopped", l.stopped},
+                            {"unlayered", l.unlayered},
+                            {"reduced", l.reduced},
                             {"stopped_by", stopped_by_},
                             {"model_limit", l.model_limit},
-                            {"sizes", sizes}};
+                            {"pending", std::move(sizes)}};
   return nlohmann::json::to_cbor(j);
 }
 
-void TimedSearch::decode(const Bytes& bytes, Local& l, std::array<std::uint32_t, kPartitions>& sizes) const {
+void LayeredSearch::decode(const Bytes& bytes, Local& l, std::vector<std::pair<std::uint32_t, Sizes>>& pending) const {
   const nlohmann::json j = nlohmann::json::from_cbor(bytes);
   l.executions = BigInt(j.at("executions").get<std::string>());
   l.final_states = j.at("final_states");
@@ -276,13 +369,42 @@ void TimedSearch::decode(const Bytes& bytes, Local& l, std::array<std::uint32_t,
     l.seen[p] = Seen{s[0], s[1], s[2], s[3], s[4], s[5]};
   }
   l.stopped = j.at("stopped");
+  l.unlayered = j.at("unlayered");
+  l.reduced = j.at("reduced");
   l.stopped_by = j.at("stopped_by");
   l.model_limit = j.at("model_limit");
-  sizes = j.at("sizes");
+  pending.clear();
+  for (const auto& p : j.at("pending")) pending.emplace_back(p[0].get<std::uint32_t>(), p[1].get<Sizes>());
 }
 
-void TimedSearch::insert_here(Part& part, std::uint64_t h, const std::uint8_t* state, const CountView& count,
-                              std::uint64_t key) {
+Layer& LayeredSearch::layer(std::uint32_t key) {
+  std::lock_guard<std::mutex> guard(window_lock_);
+  Layer*& slot = window_[key % kWindow];
+  if (slot) {
+    MRDFS_INVARIANT(slot->key == key, "two pending layers in one window slot");
+    return *slot;
+  }
+  if (free_.empty()) {
+    free_.push_back(std::make_unique<Layer>());
+    for (Part& p : free_.back()->parts) p.record = layout_.bytes;
+  }
+  layers_.push_back(std::move(free_.back()));
+  free_.pop_back();
+  slot = layers_.back().get();
+  slot->key = key;
+  return *slot;
+}
+
+std::vector<Layer*> LayeredSearch::pending() {
+  std::vector<Layer*> out;
+  for (Layer* l : window_)
+    if (l && l != current_) out.push_back(l);
+  std::sort(out.begin(), out.end(), [](const Layer* a, const Layer* b) { return a->key < b->key; });
+  return out;
+}
+
+void LayeredSearch::insert_here(Part& part, std::uint64_t h, const std::uint8_t* state, const CountView& count,
+                                From from) {
   const std::size_t identity = layout_.identity_bytes;
   std::unique_lock<std::mutex> guard(part.lock, std::defer_lock);
   if (options_.pool) guard.lock();
@@ -294,7 +416,7 @@ void TimedSearch::insert_here(Part& part, std::uint64_t h, const std::uint8_t* s
       std::uint8_t* s = part.at(i);
       if (std::memcmp(s, state, identity) == 0) {
         part.add(i, count);
-        part.key[i] = std::min(part.key[i], key);
+        part.from[i] = std::min(part.from[i], from);
         if (layout_.has_join()) join_monitors(layout_, state, s);
         return;
       }
@@ -302,56 +424,67 @@ void TimedSearch::insert_here(Part& part, std::uint64_t h, const std::uint8_t* s
     slot = (slot + 1) & part.mask;
   }
   MRDFS_INVARIANT(part.size < kEmpty, "more than 2^32-1 states in one partition of a layer");
-  const std::uint32_t i = part.size++;
-  if (i / kChunkStates >= part.chunks.size())
+  if (part.size / kChunkStates >= part.chunks.size())
     part.chunks.push_back(std::make_unique_for_overwrite<std::uint8_t[]>(kChunkStates * part.record));
-  std::memcpy(part.at(i), state, layout_.bytes);
   part.paths.push_back(count.big ? 0 : count.small);
-  if (count.big) part.big.emplace(i, *count.big);
-  part.key.push_back(key);
+  part.from.push_back(from);
   part.hash.push_back(h);
+  const std::uint32_t i = part.size++;
+  std::memcpy(part.at(i), state, layout_.bytes);
+  if (count.big) part.big.emplace(i, *count.big);
   part.table[slot] = i;
 }
 
 // Every successor is merged into this rank's partitions first, those it does
 // not own too, so that a state reached many times crosses to its owner once.
-void TimedSearch::insert(Layer& next, const std::uint8_t* state, const CountView& count, std::uint64_t key) {
+void LayeredSearch::insert(const std::uint8_t* state, const CountView& count, From from, Local& local) {
+  const std::uint32_t key = layer_key(model_, state);
+  if (key <= current_->key || key - current_->key >= kWindow) {
+    local.unlayered = true;
+    return;
+  }
   const std::uint64_t h = hash_bytes(state, layout_.identity_bytes);
-  insert_here(next.parts[h >> 58], h, state, count, key);
+  insert_here(layer(key).parts[h >> 58], h, state, count, from);
 }
 
-// The partitions other ranks own are sent to them, each state as its bytes,
-// its key and its count (a tag byte, then 16 bytes, or the length and bytes
-// of a big count), and merged there into the owner's.
-void TimedSearch::receive(Layer& next) {
+// The partitions other ranks own, of every pending layer, are sent to them,
+// each state as its layer key, its bytes, its first reach (From) and its count
+// (a tag byte, then 16 bytes, or the length and bytes of a big count), and
+// merged there into the owner's.
+void LayeredSearch::receive() {
   std::vector<Bytes> outgoing(ranks_);
-  for (std::size_t p = 0; p < kPartitions; ++p) {
-    if (owner(p) == rank_) continue;
-    Part& part = next.parts[p];
-    Bytes& out = outgoing[owner(p)];
-    auto put = [&out](const void* data, std::size_t n) {
-      const auto* b = static_cast<const std::uint8_t*>(data);
-      out.insert(out.end(), b, b + n);
-    };
-    for (std::uint32_t i = 0; i < part.size; ++i) {
-      put(part.at(i), layout_.bytes);
-      put(&part.key[i], sizeof(std::uint64_t));
-      const CountView count = part.count(i);
-      if (!count.big) {
-        out.push_back(0);
-        put(&count.small, sizeof count.small);
-      } else {
-        Bytes digits;
-        boost::multiprecision::export_bits(*count.big, std::back_inserter(digits), 8);
-        const std::uint32_t n = static_cast<std::uint32_t>(digits.size());
-        out.push_back(1);
-        put(&n, sizeof n);
-        put(digits.data(), n);
+  for (Layer* l : pending())
+    for (std::size_t p = 0; p < kPartitions; ++p) {
+      if (owner(p) == rank_) continue;
+      Part& part = l->parts[p];
+      Bytes& out = outgoing[owner(p)];
+      auto put = [&out](const void* data, std::size_t n) {
+        const auto* b = static_cast<const std::uint8_t*>(data);
+        out.insert(out.end(), b, b + n);
+      };
+      for (std::uint32_t i = 0; i < part.size; ++i) {
+        put(&l->key, sizeof l->key);
+        put(part.at(i), layout_.bytes);
+        put(&part.from[i].layer, sizeof(std::uint32_t));
+        put(&part.from[i].key, sizeof(std::uint64_t));
+        const CountView count = part.count(i);
+        if (!count.big) {
+          out.push_back(0);
+          put(&count.small, sizeof count.small);
+        } else {
+          Bytes digits;
+          boost::multiprecision::export_bits(*count.big, std::back_inserter(digits), 8);
+          const std::uint32_t n = static_cast<std::uint32_t>(digits.size());
+          out.push_back(1);
+          put(&n, sizeof n);
+          put(digits.data(), n);
+        }
       }
+      part.reset();
     }
-    part.reset();
-  }
   std::vector<Bytes> incoming = exchange_->all_to_all(std::move(outgoing));
+  constexpr std::size_t kHead = sizeof(std::uint32_t);
+  const std::size_t record = kHead + layout_.bytes + sizeof(std::uint32_t) + sizeof(std::uint64_t);
   // Where each record starts, then the records inserted in parallel.
   std::vector<const std::uint8_t*> records;
   for (std::size_t r = 0; r < ranks_; ++r) {
@@ -360,7 +493,7 @@ void TimedSearch::receive(Layer& next) {
     const std::uint8_t* end = at + incoming[r].size();
     while (at < end) {
       records.push_back(at);
-      at += layout_.bytes + sizeof(std::uint64_t);
+      at += record;
       if (*at++ == 0) {
         at += sizeof(Uint128);
       } else {
@@ -371,13 +504,23 @@ void TimedSearch::receive(Layer& next) {
     }
     MRDFS_INVARIANT(at == end, "a layer exchange cut a record");
   }
+  // The layers first (creating them takes the window lock), then the states.
+  for (const std::uint8_t* at : records) {
+    std::uint32_t key;
+    std::memcpy(&key, at, sizeof key);
+    layer(key);
+  }
   auto insert_range = [&](std::size_t begin, std::size_t end) {
     BigInt big;
     for (std::size_t i = begin; i < end; ++i) {
       const std::uint8_t* at = records[i];
-      std::uint64_t key;
-      std::memcpy(&key, at + layout_.bytes, sizeof key);
-      const std::uint8_t* c = at + layout_.bytes + sizeof key;
+      std::uint32_t key;
+      std::memcpy(&key, at, sizeof key);
+      const std::uint8_t* state = at + kHead;
+      From from;
+      std::memcpy(&from.layer, state + layout_.bytes, sizeof from.layer);
+      std::memcpy(&from.key, state + layout_.bytes + sizeof from.layer, sizeof from.key);
+      const std::uint8_t* c = at + record;
       CountView count;
       if (*c == 0) {
         std::memcpy(&count.small, c + 1, sizeof count.small);
@@ -387,8 +530,8 @@ void TimedSearch::receive(Layer& next) {
         boost::multiprecision::import_bits(big, c + 1 + sizeof n, c + 1 + sizeof n + n, 8);
         count.big = &big;
       }
-      const std::uint64_t h = hash_bytes(at, layout_.identity_bytes);
-      insert_here(next.parts[h >> 58], h, at, count, key);
+      const std::uint64_t h = hash_bytes(state, layout_.identity_bytes);
+      insert_here(window_[key % kWindow]->parts[h >> 58], h, state, count, from);
     }
   };
   if (options_.pool && records.size() >= kParallelLayer) {
@@ -401,7 +544,7 @@ void TimedSearch::receive(Layer& next) {
   }
 }
 
-bool TimedSearch::agree_stop(bool mine) {
+bool LayeredSearch::agree_stop(bool mine) {
   if (!exchange_) return mine;
   const std::string why = mine ? stopped_by_ : std::string();
   const std::vector<Bytes> all =
@@ -414,11 +557,12 @@ bool TimedSearch::agree_stop(bool mine) {
   return false;
 }
 
-void TimedSearch::expand_range(Layer& current, Layer& next, std::uint32_t layer, std::uint32_t begin,
-                               std::uint32_t end, std::size_t worker, Local& local) {
+void LayeredSearch::expand_range(std::uint32_t begin, std::uint32_t end, std::size_t worker, Local& local) {
   Context& c = context(worker);
-  for (std::uint32_t at = begin; at < end; ++at) {
-    if ((at & 255) == 0 && limit_hit(stored_, layer)) {
+  Layer& current = *current_;
+  const std::uint32_t key = current.key;
+  for (std::uint32_t at = begin; at < end && !local.unlayered; ++at) {
+    if ((at & 255) == 0 && limit_hit(stored_, key)) {
       local.stopped = true;
       return;
     }
@@ -436,18 +580,20 @@ void TimedSearch::expand_range(Layer& current, Layer& next, std::uint32_t layer,
       local.any_final = true;
       for (std::size_t p = 0; p < properties_.size(); ++p)
         if (layout_.slots[p].applies && !properties_[p]->at_end(model_, s, layout_.monitor(s, p, exact())))
-          local.seen[p].offer(false, g, layer, g, 0);
+          local.seen[p].offer(false, g, key, g, 0);
       continue;
     }
-    expand(c, s, false, nullptr, [&](std::uint32_t ordinal, const std::uint8_t* succ, std::span<const std::uint8_t> failed) {
-      const std::uint64_t key = (std::uint64_t{g} << 32) | ordinal;
-      insert(next, succ, count, key);
-      for (std::uint8_t p : failed) local.seen[p].offer(true, key, layer, g, ordinal);
+    bool reduced = false;
+    expand(c, s, por_, &reduced, [&](std::uint32_t ordinal, const std::uint8_t* succ, std::span<const std::uint8_t> failed) {
+      const std::uint64_t k = (std::uint64_t{g} << 32) | ordinal;
+      insert(succ, count, From{key, k}, local);
+      for (std::uint8_t p : failed) local.seen[p].offer(true, k, key, g, ordinal);
     });
+    local.reduced = local.reduced || reduced;
   }
 }
 
-void TimedSearch::finish_layer(Layer& next, const std::array<std::uint32_t, kPartitions>& sizes) {
+void LayeredSearch::finish_layer(Layer& next, const Sizes& sizes) {
   // Each partition in the order of its keys, the partitions one after another.
   std::vector<std::vector<std::uint32_t>>& sorted = sorted_;
   sorted.resize(kPartitions);
@@ -456,10 +602,9 @@ void TimedSearch::finish_layer(Layer& next, const std::array<std::uint32_t, kPar
     std::vector<std::uint32_t>& idx = sorted[p];
     idx.resize(part.size);
     std::iota(idx.begin(), idx.end(), 0u);
-    std::sort(idx.begin(), idx.end(), [&](std::uint32_t a, std::uint32_t b) { return part.key[a] < part.key[b]; });
+    std::sort(idx.begin(), idx.end(), [&](std::uint32_t a, std::uint32_t b) { return part.from[a] < part.from[b]; });
   };
-  std::size_t local = 0;
-  for (std::size_t p = 0; p < kPartitions; ++p) local += next.parts[p].size;
+  const std::size_t local = next.stored();
   if (options_.pool && local >= kParallelLayer)
     options_.pool->parallel_for(kPartitions, options_.worker, [&](std::size_t p, std::size_t) { sort_part(p); });
   else
@@ -467,6 +612,7 @@ void TimedSearch::finish_layer(Layer& next, const std::array<std::uint32_t, kPar
   next.order.clear();
   next.order.reserve(local);
   Links links;
+  links.parent_layer.reserve(local);
   links.parent.reserve(local);
   links.hash.reserve(local);
   std::uint64_t global = 0;
@@ -477,7 +623,8 @@ void TimedSearch::finish_layer(Layer& next, const std::array<std::uint32_t, kPar
     global += sizes[p];
     for (std::uint32_t i : sorted[p]) {
       next.order.push_back((std::uint64_t{p} << 32) | i);
-      links.parent.push_back(static_cast<std::uint32_t>(next.parts[p].key[i] >> 32));
+      links.parent_layer.push_back(next.parts[p].from[i].layer);
+      links.parent.push_back(static_cast<std::uint32_t>(next.parts[p].from[i].key >> 32));
       links.hash.push_back(next.parts[p].hash[i]);
     }
   }
@@ -485,22 +632,23 @@ void TimedSearch::finish_layer(Layer& next, const std::array<std::uint32_t, kPar
   next.first[kPartitions] = static_cast<std::uint32_t>(next.order.size());
   links.offset = next.offset;
   links.first = next.first;
-  links_.push_back(std::move(links));
+  links_[next.key] = std::move(links);
 }
 
-std::vector<std::uint64_t> TimedSearch::chain(std::uint32_t layer, std::uint32_t state) {
-  std::vector<std::uint64_t> hashes(layer + 1);
+std::vector<std::uint64_t> LayeredSearch::chain(std::uint32_t key, std::uint32_t state) {
+  std::vector<std::uint64_t> hashes;
   std::uint32_t g = state;
-  for (std::uint32_t l = layer;; --l) {
-    const Links& links = links_[l];
+  for (std::uint32_t l = key;;) {
+    const Links& links = links_.at(l);
     const std::size_t p =
         static_cast<std::size_t>(std::upper_bound(links.offset.begin(), links.offset.end(), g) - links.offset.begin()) - 1;
-    std::array<std::uint8_t, 12> mine{};
+    std::array<std::uint8_t, 16> mine{};
     const bool here = owner(p) == rank_;
     if (here) {
       const std::uint32_t at = links.first[p] + (g - links.offset[p]);
-      std::memcpy(mine.data(), &links.parent[at], 4);
-      std::memcpy(mine.data() + 4, &links.hash[at], 8);
+      std::memcpy(mine.data(), &links.parent_layer[at], 4);
+      std::memcpy(mine.data() + 4, &links.parent[at], 4);
+      std::memcpy(mine.data() + 8, &links.hash[at], 8);
     }
     if (exchange_) {
       const std::vector<Bytes> all = exchange_->all_gather(here ? std::span<const std::uint8_t>(mine) :
@@ -509,25 +657,31 @@ std::vector<std::uint64_t> TimedSearch::chain(std::uint32_t layer, std::uint32_t
       MRDFS_INVARIANT(from.size() == mine.size(), "a parent link missing from its owner");
       std::copy(from.begin(), from.end(), mine.begin());
     }
-    std::memcpy(&hashes[l], mine.data() + 4, 8);
-    if (l == 0) break;
-    std::memcpy(&g, mine.data(), 4);
+    std::uint64_t h;
+    std::memcpy(&h, mine.data() + 8, 8);
+    hashes.push_back(h);
+    std::uint32_t parent_layer;
+    std::memcpy(&parent_layer, mine.data(), 4);
+    if (parent_layer == kEmpty) break;  // genesis
+    std::memcpy(&g, mine.data() + 4, 4);
+    l = parent_layer;
   }
+  std::reverse(hashes.begin(), hashes.end());
   return hashes;
 }
 
-Engine::ConcretePath TimedSearch::read_chain(std::uint32_t layer, std::uint32_t state,
-                                             std::optional<std::uint32_t> ordinal) {
-  const std::vector<std::uint64_t> hashes = chain(layer, state);
+Engine::ConcretePath LayeredSearch::read_chain(std::uint32_t key, std::uint32_t state,
+                                               std::optional<std::uint32_t> ordinal) {
+  const std::vector<std::uint64_t> hashes = chain(key, state);
   return read_back(
-      layer,
+      hashes.size() - 1,
       [&](std::size_t s, std::uint32_t, const std::uint8_t* candidate) {
         return hash_bytes(candidate, layout_.identity_bytes) == hashes[s + 1];
       },
-      ordinal, false);
+      ordinal, por_);
 }
 
-std::optional<Counterexample> TimedSearch::read_seen(std::size_t p, const Seen& s) {
+std::optional<Counterexample> LayeredSearch::read_seen(std::size_t p, const Seen& s) {
   if (needs_exact_rerun(p)) return exact_counterexample(p);
   ConcretePath path = read_chain(s.layer, s.state, s.at_step ? std::optional<std::uint32_t>(s.ordinal) : std::nullopt);
   Counterexample cx = counterexample_of(path, std::nullopt);
@@ -535,178 +689,217 @@ std::optional<Counterexample> TimedSearch::read_seen(std::size_t p, const Seen& 
   return cx;
 }
 
-SearchResult TimedSearch::run() {
-  SearchResult result;
-  InstanceSummary& summary = result.summary;
-  std::unique_ptr<WorkerPool> own_pool;
+std::optional<Counterexample> LayeredSearch::witness(Property::Witness w) {
+  if (!any_final_ || w == Property::Witness::none || w == Property::Witness::lasso) return std::nullopt;
+  const bool least = w == Property::Witness::least_time;
+  ConcretePath path = read_chain(least ? min_layer_ : max_layer_, least ? min_state_ : max_state_, std::nullopt);
+  return counterexample_of(path, std::nullopt);
+}
+
+void LayeredSearch::start_pool() {
   if (!options_.pool && options_.threads > 1) {
-    own_pool = std::make_unique<WorkerPool>(options_.threads - 1);
-    options_.pool = own_pool.get();
+    own_pool_ = std::make_unique<WorkerPool>(options_.threads - 1);
+    options_.pool = own_pool_.get();
     options_.worker = 0;
   }
-  const std::size_t workers = options_.pool ? options_.pool->workers() : 1;
-  auto current = std::make_unique<Layer>();
-  auto next = std::make_unique<Layer>();
-  for (Layer* l : {current.get(), next.get()})
-    for (Part& p : l->parts) p.record = layout_.bytes;
-  auto local_sizes = [&](const Layer& layer) {
-    std::array<std::uint32_t, kPartitions> sizes{};
-    for (std::size_t p = 0; p < kPartitions; ++p) sizes[p] = layer.parts[p].size;
-    return sizes;
-  };
+  workers_ = options_.pool ? options_.pool->workers() : 1;
+}
 
-  // Layer 0: genesis, on the rank that owns it.
-  {
-    Context& c = context(options_.worker);
-    std::vector<std::uint8_t> g(layout_.bytes);
-    genesis_state(g.data());
-    c.canon->canonicalize(g.data(), c.canonical.data());
-    const std::uint64_t h = hash_bytes(c.canonical.data(), layout_.identity_bytes);
-    std::array<std::uint32_t, kPartitions> sizes{};
-    sizes[h >> 58] = 1;
-    if (owner(h >> 58) == rank_) insert_here(next->parts[h >> 58], h, c.canonical.data(), CountView{1, nullptr}, 0);
-    finish_layer(*next, sizes);
-    if (!links_.back().parent.empty()) links_.back().parent[0] = kEmpty;
+void LayeredSearch::seed_genesis() {
+  Context& c = context(options_.worker);
+  std::vector<std::uint8_t> g(layout_.bytes);
+  genesis_state(g.data());
+  c.canon->canonicalize(g.data(), c.canonical.data());
+  const std::uint64_t h = hash_bytes(c.canonical.data(), layout_.identity_bytes);
+  Layer& first = layer(layer_key(model_, c.canonical.data()));
+  Sizes sizes{};
+  sizes[h >> 58] = 1;
+  if (owner(h >> 58) == rank_)
+    insert_here(first.parts[h >> 58], h, c.canonical.data(), CountView{1, nullptr}, From{kEmpty, 0});
+  finish_layer(first, sizes);
+  current_ = &first;
+}
+
+LayeredSearch::Local LayeredSearch::expand_layer() {
+  std::vector<Local> locals(workers_);
+  for (Local& l : locals) l.seen.assign(properties_.size(), Seen{});
+  // A ModelLimit (a departure counter past 255) stops the search where it
+  // is met, on whichever thread or rank: what was found before is kept.
+  auto guarded = [&](Local& local, auto&& body) {
+    try {
+      body();
+    } catch (const ModelLimit& limit) {
+      local.stopped = true;
+      if (local.model_limit.empty()) local.model_limit = limit.what();
+    }
+  };
+  const std::uint32_t n = current_->local_size();
+  if (options_.pool && n >= kParallelLayer) {
+    const std::size_t chunks = (n + kStatesPerChunk - 1) / kStatesPerChunk;
+    options_.pool->parallel_for(chunks, options_.worker, [&](std::size_t chunk, std::size_t worker) {
+      const std::uint32_t b = static_cast<std::uint32_t>(chunk * kStatesPerChunk);
+      guarded(locals[worker], [&] { expand_range(b, std::min<std::uint32_t>(n, b + kStatesPerChunk), worker, locals[worker]); });
+    });
+  } else {
+    Local& local = locals[options_.worker % workers_];
+    guarded(local, [&] { expand_range(0, n, options_.worker, local); });
   }
-  std::vector<Seen> seen(properties_.size());
-  BigInt executions = 0;
-  bool any_final = false, stopped = false;
-  std::uint32_t min_layer = 0, max_layer = 0, min_state = 0, max_state = 0;
-  std::uint64_t expanded = 0;
-  std::vector<Local> locals(workers);
-  for (std::uint32_t layer = 0; next->size() > 0 && !stopped; ++layer) {
-    std::swap(current, next);
-    for (Part& p : next->parts) p.reset();
-    next->order.clear();
-    next->offset.fill(0);
-    next->first.fill(0);
-    const std::uint32_t n = current->local_size();
-    const std::size_t layer_states = current->size();
-    stored_ += layer_states;
-    if (agree_stop(limit_hit(stored_, layer))) {
-      stopped = true;
+  // Fold the workers' findings: a strictly better time wins, a tie goes
+  // to the earlier layer, then to the smaller index, whichever worker saw it.
+  Local found;
+  found.seen.assign(properties_.size(), Seen{});
+  for (const Local& l : locals) merge(found, l);
+  return found;
+}
+
+LayeredSearch::Local LayeredSearch::exchange_layer(Local found) {
+  pending_sizes_.clear();
+  if (!exchange_) {
+    for (Layer* l : pending())
+      for (std::size_t p = 0; p < kPartitions; ++p) pending_sizes_[l->key][p] = l->parts[p].size;
+    if (!found.model_limit.empty() && stopped_by_.empty()) stopped_by_ = "model-limit: " + found.model_limit;
+    return found;
+  }
+  receive();
+  std::vector<std::pair<std::uint32_t, Sizes>> mine;
+  for (Layer* l : pending()) {
+    Sizes sizes{};
+    for (std::size_t p = 0; p < kPartitions; ++p) sizes[p] = l->parts[p].size;
+    mine.emplace_back(l->key, sizes);
+  }
+  const std::vector<Bytes> all = exchange_->all_gather(encode(found, mine));
+  Local agreed;
+  agreed.seen.assign(properties_.size(), Seen{});
+  for (const Bytes& b : all) {
+    Local l;
+    std::vector<std::pair<std::uint32_t, Sizes>> theirs;
+    decode(b, l, theirs);
+    merge(agreed, l);
+    for (const auto& [key, sizes] : theirs) {
+      Sizes& sum = pending_sizes_[key];
+      for (std::size_t p = 0; p < kPartitions; ++p) sum[p] += sizes[p];
+    }
+    // A reason to stop comes from the first rank that gives one.
+    if (l.stopped && stopped_by_.empty()) stopped_by_ = l.stopped_by;
+  }
+  if (!agreed.model_limit.empty()) stopped_by_ = "model-limit: " + agreed.model_limit;
+  return agreed;
+}
+
+void LayeredSearch::fold(const Local& found) {
+  executions_ += found.executions;
+  result_.summary.final_states += found.final_states;
+  reduced_ = reduced_ || found.reduced;
+  InstanceSummary& summary = result_.summary;
+  if (found.any_final) {
+    if (!any_final_ || found.min_time < summary.min_exploration_time) {
+      summary.min_exploration_time = found.min_time;
+      min_layer_ = current_->key;
+      min_state_ = found.min_state;
+    }
+    if (!any_final_ || found.max_time > summary.max_exploration_time) {
+      summary.max_exploration_time = found.max_time;
+      max_layer_ = current_->key;
+      max_state_ = found.max_state;
+    }
+    any_final_ = true;
+  }
+  for (std::size_t p = 0; p < properties_.size(); ++p) seen_[p].merge(found.seen[p]);
+}
+
+bool LayeredSearch::advance() {
+  // The current layer is done: its slot and storage are free again.
+  window_[current_->key % kWindow] = nullptr;
+  for (std::unique_ptr<Layer>& l : layers_)
+    if (l.get() == current_) {
+      l->reset();
+      free_.push_back(std::move(l));
+      std::swap(l, layers_.back());
+      layers_.pop_back();
       break;
     }
-    result.peak_states = std::max<std::uint64_t>(result.peak_states, layer_states);
-    for (Local& l : locals) {
-      l = Local{};
-      l.seen.assign(properties_.size(), Seen{});
-    }
-    // A ModelLimit is met by one rank alone: it is passed on to all.
-    auto guarded = [&](Local& local, auto&& body) {
-      if (!exchange_) return body();
-      try {
-        body();
-      } catch (const ModelLimit& limit) {
-        local.stopped = true;
-        if (local.model_limit.empty()) local.model_limit = limit.what();
-      }
-    };
-    if (options_.pool && n >= kParallelLayer) {
-      const std::size_t chunks = (n + kStatesPerChunk - 1) / kStatesPerChunk;
-      options_.pool->parallel_for(chunks, options_.worker, [&](std::size_t chunk, std::size_t worker) {
-        const std::uint32_t b = static_cast<std::uint32_t>(chunk * kStatesPerChunk);
-        guarded(locals[worker], [&] {
-          expand_range(*current, *next, layer, b, std::min<std::uint32_t>(n, b + kStatesPerChunk), worker,
-                       locals[worker]);
-        });
-      });
-    } else {
-      Local& local = locals[options_.worker % workers];
-      guarded(local, [&] { expand_range(*current, *next, layer, 0, n, options_.worker, local); });
-    }
-    expanded += layer_states;
-    // Fold the workers' findings: a strictly better time wins, a tie goes
-    // to the earlier layer, then to the smaller index, whichever worker (or
-    // rank) saw it.
-    Local found;
-    found.seen.assign(properties_.size(), Seen{});
-    for (const Local& l : locals) merge(found, l);
-    std::array<std::uint32_t, kPartitions> sizes;
-    if (exchange_) {
-      receive(*next);
-      const std::vector<Bytes> all = exchange_->all_gather(encode(found, local_sizes(*next)));
-      found = Local{};
-      found.seen.assign(properties_.size(), Seen{});
-      sizes.fill(0);
-      for (const Bytes& b : all) {
-        Local l;
-        std::array<std::uint32_t, kPartitions> s;
-        decode(b, l, s);
-        merge(found, l);
-        for (std::size_t p = 0; p < kPartitions; ++p) sizes[p] += s[p];
-        // A reason to stop comes from the first rank that gives one.
-        if (l.stopped && stopped_by_.empty()) stopped_by_ = l.stopped_by;
-      }
-      if (!found.model_limit.empty()) throw ModelLimit(found.model_limit);
-    } else {
-      sizes = local_sizes(*next);
-    }
-    std::size_t next_states = 0;
-    for (std::uint32_t s : sizes) next_states += s;
-    result.peak_states = std::max<std::uint64_t>(result.peak_states, layer_states + next_states);
-    stopped = found.stopped;
-    executions += found.executions;
-    summary.final_states += found.final_states;
-    if (found.any_final) {
-      if (!any_final || found.min_time < summary.min_exploration_time) {
-        summary.min_exploration_time = found.min_time;
-        min_layer = layer;
-        min_state = found.min_state;
-      }
-      if (!any_final || found.max_time > summary.max_exploration_time) {
-        summary.max_exploration_time = found.max_time;
-        max_layer = layer;
-        max_state = found.max_state;
-      }
-      any_final = true;
-    }
-    for (std::size_t p = 0; p < properties_.size(); ++p) seen[p].merge(found.seen[p]);
-    if (stopped) break;
-    if (next_states > 0) finish_layer(*next, sizes);
-    if (options_.stop_at_first_violation &&
-        std::any_of(seen.begin(), seen.end(), [](const Seen& s) { return s.found; }))
-      break;
+  current_ = nullptr;
+  // The least key any rank holds states of: nothing can reach it any more.
+  for (auto& [key, sizes] : pending_sizes_) {
+    std::uint64_t n = 0;
+    for (std::uint32_t s : sizes) n += s;
+    if (n == 0) continue;
+    Layer& next = layer(key);
+    finish_layer(next, sizes);
+    current_ = &next;
+    return true;
   }
-  const bool complete = !stopped && next->size() == 0;
-  summary.states = expanded;
-  summary.executions = Count(executions);
-  result.bytes_per_state = layout_.bytes;
-  if (options_.record_largest && complete && any_final) {
-    ConcretePath path = read_chain(max_layer, max_state, std::nullopt);
-    for (const Label& l : path.labels) result.largest_execution.push_back(l.joint_move);
+  return false;
+}
+
+SearchResult LayeredSearch::finish(bool complete) {
+  InstanceSummary& summary = result_.summary;
+  summary.states = expanded_;
+  summary.executions = reduced_ ? Count::uncounted() : Count(executions_);
+  result_.bytes_per_state = layout_.bytes;
+  if (options_.record_largest && complete && any_final_) {
+    ConcretePath path = read_chain(max_layer_, max_state_, std::nullopt);
+    for (const Label& l : path.labels) result_.largest_execution.push_back(l.joint_move);
   }
   // With stop_at_first_violation only the violated property's verdict means anything.
   assemble(
-      result, seen, !stopped,
-      [&](std::size_t p, const Seen& s) { return read_seen(p, s); },
-      [&](Property::Witness w) -> std::optional<Counterexample> {
-        if (!any_final || w == Property::Witness::none || w == Property::Witness::lasso) return std::nullopt;
-        const bool least = w == Property::Witness::least_time;
-        ConcretePath path = read_chain(least ? min_layer : max_layer, least ? min_state : max_state, std::nullopt);
-        return counterexample_of(path, std::nullopt);
-      });
+      result_, seen_, complete, [&](std::size_t p, const Seen& s) { return read_seen(p, s); },
+      [&](Property::Witness w) { return witness(w); });
+  return std::move(result_);
+}
+
+// The driver: layer after layer in increasing key, until none is left, a
+// limit stops the search, or a transition shows that the space is not layered.
+SearchResult LayeredSearch::run() {
+  start_pool();
+  seen_.assign(properties_.size(), Seen{});
+  seed_genesis();
+  bool stopped = false;
+  do {
+    const std::size_t layer_states = current_->size();
+    stored_ += layer_states;
+    if (agree_stop(limit_hit(stored_, current_->key))) {
+      stopped = true;
+      break;
+    }
+    Local found = exchange_layer(expand_layer());
+    if (found.unlayered) return untimed_search(model_, properties_, options_);
+    expanded_ += layer_states;
+    std::uint64_t later = 0;
+    for (const auto& [key, sizes] : pending_sizes_)
+      for (std::uint32_t s : sizes) later += s;
+    result_.peak_states = std::max<std::uint64_t>(result_.peak_states, layer_states + later);
+    fold(found);
+    if (options_.on_layer) options_.on_layer(LayerProgress{current_->key, layer_states, expanded_, later});
+    stopped = found.stopped;
+    if (options_.stop_at_first_violation &&
+        std::any_of(seen_.begin(), seen_.end(), [](const Seen& s) { return s.found; }))
+      break;
+  } while (!stopped && advance());
+  const bool complete = !stopped && current_ == nullptr;
+  SearchResult result = finish(!stopped);
   result.complete = complete;
   return result;
 }
 
 }  // namespace
 
-SearchResult timed_search(const Model& model, std::span<const Property* const> properties,
-                          const SearchOptions& options) {
-  TimedSearch s(model, properties, options);
+SearchResult layered_search(const Model& model, std::span<const Property* const> properties,
+                            const SearchOptions& options) {
+  LayeredSearch s(model, properties, options);
   return s.run();
 }
 
 SearchResult search(const Model& model, std::span<const Property* const> properties, const SearchOptions& options) {
-  // A search that cannot go on is incomplete, and says why: the model cannot
-  // represent a world of this instance (a departure counter past 255), or
-  // memory ran out (the search's memory is freed as the exception unwinds,
-  // so the sweep goes on with its other searches).
+  // A search that cannot go on is incomplete, and says why: memory ran out
+  // (the search's memory is freed as the exception unwinds, so the sweep goes
+  // on with its other searches), or the model cannot represent genesis.
   std::string why;
   try {
-    if (model.rules().timed()) return timed_search(model, properties, options);
-    return untimed_search(model, properties, options);
+    // Without an erasure budget nearly every space has cycles: no layered try first.
+    if (options.stored || model.rules().erase_finished == Rules::kUnboundedErasures)
+      return untimed_search(model, properties, options);
+    return layered_search(model, properties, options);
   } catch (const ModelLimit& limit) {
     why = std::string("model-limit: ") + limit.what();
   } catch (const std::bad_alloc&) {

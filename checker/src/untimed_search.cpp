@@ -1,14 +1,18 @@
-// The exhaustive search of one instance under an untimed reading (async,
-// erase-finished): see search.hpp for the method.
+// The stored search of one instance whose space may have cycles
+// (erase-finished:inf, seeded faults, literal-bounce under async: wherever the
+// layered search met a transition that does not raise its layer key): see
+// search.hpp for the method.
 //
 // Every reachable state is stored once, in discovery order, in an arena with
 // an open-addressing table; per state: its parent in the breadth-first
 // exploration (the shortest way to it), its number of incoming transitions,
-// whether it was expanded by its persistent set only, and (second phase) the
-// number of histories reaching it. The first phase explores; the second runs
-// Kahn's algorithm from genesis, so that each state is expanded with its
-// monitors final (every predecessor done) and its count exact; what it cannot
-// reach is on or after a cycle.
+// and (second phase) the number of histories reaching it. The first phase
+// explores; the second runs Kahn's algorithm from genesis, so that each state
+// is expanded with its monitors final (every predecessor done) and its count
+// exact; what it cannot reach is on or after a cycle, where the monitors are
+// joined to a fixpoint and Tarjan's algorithm looks for a fair cycle. No
+// partial-order reduction is used here (its proviso for cycles would send
+// most searches round twice).
 #include <algorithm>
 #include <cstring>
 #include <deque>
@@ -60,17 +64,33 @@ class UntimedSearch final : public Engine {
   ConcretePath read_states(const std::vector<std::uint32_t>& states, std::optional<std::uint32_t> ordinal,
                            bool last_reduce);
 
+  // The phases of run().
+  // Stores every reachable state breadth first, counting incoming transitions.
+  void explore();
+  // Kahn's algorithm from genesis: exact counts and final monitors where no cycle reaches.
+  void evaluate_forwards();
+  // Joins the monitors of the states on and after cycles to a fixpoint.
+  void join_on_cycles();
+  // Looks for a fair cycle (Tarjan) and reads its lasso back, judged on the concrete run.
+  void find_lasso();
+  // Offers the end-of-run claims of a final state.
+  void offer_end(std::uint32_t s);
+
   std::vector<std::unique_ptr<std::uint8_t[]>> chunks_;
   std::uint32_t size_ = 0;
   std::vector<std::uint32_t> table_;
   std::size_t mask_ = 0;
   std::vector<std::uint64_t> hash_;
   std::vector<std::uint32_t> parent_, indegree_;
-  std::vector<std::uint8_t> reduced_;
   std::vector<Uint128> paths_;
   std::unordered_map<std::uint32_t, BigInt> big_;
-  std::vector<std::uint8_t> leftover_;  // 1: on or after a cycle
-  bool any_reduced_ = false;
+  std::vector<std::uint8_t> leftover_;  // 1: on or after a cycle (after a limit: expanded)
+  std::vector<std::uint8_t> final_;     // 1: a final state already counted
+  std::uint32_t expanded_ = 0;          // the states whose successors are all stored
+  bool stopped_ = false, cyclic_ = false;
+  SearchResult result_;
+  std::vector<Seen> seen_;
+  BigInt executions_ = 0;
   // A fair cycle, once found: its members and the state where the loop starts.
   std::vector<std::uint32_t> cycle_;
   std::uint32_t cycle_entry_ = kNone;
@@ -104,7 +124,6 @@ std::uint32_t UntimedSearch::insert(const std::uint8_t* state, std::uint64_t h, 
   hash_.push_back(h);
   parent_.push_back(parent);
   indegree_.push_back(0);
-  reduced_.push_back(0);
   std::size_t slot = h & mask_;
   while (table_[slot] != kNone) slot = (slot + 1) & mask_;
   table_[slot] = i;
@@ -128,7 +147,7 @@ void UntimedSearch::add_count(std::uint32_t to, std::uint32_t from) {
 
 std::vector<UntimedSearch::Edge> UntimedSearch::edges_of(Context& c, std::uint32_t i) {
   std::vector<Edge> out;
-  expand(c, at(i), reduced_[i] != 0, nullptr,
+  expand(c, at(i), false, nullptr,
          [&](std::uint32_t ordinal, const std::uint8_t* succ, std::span<const std::uint8_t>) {
            const std::uint32_t t = find(succ, hash_bytes(succ, layout_.identity_bytes));
            MRDFS_INVARIANT(t != kNone, "a successor of a stored state is not stored");
@@ -323,165 +342,155 @@ std::optional<Counterexample> UntimedSearch::lasso() {
   return counterexample_of(path, p);
 }
 
-SearchResult UntimedSearch::run() {
-  SearchResult result;
-  InstanceSummary& summary = result.summary;
+void UntimedSearch::explore() {
   Context& c = context(options_.worker);
-  std::vector<std::uint8_t> genesis(layout_.bytes), single(layout_.bytes);
+  std::vector<std::uint8_t> genesis(layout_.bytes);
   genesis_state(genesis.data());
   c.canon->canonicalize(genesis.data(), c.canonical.data());
   insert(c.canonical.data(), hash_bytes(c.canonical.data(), layout_.identity_bytes), kNone);
-  bool stopped = false;
-
-  // Phase 1: every reachable state, breadth first.
-  for (std::uint32_t i = 0; i < size_; ++i) {
-    if ((i & 255) == 0 && limit_hit(size_, 0)) {
-      stopped = true;
-      break;
-    }
-    if (model_.is_final(at(i))) continue;
-    bool reduced = false;
-    std::uint64_t single_hash = 0;
-    if (por_) {
-      // The persistent set, unless its successor closes onto a state already
-      // seen (the cycle proviso: then the state is expanded fully).
-      std::size_t n = expand(c, at(i), true, &reduced,
-                             [&](std::uint32_t, const std::uint8_t* succ, std::span<const std::uint8_t>) {
-                               std::memcpy(single.data(), succ, layout_.bytes);
-                             });
-      (void)n;
-      if (reduced) {
-        single_hash = hash_bytes(single.data(), layout_.identity_bytes);
-        if (find(single.data(), single_hash) != kNone) reduced = false;
+  try {
+    for (expanded_ = 0; expanded_ < size_; ++expanded_) {
+      if ((expanded_ & 255) == 0 && limit_hit(size_, 0)) {
+        stopped_ = true;
+        return;
       }
+      if (model_.is_final(at(expanded_))) continue;
+      expand(c, at(expanded_), false, nullptr, [&](std::uint32_t, const std::uint8_t* succ, std::span<const std::uint8_t>) {
+        const std::uint64_t h = hash_bytes(succ, layout_.identity_bytes);
+        std::uint32_t t = find(succ, h);
+        if (t == kNone) t = insert(succ, h, expanded_);
+        ++indegree_[t];
+      });
     }
-    if (reduced) {
-      reduced_[i] = 1;
-      any_reduced_ = true;
-      const std::uint32_t t = insert(single.data(), single_hash, i);
-      ++indegree_[t];
+  } catch (const ModelLimit& limit) {
+    // A departure counter past 255 (erase-finished:inf): the states expanded
+    // so far are kept, and a fair lasso among them still decides.
+    stopped_ = true;
+    if (stopped_by_.empty()) stopped_by_ = std::string("model-limit: ") + limit.what();
+  }
+}
+
+void UntimedSearch::offer_end(std::uint32_t s) {
+  const std::uint8_t* w = at(s);
+  if (model_.is_final(w) && !final_[s]) {
+    final_[s] = 1;
+    ++result_.summary.final_states;
+  }
+  for (std::size_t p = 0; p < properties_.size(); ++p)
+    if (layout_.slots[p].applies && !properties_[p]->at_end(model_, w, layout_.monitor(w, p, exact())))
+      seen_[p].offer(false, s, 0, s, 0);
+}
+
+void UntimedSearch::evaluate_forwards() {
+  Context& c = context(options_.worker);
+  paths_.assign(size_, 0);
+  paths_[0] = 1;
+  leftover_.assign(size_, 1);
+  std::deque<std::uint32_t> ready{0};
+  std::vector<std::uint32_t> remaining = indegree_;
+  while (!ready.empty()) {
+    const std::uint32_t s = ready.front();
+    ready.pop_front();
+    leftover_[s] = 0;
+    if (model_.is_final(at(s))) {
+      auto it = big_.find(s);
+      executions_ += it == big_.end() ? big_of(paths_[s]) : it->second;
+      offer_end(s);
       continue;
     }
-    expand(c, at(i), false, nullptr, [&](std::uint32_t, const std::uint8_t* succ, std::span<const std::uint8_t>) {
-      const std::uint64_t h = hash_bytes(succ, layout_.identity_bytes);
-      std::uint32_t t = find(succ, h);
-      if (t == kNone) t = insert(succ, h, i);
-      ++indegree_[t];
+    expand(c, at(s), false, nullptr, [&](std::uint32_t ordinal, const std::uint8_t* succ, std::span<const std::uint8_t> failed) {
+      const std::uint32_t t = find(succ, hash_bytes(succ, layout_.identity_bytes));
+      MRDFS_INVARIANT(t != kNone, "a successor of a stored state is not stored");
+      add_count(t, s);
+      if (layout_.has_join()) join_monitors(layout_, succ, at(t));
+      for (std::uint8_t p : failed) seen_[p].offer(true, (std::uint64_t{s} << 32) | ordinal, 0, s, ordinal);
+      if (--remaining[t] == 0) ready.push_back(t);
     });
   }
-  summary.states = size_;
-  result.peak_states = size_;
-  result.bytes_per_state = layout_.bytes;
-  std::vector<Seen> seen(properties_.size());
-  bool any_final = false;
-  auto end_of = [&](std::uint32_t s) {
-    const std::uint8_t* w = at(s);
-    for (std::size_t p = 0; p < properties_.size(); ++p)
-      if (layout_.slots[p].applies && !properties_[p]->at_end(model_, w, layout_.monitor(w, p, exact())))
-        seen[p].offer(false, s, 0, s, 0);
-  };
-  if (!stopped) {
-    // Phase 2: forwards in topological order.
-    paths_.assign(size_, 0);
-    paths_[0] = 1;
-    leftover_.assign(size_, 1);
-    std::deque<std::uint32_t> ready{0};
-    BigInt executions = 0;
-    std::vector<std::uint32_t> remaining = indegree_;
-    while (!ready.empty()) {
-      const std::uint32_t s = ready.front();
-      ready.pop_front();
-      leftover_[s] = 0;
-      if (model_.is_final(at(s))) {
-        auto it = big_.find(s);
-        executions += it == big_.end() ? big_of(paths_[s]) : it->second;
-        ++summary.final_states;
-        const std::uint32_t t = model_.exploration_time(at(s));
-        if (!any_final || t < summary.min_exploration_time) summary.min_exploration_time = t;
-        if (!any_final || t > summary.max_exploration_time) summary.max_exploration_time = t;
-        any_final = true;
-        end_of(s);
-        continue;
+  cyclic_ = std::any_of(leftover_.begin(), leftover_.end(), [](std::uint8_t b) { return b != 0; });
+}
+
+void UntimedSearch::join_on_cycles() {
+  Context& c = context(options_.worker);
+  std::deque<std::uint32_t> work;
+  std::vector<std::uint8_t> queued(size_, 0);
+  for (std::uint32_t s = 0; s < size_; ++s)
+    if (leftover_[s]) work.push_back(s), queued[s] = 1;
+  while (!work.empty()) {
+    if (limit_hit(size_, 0)) {
+      stopped_ = true;
+      return;
+    }
+    const std::uint32_t s = work.front();
+    work.pop_front();
+    queued[s] = 0;
+    if (model_.is_final(at(s))) {
+      offer_end(s);
+      continue;
+    }
+    expand(c, at(s), false, nullptr, [&](std::uint32_t ordinal, const std::uint8_t* succ, std::span<const std::uint8_t> failed) {
+      const std::uint32_t t = find(succ, hash_bytes(succ, layout_.identity_bytes));
+      for (std::uint8_t p : failed) seen_[p].offer(true, (std::uint64_t{s} << 32) | ordinal, 0, s, ordinal);
+      if (layout_.has_join() && join_changes(layout_, succ, at(t))) {
+        join_monitors(layout_, succ, at(t));
+        if (!queued[t]) work.push_back(t), queued[t] = 1;
       }
-      expand(c, at(s), reduced_[s] != 0, nullptr,
-             [&](std::uint32_t ordinal, const std::uint8_t* succ, std::span<const std::uint8_t> failed) {
-               const std::uint32_t t = find(succ, hash_bytes(succ, layout_.identity_bytes));
-               MRDFS_INVARIANT(t != kNone, "a successor of a stored state is not stored");
-               add_count(t, s);
-               if (layout_.has_join()) join_monitors(layout_, succ, at(t));
-               for (std::uint8_t p : failed) seen[p].offer(true, (std::uint64_t{s} << 32) | ordinal, 0, s, ordinal);
-               if (--remaining[t] == 0) ready.push_back(t);
-             });
-    }
-    bool cyclic = std::any_of(leftover_.begin(), leftover_.end(), [](std::uint8_t b) { return b != 0; });
-    if (cyclic) {
-      // Phase 3: the monitors on and after the cycles, joined to a fixpoint.
-      std::deque<std::uint32_t> work;
-      std::vector<std::uint8_t> queued(size_, 0);
-      for (std::uint32_t s = 0; s < size_; ++s)
-        if (leftover_[s]) work.push_back(s), queued[s] = 1;
-      while (!work.empty()) {
-        if (limit_hit(size_, 0)) {
-          stopped = true;
-          break;
-        }
-        const std::uint32_t s = work.front();
-        work.pop_front();
-        queued[s] = 0;
-        if (model_.is_final(at(s))) {
-          if (!any_final || model_.exploration_time(at(s)) < summary.min_exploration_time)
-            summary.min_exploration_time = model_.exploration_time(at(s));
-          summary.max_exploration_time = std::max(summary.max_exploration_time, model_.exploration_time(at(s)));
-          any_final = true;
-          end_of(s);
-          continue;
-        }
-        expand(c, at(s), reduced_[s] != 0, nullptr,
-               [&](std::uint32_t ordinal, const std::uint8_t* succ, std::span<const std::uint8_t> failed) {
-                 const std::uint32_t t = find(succ, hash_bytes(succ, layout_.identity_bytes));
-                 for (std::uint8_t p : failed) seen[p].offer(true, (std::uint64_t{s} << 32) | ordinal, 0, s, ordinal);
-                 if (layout_.has_join() && join_changes(layout_, succ, at(t))) {
-                   join_monitors(layout_, succ, at(t));
-                   if (!queued[t]) work.push_back(t), queued[t] = 1;
-                 }
-               });
-      }
-      for (std::uint32_t s = 0; s < size_; ++s)
-        if (leftover_[s] && model_.is_final(at(s))) ++summary.final_states;
-      if (!stopped) summary.nonterminating = fair_cycle(cycle_, cycle_entry_);
-      // A cycle of representatives that is fair by their robots' positions
-      // need not lift to a fair concrete run (a position is no robot): the
-      // lasso is read back now and judged on the concrete run.
-      if (summary.nonterminating) {
-        lasso_ = lasso();
-        if (!concretely_fair(*lasso_)) inconclusive_ = true;
-      }
-    }
-    if (inconclusive_ && !stopped) {
-      // Robot symmetry hides which robot acts on a cycle: decide without it.
-      MRDFS_INVARIANT(options_.reductions.robot_symmetry && layout_.robots > 1,
-                      "a lasso read back without robot symmetry is not fair");
-      SearchOptions o = options_;
-      o.reductions.robot_symmetry = false;
-      return untimed_search(model_, properties_, o);
-    }
-    if (cyclic && por_ && any_reduced_ && !stopped) {
-      // The reduction kept a cycle; search fully, so that the fair cycles are exactly those of the space.
-      SearchOptions o = options_;
-      o.reductions.partial_order = false;
-      SearchResult full = untimed_search(model_, properties_, o);
-      full.reductions = options_.reductions;
-      return full;
-    }
-    summary.executions = cyclic ? Count::infinite() : any_reduced_ ? Count::uncounted() : Count(executions);
+    });
   }
+}
+
+void UntimedSearch::find_lasso() {
+  if (stopped_) {
+    // Stopped by a limit: only the states expanded before it have all their
+    // transitions; a fair cycle among them is a run all the same.
+    const std::string why = stopped_by_;
+    if (why != "max-states" && why.rfind("model-limit", 0) != 0) return;
+    leftover_.assign(size_, 0);
+    std::fill(leftover_.begin(), leftover_.begin() + expanded_, 1);
+  }
+  result_.summary.nonterminating = fair_cycle(cycle_, cycle_entry_);
+  // A cycle of representatives that is fair by their robots' positions need
+  // not lift to a fair concrete run (a position is no robot): the lasso is
+  // read back now and judged on the concrete run.
+  if (result_.summary.nonterminating) {
+    lasso_ = lasso();
+    if (!concretely_fair(*lasso_)) {
+      inconclusive_ = true;
+      result_.summary.nonterminating = false;
+    }
+  }
+}
+
+// The driver: explore, evaluate in topological order, join the monitors on
+// the cycles, look for a fair lasso, and decide without robot symmetry if it
+// hides whether one is fair.
+SearchResult UntimedSearch::run() {
+  seen_.assign(properties_.size(), Seen{});
+  explore();
+  final_.assign(size_, 0);
+  if (!stopped_) evaluate_forwards();
+  if (!stopped_ && cyclic_) join_on_cycles();
+  if (stopped_ || cyclic_) find_lasso();
+  if (inconclusive_) {
+    MRDFS_INVARIANT(options_.reductions.robot_symmetry && layout_.robots > 1,
+                    "a lasso read back without robot symmetry is not fair");
+    SearchOptions o = options_;
+    o.reductions.robot_symmetry = false;
+    SearchResult r = untimed_search(model_, properties_, o);
+    r.reductions = options_.reductions;
+    return r;
+  }
+  result_.stored = true;
+  result_.summary.states = size_;
+  result_.peak_states = size_;
+  result_.bytes_per_state = layout_.bytes;
+  result_.summary.executions = cyclic_ ? Count::infinite() : Count(executions_);
   assemble(
-      result, seen, !stopped,
+      result_, seen_, !stopped_,
       [&](std::size_t p, const Seen& s) -> std::optional<Counterexample> {
         if (needs_exact_rerun(p)) return exact_counterexample(p);
         ConcretePath path = read_states(parent_chain(s.state),
-                                        s.at_step ? std::optional<std::uint32_t>(s.ordinal) : std::nullopt,
-                                        reduced_[s.state] != 0);
+                                        s.at_step ? std::optional<std::uint32_t>(s.ordinal) : std::nullopt, false);
         Counterexample cx = counterexample_of(path, std::nullopt);
         cx.explanation = explain(p, path, s.at_step);
         return cx;
@@ -490,7 +499,7 @@ SearchResult UntimedSearch::run() {
         if (w == Property::Witness::lasso) return lasso_;
         return std::nullopt;
       });
-  return result;
+  return std::move(result_);
 }
 
 }  // namespace

@@ -149,6 +149,57 @@ void apply_event(const Model& model, std::uint8_t* w, const Event& e) {
   L.set_just_erased(w, false);
 }
 
+namespace {
+
+// Returns the length of robot i's chain of original entrance edges from v to
+// the root (n if it does not reach it: a seeded fault that forgets visits).
+std::uint32_t entrance_depth(const Model& model, const std::uint8_t* w, std::size_t i, Vertex v) {
+  const WorldLayout& L = model.layout();
+  const Graph& g = model.graph();
+  std::uint32_t depth = 0;
+  while (v != g.root() && depth < L.vertices) {
+    const Port p = L.entrance(w, i, v);
+    if (p >= g.degree(v)) return L.vertices;
+    v = g.target(v, p).neighbour;
+    ++depth;
+  }
+  return depth;
+}
+
+}  // namespace
+
+std::uint32_t progress(const Model& model, const std::uint8_t* w) {
+  const WorldLayout& L = model.layout();
+  const Graph& g = model.graph();
+  const bool graph_algorithm = model.rules().algorithm == Algorithm::graph;
+  std::uint32_t departures = 0;
+  for (std::size_t s = 0; s < L.slots; ++s) departures += L.departures(w, s);
+  std::uint32_t measure = 4 * departures + 5 * L.crashes(w) + L.erasures(w) + 2 * L.robots * L.vertices;
+  for (std::size_t i = 0; i < L.robots; ++i) {
+    const RobotStatus status = L.status(w, i);
+    const Vertex at = L.vertex(w, i);
+    const Port next = L.next_port(w, i);
+    Vertex anchor = at;
+    std::uint32_t leg = 3;  // ready, or about to choose (a synchronous genesis)
+    if (status == RobotStatus::terminated) {
+      leg = 4;
+    } else if ((status == RobotStatus::active || status == RobotStatus::crashed) && next != kNoPort) {
+      if (at != g.root() && next == retreat_port(model, w, static_cast<RobotId>(i))) {
+        leg = 4;  // retreating through its original entrance edge
+      } else if (graph_algorithm && next != L.last_left(w, i, at)) {
+        leg = 1;  // a bounce sent it back to the vertex it came from
+        anchor = g.target(at, next).neighbour;
+      } else {
+        leg = 0;  // out on an exploration
+      }
+    }
+    if (status == RobotStatus::crashed) leg = 0;
+    measure += leg;
+    measure -= 2 * entrance_depth(model, w, i, anchor);
+  }
+  return measure;
+}
+
 void apply_faults(const Model& model, std::uint8_t* w, const StepFaults& faults) {
   for (RobotId i : faults.crashed) crash_robot(model, w, i);
   if (faults.erased_slot != kNoSlot) {

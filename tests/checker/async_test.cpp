@@ -19,7 +19,9 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <memory>
 #include <set>
+#include <sstream>
 
 #include "instances.hpp"
 #include "mrdfs/checker/search.hpp"
@@ -296,6 +298,160 @@ TEST(AsyncReadings, EveryLassoIsAFairRunOfTheSemantics) {
           EXPECT_EQ(unfair_or_broken(model, *pr.counterexample), "") << at;
         }
       }
+}
+
+// Counts the transitions of the whole reachable space of `model` (every
+// world, no reduction) that do not raise the progress measure (events.hpp).
+std::size_t transitions_not_raising_progress(const Model& model, std::size_t* transitions = nullptr) {
+  std::set<World> seen{model.genesis()};
+  std::vector<World> todo{model.genesis()};
+  std::size_t bad = 0, all = 0;
+  auto visit = [&](const World& from, std::span<const std::uint8_t> to) {
+    ++all;
+    if (progress(model, to.data()) <= progress(model, from.data())) ++bad;
+    World w(to.begin(), to.end());
+    if (seen.insert(w).second) todo.push_back(std::move(w));
+  };
+  std::unique_ptr<EventEnumerator> events;
+  std::unique_ptr<SuccessorEnumerator> steps;
+  if (model.rules().async)
+    events = std::make_unique<EventEnumerator>(model);
+  else
+    steps = std::make_unique<SuccessorEnumerator>(model);
+  while (!todo.empty()) {
+    const World w = std::move(todo.back());
+    todo.pop_back();
+    if (model.rules().async)
+      events->for_each(w.data(), [&](const Event&, std::span<const std::uint8_t> to) { visit(w, to); });
+    else
+      steps->for_each(w.data(), [&](std::span<const Port>, std::span<const std::uint8_t> to) { visit(w, to); });
+  }
+  if (transitions) *transitions = all;
+  return bad;
+}
+
+// The progress measure (events.hpp, docs/checker.md) rises on every
+// transition of every reachable world, with no reduction: under async, its
+// crashes and finite erasures, the synchronous erase-finished:m, and the rule
+// variants with Algorithm 1 and Algorithm 2. Under literal-bounce a bounce
+// makes the robot look as if it explored from the far end, and the measure
+// may fall: the layered search detects it and searches with the stored search.
+TEST(Progress, EveryTransitionRaisesTheMeasure) {
+  struct Case {
+    const char* reading;
+    std::size_t edges, vertices, robots;  // trees up to `edges` edges, graphs up to `vertices` vertices, k <= robots (2 beyond 3 edges)
+  };
+  const Case cases[] = {{"async", 4, 4, 3},
+                        {"async+crash:1", 4, 4, 3},
+                        {"async+no-preference", 3, 4, 3},
+                        {"async+compact-device", 3, 4, 3},
+                        {"async+erase-finished:1", 3, 3, 2},
+                        {"async+crash:1+erase-finished:1", 2, 3, 2},
+                        {"erase-finished:1", 4, 4, 3},
+                        {"erase-finished:2", 4, 4, 2}};
+  for (const Case& c : cases)
+    for (const Algorithm algorithm : {Algorithm::graph, Algorithm::tree}) {
+      Rules rules = reading(c.reading);
+      rules.algorithm = algorithm;
+      std::vector<Graph> graphs;
+      for (std::size_t e = 1; e <= c.edges; ++e)
+        for (Graph& g : test::rooted_trees(e)) graphs.push_back(std::move(g));
+      if (algorithm == Algorithm::graph && !rules.compact_device)
+        for (std::size_t n = 3; n <= c.vertices; ++n)
+          for (Graph& g : test::all_connected_graphs(n))
+            if (!g.is_tree()) graphs.push_back(std::move(g));
+      if (algorithm == Algorithm::tree && rules.compact_device) continue;
+      std::size_t transitions = 0;
+      for (const Graph& g : graphs)
+        for (std::size_t k = 1 + rules.crash; k <= (g.edge_count() <= 3 ? c.robots : 2); ++k) {
+          std::size_t all = 0;
+          EXPECT_EQ(transitions_not_raising_progress(Model(g, k, rules), &all), 0u)
+              << test::describe(g, k, rules) << (algorithm == Algorithm::tree ? " algorithm 2" : "");
+          transitions += all;
+        }
+      EXPECT_GT(transitions, 1000u) << c.reading;
+    }
+  std::size_t all = 0;
+  EXPECT_GT(transitions_not_raising_progress(Model(Graph::from_edges(3, {{0, 1}, {0, 2}, {1, 2}}), 2, reading("async+literal-bounce")), &all), 0u);
+  EXPECT_GT(transitions_not_raising_progress(Model(test::path(2), 1, reading("async+erase-finished:inf")), &all), 0u);
+}
+
+// What the two engines must agree on for one instance: completeness, states,
+// counts, times, lassos, verdicts and which claims have a counterexample.
+std::string disagreement(const SearchResult& layered, const SearchResult& stored, bool states) {
+  std::ostringstream out;
+  if (layered.complete != stored.complete) out << " complete";
+  if (states && layered.summary.states != stored.summary.states)
+    out << " states " << layered.summary.states << " vs " << stored.summary.states;
+  if (to_string(layered.summary.executions) != to_string(stored.summary.executions))
+    out << " executions " << to_string(layered.summary.executions) << " vs " << to_string(stored.summary.executions);
+  if (states && layered.summary.final_states != stored.summary.final_states) out << " final states";
+  if (layered.summary.min_exploration_time != stored.summary.min_exploration_time ||
+      layered.summary.max_exploration_time != stored.summary.max_exploration_time)
+    out << " exploration times";
+  if (layered.summary.nonterminating != stored.summary.nonterminating) out << " nonterminating";
+  for (std::size_t p = 0; p < layered.properties.size(); ++p) {
+    const PropertyResult &a = layered.properties[p], &b = stored.properties[p];
+    if (a.verdict != b.verdict)
+      out << " property " << p << ": " << verdict_name(a.verdict) << " vs " << verdict_name(b.verdict);
+    if (a.counterexample.has_value() != b.counterexample.has_value()) out << " property " << p << ": counterexample";
+  }
+  return out.str();
+}
+
+// Issue 21, item 1: the layered search (keyed by the progress measure) and
+// the stored search give the same result on whole small sweeps of every
+// acyclic reading: trees up to 5 edges (4 with k = 3), every connected graph
+// up to 4 vertices, k = 1..3; the same states and exact counts with robot
+// symmetry and automorphisms, the same verdicts with partial-order reduction
+// too. No transition fails to raise the measure there, so the layered search
+// never falls back (SearchResult::stored).
+TEST(LayeredSearch, AgreesWithTheStoredSearchOnWholeSweeps) {
+  const std::vector<const Property*> props = all_properties();
+  std::vector<Graph> graphs;
+  for (std::size_t e = 1; e <= 5; ++e)
+    for (Graph& g : test::rooted_trees(e)) graphs.push_back(std::move(g));
+  for (std::size_t n = 3; n <= 4; ++n)
+    for (Graph& g : test::all_connected_graphs(n))
+      if (!g.is_tree()) graphs.push_back(std::move(g));
+  std::size_t searches = 0, states = 0;
+  for (const char* name : {"async", "async+crash:1", "erase-finished:1", "erase-finished:2", "async+erase-finished:1"})
+    for (const Graph& g : graphs)
+      for (std::size_t k = 1; k <= 3; ++k) {
+        const Rules rules = reading(name);
+        if (rules.crash >= k) continue;
+        // Keep the unit's time down where the spaces grow fastest.
+        if (k == 3 && g.edge_count() > (rules.async ? (rules.crash || rules.erase_finished ? 3u : 4u) : 5u)) continue;
+        if (rules.async && rules.erase_finished && g.edge_count() > 4) continue;
+        const Model model(g, k, rules);
+        const std::string at = test::describe(g, k, rules);
+        for (Reductions red : {Reductions{true, true, false}, Reductions{}}) {
+          SearchOptions layered_options;
+          layered_options.reductions = red;
+          SearchOptions stored_options;
+          stored_options.reductions = Reductions{true, true, false};
+          stored_options.stored = true;
+          const SearchResult layered = search(model, props, layered_options);
+          const SearchResult stored = search(model, props, stored_options);
+          ASSERT_TRUE(layered.complete && stored.complete) << at;
+          EXPECT_FALSE(layered.stored) << at;
+          EXPECT_TRUE(stored.stored) << at;
+          const bool counted = layered.summary.executions.kind() != Count::Kind::uncounted;
+          if (counted) {
+            EXPECT_EQ(disagreement(layered, stored, true), "") << at << " reductions " << red.names();
+          } else {
+            // Partial-order reduction: fewer states and no count, the same verdicts.
+            SearchResult uncounted = stored;
+            uncounted.summary.executions = Count::uncounted();
+            EXPECT_LE(layered.summary.states, stored.summary.states) << at;
+            EXPECT_EQ(disagreement(layered, uncounted, false), "") << at << " reductions " << red.names();
+          }
+          ++searches;
+          if (red.partial_order) states += stored.summary.states;
+        }
+      }
+  EXPECT_GT(searches, 1000u);
+  EXPECT_GT(states, 100000u);
 }
 
 }  // namespace

@@ -73,11 +73,12 @@ TEST(Distributed, EverySmallInstanceAsOneProcess) {
   for (std::size_t n = 2; n <= 4; ++n)
     for (Graph& g : test::all_connected_graphs(n)) graphs.emplace_back("graph n=" + std::to_string(n), g);
   std::size_t failures = 0, searches = 0;
-  for (const char* variant : {"canonical", "crash:1", "erase-finished:1"})
+  for (const char* variant : {"canonical", "crash:1", "erase-finished:1", "async", "async+crash:1"})
     for (const auto& [name, g] : graphs)
       for (std::size_t k = 1; k <= 3; ++k) {
         const Rules rules = *parse_variant(variant);
         if (rules.crash >= k) continue;
+        if (rules.async && k == 3 && g.edge_count() > 3) continue;  // the unit's time
         Model model(g, k, rules);
         SearchOptions o;
         o.automorphism_generators = generators::root_fixing_automorphisms(g);
@@ -104,26 +105,35 @@ TEST(Distributed, LargeLayersThreadsAndLimits) {
   std::vector<Edge> leaves;
   for (Vertex v = 1; v <= 8; ++v) leaves.push_back({0, v});
   const Graph star = Graph::from_edges(9, leaves);
-  for (const auto& [g, k] : {std::pair{k4_pendant, std::size_t{2}}, std::pair{star, std::size_t{3}}}) {
-    Model model(g, k);
+  std::vector<Edge> five;
+  for (Vertex v = 1; v <= 5; ++v) five.push_back({0, v});
+  const Graph small_star = Graph::from_edges(6, five);
+  struct Case {
+    Graph graph;
+    std::size_t robots;
+    const char* reading;
+  };
+  for (const auto& [g, k, name] : {Case{k4_pendant, 2, "canonical"}, Case{star, 3, "canonical"},
+                                   Case{small_star, 3, "async"}, Case{k4_pendant, 2, "async+crash:1"}}) {
+    Model model(g, k, *parse_variant(name));
     SearchOptions o;
     o.reductions = Reductions{true, false, false};  // larger layers
     o.record_largest = true;
     const SearchResult single = search(model, s.props, o);
     ASSERT_TRUE(single.complete);
-    if (g.vertex_count() == 9) {
-      EXPECT_GT(single.peak_states, 2 * 2048u);  // a layer above 2048 states: expanded by every thread
+    if (g.vertex_count() == 9 || model.rules().async) {
+      EXPECT_GT(single.peak_states, 2 * 2048u) << name;  // a layer above 2048 states: expanded by every thread
     }
     const std::string reference = describe(single, s);
-    expect_distributed_equal(model, o, 2, 2, reference, s, "threads");
-    expect_distributed_equal(model, o, 3, 1, reference, s, "three ranks");
+    expect_distributed_equal(model, o, 2, 2, reference, s, std::string(name) + " threads");
+    expect_distributed_equal(model, o, 3, 1, reference, s, std::string(name) + " three ranks");
 
     SearchOptions limited = o;
     limited.limits.max_states = single.summary.states / 2;
     const SearchResult cut = search(model, s.props, limited);
     ASSERT_FALSE(cut.complete);
     EXPECT_EQ(cut.stopped_by, "max-states");
-    expect_distributed_equal(model, limited, 2, 1, describe(cut, s), s, "max-states");
+    expect_distributed_equal(model, limited, 2, 1, describe(cut, s), s, std::string(name) + " max-states");
   }
 }
 

@@ -152,10 +152,25 @@ class Mpi(unittest.TestCase):
         self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
         self.assertEqual(report_text(out), report_text(reference))
 
-    def test_states_cannot_be_split_without_time_layers(self):
-        r = mpirun(2, "verify", "trees:e=1..3", "--variant", "async", "--distribute", "states")
+    def test_async_layers_split_between_ranks_give_the_single_process_report(self):
+        # Issue 21: the layered search keyed by the progress measure splits
+        # async and async+crash:1 between ranks as the timed readings are split.
+        args = ["verify", "star:n=6", "cycle:n=4", "--robots", "3", "--variant", "async,async+crash:1", "--jobs", "1"]
+        reference = os.path.join(self.dir.name, "async-single.json")
+        single = run(*args, "--json", reference)
+        self.assertIn(single.returncode, (0, 1), single.stdout + single.stderr)
+        for ranks in (2, 3):
+            with self.subTest(ranks=ranks):
+                out = os.path.join(self.dir.name, f"async{ranks}.json")
+                r = mpirun(ranks, *args, "--distribute", "states", "--json", out)
+                self.assertEqual(r.returncode, single.returncode, r.stdout + r.stderr)
+                self.assertEqual(report_text(out), report_text(reference))
+                self.assertEqual(table(r.stdout), table(single.stdout))
+
+    def test_states_cannot_be_split_without_layers(self):
+        r = mpirun(2, "verify", "trees:e=1..3", "--variant", "async+erase-finished:inf", "--distribute", "states")
         self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
-        self.assertIn("--distribute states: the reading 'async' has no time layers", r.stderr)
+        self.assertIn("--distribute states: the reading 'async+erase-finished:inf' has no layers", r.stderr)
         r = run("verify", "trees:e=1..3", "--distribute", "lines")
         self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
         self.assertIn("--distribute lines: expected 'instances' or 'states'", r.stderr)

@@ -193,7 +193,9 @@ class Property {
 
   // Which execution the counterexample of an over_all_executions() failure
   // is: one with the largest exploration time (the default), the least, or
-  // (untimed spaces) a lasso: a prefix and a loop that repeats forever.
+  // (untimed spaces) a lasso: a prefix and a loop that repeats forever. A
+  // claim whose witness is a lasso decides from summary.nonterminating alone
+  // (so a fair lasso found before a limit decides it).
   enum class Witness : std::uint8_t { largest_time, least_time, lasso, none };
   virtual Witness over_all_witness() const { return Witness::largest_time; }
 

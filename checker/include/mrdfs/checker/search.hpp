@@ -1,29 +1,31 @@
 // Exhaustive search of one instance: every execution of MR-DFS from genesis.
 //
-// Timed readings (synchronous steps, a clock in the world): the executions
-// form a DAG whose layers are the times. The search walks it breadth first,
-// one time layer at a time, merging equal states of a layer in hash tables
-// partitioned by the state's hash, and keeps only the layer being expanded and
-// the one being built: a state can only recur within its own layer, so memory
-// is bounded by the widest layer, plus 12 bytes per state for the parent links
-// that read counterexamples back (the parent's index and the state's hash; the
-// path is re-derived from genesis). Each state carries the number of distinct
-// joint-move sequences from genesis to it, so each state is expanded once, and
-// the number of executions is the sum of that number over final states. A
-// layer is expanded by every thread given (`threads`); the order of the next
-// layer (partition, then the least (parent, successor) that reached a state)
-// does not depend on the number of threads, nor does anything reported.
+// The layered search (every acyclic reading): every state has a layer key
+// that every transition raises, the time under the synchronous readings and
+// the progress measure (model/events.hpp) under async, crash:f and
+// erase-finished:m with m finite. The search expands the layers in
+// increasing key, breadth first, merging equal states of a layer in hash
+// tables partitioned by the state's hash, and keeps only the layers not yet
+// expanded: a state can only recur within its own layer, so memory is bounded
+// by the widest window of layers, plus 16 bytes per state for the parent
+// links that read counterexamples back (the parent's layer and index, and
+// the state's hash; the path is re-derived from genesis). Each state carries
+// the number of distinct joint-move (or event) sequences from genesis to it,
+// so each state is expanded once, and the number of executions is the sum of
+// that number over final states. A layer is expanded by every thread given
+// (`threads`) and split between the ranks of `exchange`; the order of each
+// layer (partition, then the least (parent's layer, parent, successor) that
+// reached a state) does not depend on threads or ranks, nor does anything
+// reported.
 //
-// Untimed readings (async, erase-finished): states recur at any depth, and a
-// run may never end. The search first explores every reachable state
-// breadth first (one hash set), counting each state's incoming transitions;
-// then it evaluates the claims forwards in topological order (Kahn's
-// algorithm), which also counts executions exactly (in arbitrary precision:
-// interleavings multiply). States left over lie on or after a cycle: the count
-// is infinite, the claims' monitors there are joined to a fixpoint, and the
-// strongly connected components tell whether a fair run (every live robot acts
-// again and again) never terminates; it is reported as a lasso, a prefix and a
-// loop.
+// The stored search (spaces that may have cycles: erase-finished:inf, seeded
+// faults, where a transition that does not raise the layer key is met): every
+// reachable state is stored; the claims are evaluated forwards in topological
+// order (Kahn's algorithm), which also counts executions exactly. States left
+// over lie on or after a cycle: the count is infinite, the claims' monitors
+// there are joined to a fixpoint, and the strongly connected components tell
+// whether a fair run (every live robot acts again and again) never
+// terminates; it is reported as a lasso, a prefix and a loop.
 //
 // Reductions, each switchable (docs/checker.md, "Reductions"):
 //  - robot-symmetry: robots are interchangeable; a state is replaced by its
@@ -39,10 +41,10 @@
 // Robot symmetry and automorphisms keep the counts exact by the orbit argument.
 #pragma once
 
-
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -99,6 +101,15 @@ struct SearchLimits {
 class WorkerPool;
 class Exchange;
 
+// What a search reports after each layer it expands (SearchOptions::on_layer):
+// enough for a progress line to estimate by states and layers.
+struct LayerProgress {
+  std::uint32_t layer = 0;         // the layer's key: the time (+1), or the progress measure
+  std::uint64_t layer_states = 0;  // the states of the layer just expanded
+  std::uint64_t expanded = 0;      // the states this search has expanded so far
+  std::uint64_t pending = 0;       // the states of later layers already reached
+};
+
 struct SearchOptions {
   Reductions reductions;
   SearchLimits limits;
@@ -115,11 +126,11 @@ struct SearchOptions {
   std::size_t threads = 1;
   WorkerPool* pool = nullptr;
   std::size_t worker = 0;
-  // Timed readings: split each layer between the ranks of `exchange`
-  // (exchange.hpp; null or one rank: this process alone). Every rank calls
-  // search() with the same model, properties and options, and each gets the
-  // single process's result. Untimed readings ignore it: every rank searches
-  // the whole space.
+  // Split each layer between the ranks of `exchange` (exchange.hpp; null or
+  // one rank: this process alone). Every rank calls search() with the same
+  // model, properties and options, and each gets the single process's
+  // result. The stored search of a space with cycles ignores it: every rank
+  // searches the whole space.
   Exchange* exchange = nullptr;
   // Stop at the first violation of any property (the search for a
   // counterexample in exact mode).
@@ -127,6 +138,12 @@ struct SearchOptions {
   // Evaluate every monitored property in exact mode (its monitor part of
   // the state): the plain product search, for tests and for counterexamples.
   bool exact_monitors = false;
+  // Called on the search's thread after each layer of the layered search
+  // (not by the stored search of cyclic spaces); may be empty.
+  std::function<void(const LayerProgress&)> on_layer;
+  // Search with the stored search (cycles and lassos) even where the layered
+  // search applies: the cross-check of the two engines (tests/checker/async_test.cpp).
+  bool stored = false;
 };
 
 // A sequence of joint moves from genesis: moves[t][i] is the port robot i
@@ -167,6 +184,9 @@ struct SearchResult {
   // on memory.
   std::uint64_t peak_states = 0;
   std::size_t bytes_per_state = 0;
+  // Searched by the stored search: the space may have cycles (erase-finished:inf,
+  // a transition that did not raise the layer key, or SearchOptions::stored).
+  bool stored = false;
 };
 
 // Explores every execution of `model` from genesis and evaluates each

@@ -79,6 +79,22 @@ std::optional<std::string> check_event(const Model& model, const std::uint8_t* w
 // Applies a checked event in place (check_event returned nullopt).
 void apply_event(const Model& model, std::uint8_t* world, const Event& event);
 
+// The progress measure of the readings without a clock (docs/checker.md,
+// "The progress measure"): a function of the world alone, invariant under
+// robot renamings and automorphisms, that every event of `async` (and every
+// step of the synchronous erase-finished:m) raises under the rules of
+// SEMANTICS.md with finite fault budgets:
+//   4 D + 5 C + E + sum over robots i of (s_i - 2 depth_i(anchor_i)) + 2 k n
+// with D the departures summed over every port, C the crashes and E the
+// erasures made, s_i robot i's leg (travelling out on an exploration 0,
+// travelling back after a bounce 1, ready 3, retreating or terminated 4,
+// crashed 0), anchor_i the vertex its leg started from (where it stands when
+// ready) and depth_i the length of its chain of original entrance edges from
+// there to the root. Erasures without a budget (erase-finished:inf) and
+// seeded faults may leave it unchanged or lower it: the checker detects that
+// on the transition where it happens and searches with the stored search.
+std::uint32_t progress(const Model& model, const std::uint8_t* world);
+
 // The faults made before one synchronous step: the robots that crash, and at
 // most one finished mark cleared (erased_slot = kNoSlot: none).
 struct StepFaults {
