@@ -167,6 +167,12 @@ nlohmann::json row_json(const RowKey& key, const Row& row) {
   nlohmann::json decided = nlohmann::json::object();
   for (const auto& [claim, count] : row.decided) decided[claim] = count;
   r["decided"] = decided;
+  // Only where a limit left some claim undecided (reports of complete sweeps are unchanged).
+  if (!row.undecided.empty()) {
+    nlohmann::json undecided = nlohmann::json::object();
+    for (const auto& [claim, count] : row.undecided) undecided[claim] = count;
+    r["undecided"] = undecided;
+  }
   return r;
 }
 

@@ -505,6 +505,9 @@ class ReportReader {
       if (parts_ == ReportParts::all || rj.contains("decided"))
         row.decided =
             counts(r_.field(rj, path, "decided", "claim ids with counts"), child(path, "decided"), per_search);
+      if (rj.contains("undecided"))
+        row.undecided = counts(r_.field(rj, path, "undecided", "claim ids with counts"), child(path, "undecided"),
+                               exhaustive ? row.incomplete : per_search);
       if (parts_ == ReportParts::all)
         for (const auto& [claim, count] : row.violations)
           if (count > (row.decided.contains(claim) ? row.decided.at(claim) : 0))

@@ -65,6 +65,7 @@ bool count_verdict(ClaimTotals& totals, Row& row, Verdict verdict, const Count& 
   ++totals.instances;
   totals.executions += executions;
   if (verdict != Verdict::unknown) ++row.decided[totals.id];
+  if (verdict == Verdict::unknown) ++row.undecided[totals.id];
   if (verdict == Verdict::holds) ++totals.holds;
   if (verdict == Verdict::unknown) ++totals.unknown;
   if (verdict != Verdict::fails) return false;
@@ -183,6 +184,7 @@ void merge_reports(SweepReport& total, const SweepReport& part) {
     r.sum_max_time += p.sum_max_time;
     for (const auto& [claim, count] : p.violations) r.violations[claim] += count;
     for (const auto& [claim, count] : p.decided) r.decided[claim] += count;
+    for (const auto& [claim, count] : p.undecided) r.undecided[claim] += count;
     if (p.tightness.empty()) continue;
     r.tightness.resize(total.tightness_measures.size());
     for (std::size_t m = 0; m < p.tightness.size(); ++m)

@@ -93,7 +93,9 @@ void write_variants(std::ostream& out, const Report& r) {
   out << "## Under the rule variants\n\n"
       << fmt::format("The sweep {}, k = {}, under each named variant of SEMANTICS.md and each reading beyond the "
                      "synchronous model (`mrdfs help variants`): per claim, \"holds\" or the number of searches on "
-                     "which it fails, \"n/a\" where it does not apply (the reason in the notes below) ({}).\n\n"
+                     "which it fails, \"undecided (N searches cut short)\" where it fails nowhere but a limit "
+                     "stopped N of its searches before they decided it, \"n/a\" where it does not apply (the "
+                     "reason in the notes below) ({}).\n\n"
                      "| claim |",
                      specs_text(r), ranges(robots),
                      field(r.json, "complete", r.file).get<bool>()
@@ -113,13 +115,13 @@ void write_variants(std::ostream& out, const Report& r) {
     out << "| `" << id << "` |";
     for (const std::string& v : matrix.variants) {
       const VariantCell cell = matrix.cell(id, v);
-      if (cell.decided == 0) {
+      if (cell.decided == 0 && cell.undecided == 0) {
         auto it = std::find(reasons.begin(), reasons.end(), cell.not_applicable);
         if (it == reasons.end()) it = reasons.insert(reasons.end(), cell.not_applicable);
         out << fmt::format(" n/a [{}] |", it - reasons.begin() + 1);
         continue;
       }
-      out << " " << (cell.fails == 0 ? std::string("holds") : fmt::format("**fails** ({})", cell.fails)) << " |";
+      out << " " << cell_text(cell, "**fails** ({})") << " |";
     }
     out << "\n";
   }

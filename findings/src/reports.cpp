@@ -79,6 +79,13 @@ VariantCell VariantMatrix::cell(const std::string& claim, const std::string& var
   return it == by_claim->second.end() ? VariantCell{} : it->second;
 }
 
+std::string cell_text(const VariantCell& cell, std::string_view fails) {
+  if (cell.fails > 0) return fmt::format(fmt::runtime(fails), cell.fails);
+  if (cell.undecided > 0)
+    return fmt::format("undecided ({} search{} cut short)", cell.undecided, cell.undecided == 1 ? "" : "es");
+  return "holds";
+}
+
 VariantMatrix variant_matrix(const Report& report) {
   VariantMatrix m;
   // The order of --variant where the report lists it (rows come in the order the jobs finished them).
@@ -91,11 +98,13 @@ VariantMatrix variant_matrix(const Report& report) {
     if (row.contains("decided"))
       for (const auto& [claim, n] : row["decided"].items()) m.cells[claim][v].decided += n.get<std::size_t>();
     for (const auto& [claim, n] : row.at("violations").items()) m.cells[claim][v].fails += n.get<std::size_t>();
+    if (row.contains("undecided"))
+      for (const auto& [claim, n] : row["undecided"].items()) m.cells[claim][v].undecided += n.get<std::size_t>();
   }
   for (const nlohmann::json& c : field(report.json, "claims", report.file)) m.claims.push_back(c.at("id").get<std::string>());
   for (const std::string& claim : m.claims)
     for (const std::string& v : m.variants)
-      if (m.cells[claim][v].decided == 0) m.cells[claim][v].not_applicable = not_applicable_reason(claim, v);
+      if (m.cells[claim][v].decided == 0 && m.cells[claim][v].undecided == 0) m.cells[claim][v].not_applicable = not_applicable_reason(claim, v);
   return m;
 }
 

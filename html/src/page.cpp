@@ -118,12 +118,12 @@ void write_matrix(std::ostream& out, const findings::Report& r) {
     out << "<tr><td><code>" << escape(id) << "</code></td>";
     for (const std::string& v : m.variants) {
       const findings::VariantCell cell = m.cell(id, v);
-      if (cell.decided == 0)
+      if (cell.decided == 0 && cell.undecided == 0)
         out << fmt::format("<td class=\"other\" title=\"{}\">n/a</td>", escape(cell.not_applicable));
-      else if (cell.fails == 0)
-        out << "<td class=\"holds\">holds</td>";
       else
-        out << fmt::format("<td class=\"fails\">fails ({})</td>", cell.fails);
+        out << fmt::format("<td class=\"{}\">{}</td>",
+                           cell.fails ? "fails" : cell.undecided ? "other" : "holds",
+                           escape(findings::cell_text(cell, "fails ({})")));
     }
     out << "</tr>\n";
   }

@@ -38,6 +38,33 @@ TEST(Reports, VariantMatrixCountsDecidedAndFailingSearches) {
   EXPECT_EQ(m.cell("lemma1", "canonical").not_applicable, "");
 }
 
+// Issue 21, item 5: a cell whose searches a limit cut short never reads
+// "holds": it says how many were left undecided, unless the claim fails.
+TEST(Reports, ACellWithSearchesCutShortIsUndecided) {
+  const Report r{nlohmann::json::parse(R"({"rows": [
+      {"family": "trees", "size": 1, "robots": 2, "variant": "async", "incomplete": 3, "violations": {},
+       "decided": {"lemma1": 4}, "undecided": {"lemma1": 3, "termination": 3}},
+      {"family": "trees", "size": 2, "robots": 2, "variant": "async", "incomplete": 1,
+       "violations": {"lemma3-statement": 1}, "decided": {"lemma3-statement": 1},
+       "undecided": {"lemma3-statement": 1}},
+      {"family": "trees", "size": 1, "robots": 2, "variant": "canonical", "incomplete": 0, "violations": {},
+       "decided": {"lemma1": 2}}],
+    "claims": [{"id": "lemma1"}, {"id": "lemma3-statement"}, {"id": "termination"}]})"),
+                 "cut.json"};
+  const VariantMatrix m = variant_matrix(r);
+  EXPECT_EQ(m.cell("lemma1", "async").undecided, 3u);
+  EXPECT_EQ(cell_text(m.cell("lemma1", "async"), "fails ({})"), "undecided (3 searches cut short)");
+  // Decided nowhere, but in scope: undecided, not "n/a".
+  EXPECT_EQ(cell_text(m.cell("termination", "async"), "fails ({})"), "undecided (3 searches cut short)");
+  EXPECT_EQ(m.cell("termination", "async").not_applicable, "");
+  EXPECT_EQ(cell_text(m.cell("lemma3-statement", "async"), "fails ({})"), "fails (1)");
+  EXPECT_EQ(cell_text(m.cell("lemma1", "canonical"), "fails ({})"), "holds");
+  VariantCell one;
+  one.decided = 1;
+  one.undecided = 1;
+  EXPECT_EQ(cell_text(one, "fails ({})"), "undecided (1 search cut short)");
+}
+
 TEST(Reports, NotApplicableNamesTheReadingThatExcludesTheClaim) {
   EXPECT_NE(not_applicable_reason("lemma2", "async").find("needs a clock, and async has none"), std::string::npos);
   EXPECT_NE(not_applicable_reason("theorem1", "erase-finished:1").find("erase-finished has none"), std::string::npos);

@@ -138,6 +138,7 @@ struct Row {
   std::uint64_t sum_max_time = 0;
   std::map<std::string, std::uint64_t> violations;  // claim id -> instances where it fails
   std::map<std::string, std::uint64_t> decided;     // claim id -> searches where it applied and was decided
+  std::map<std::string, std::uint64_t> undecided;   // claim id -> searches where it applied and a limit left it unknown
   // Per measure of SweepOptions::tightness (same order): the worst execution,
   // or nullopt where the measure never applied.
   std::vector<std::optional<TightnessEntry>> tightness;

@@ -50,10 +50,16 @@ std::string replay_command(const nlohmann::json& counterexample, const std::stri
 struct VariantCell {
   std::size_t decided = 0;  // searches on which the claim applied and was decided
   std::size_t fails = 0;    // searches on which it failed
+  std::size_t undecided = 0;  // searches on which it applied and a limit left it undecided
   // decided == 0: why the claim does not apply there (the reading's reason, as
   // the claim gives it, or that no instance of the sweep is in its scope).
   std::string not_applicable;
 };
+
+// Returns a decided or cut-short cell's text: `fails` (a format with the
+// number of failing searches) if it fails anywhere, else "undecided (N
+// searches cut short)" if a limit left it undecided on any search, else "holds".
+std::string cell_text(const VariantCell& cell, std::string_view fails);
 
 // The variant x claim matrix of a report: its variants in the order of its
 // "variants" list (else of its rows), its claims in the order of its claims
