@@ -22,8 +22,12 @@ Engine::Engine(const Model& model, std::span<const Property* const> properties, 
     if (layout_.slots[p].applies && properties[p]->observes_steps()) step_properties_.push_back(p);
   // The independence argument of local_robot() is made for the rules of
   // SEMANTICS.md; a seeded fault (mutation analysis) is searched in full.
+  // Under crash:f it is not used at all: before the budget is spent a crash
+  // may come between any two events, and after it every world is also
+  // reached straight from a fully expanded one by its crash, so it saved no
+  // state and only lost the count (docs/checker.md).
   por_ = model.rules().async && options.reductions.partial_order && model.rules().erase_finished == 0 &&
-         model.rules().mutation == Mutation::none;
+         model.rules().crash == 0 && model.rules().mutation == Mutation::none;
   horizon_ = options.limits.max_time != 0 ? options.limits.max_time
                                           : 16 * std::uint64_t{model.graph().edge_count()} + 64;
   const std::size_t workers = options.pool ? options.pool->workers() : std::max<std::size_t>(1, options.threads);
@@ -61,7 +65,6 @@ void Engine::genesis_state(std::uint8_t* out) const {
 int Engine::local_robot(Context&, const std::uint8_t* w) const {
   const WorldLayout& L = model_.layout();
   const Graph& g = model_.graph();
-  if (crash_budget(model_, w) > 0) return -1;
   Port allowed[256];
   for (std::size_t i = 0; i < L.robots; ++i) {
     const RobotId r = static_cast<RobotId>(i);

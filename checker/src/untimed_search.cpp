@@ -484,7 +484,11 @@ SearchResult UntimedSearch::run() {
   result_.summary.states = size_;
   result_.peak_states = size_;
   result_.bytes_per_state = layout_.bytes;
-  result_.summary.executions = cyclic_ ? Count::infinite() : Count(executions_);
+  // Stopped before the forwards pass, nothing was counted: infinite if a fair
+  // lasso was found among the states explored, else not counted (never 0).
+  result_.summary.executions = cyclic_ || result_.summary.nonterminating ? Count::infinite()
+                               : stopped_                               ? Count::uncounted()
+                                                                        : Count(executions_);
   assemble(
       result_, seen_, !stopped_,
       [&](std::size_t p, const Seen& s) -> std::optional<Counterexample> {

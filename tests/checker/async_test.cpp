@@ -454,5 +454,64 @@ TEST(LayeredSearch, AgreesWithTheStoredSearchOnWholeSweeps) {
   EXPECT_GT(states, 100000u);
 }
 
+// Issue 20, defect 13: under erase-finished:inf a departure counter that the
+// shift cannot bring down passes 255 on the cherry (a root with two leaves)
+// with one robot. The search used to report 0 states and "unknown" for every
+// claim there; it keeps the states explored, and the fair lasso found among
+// them decides termination (fails) and erasure-nontermination (holds),
+// although the search is incomplete. The count is "infinite", never 0.
+TEST(AsyncReadings, ADepartureCounterLimitKeepsItsStatesAndItsLasso) {
+  const Property* termination = &properties::find_claim("termination")->property();
+  const Property* prediction = &properties::find_claim("erasure-nontermination")->property();
+  const Property* props[] = {termination, prediction};
+  const Model model(Graph::from_edges(3, {{0, 1}, {0, 2}}), 1, reading("async+erase-finished:inf"));
+  for (Reductions red : {Reductions{false, false, false}, Reductions{}}) {
+    SearchOptions options;
+    options.reductions = red;
+    const SearchResult r = search(model, props, options);
+    const std::string at = "reductions " + red.names();
+    EXPECT_FALSE(r.complete) << at;
+    EXPECT_EQ(r.stopped_by.rfind("model-limit: departure counter", 0), 0u) << at << " " << r.stopped_by;
+    EXPECT_GT(r.summary.states, 10000u) << at;
+    EXPECT_TRUE(r.summary.nonterminating) << at;
+    EXPECT_EQ(r.summary.executions.kind(), Count::Kind::infinite) << at;
+    ASSERT_EQ(r.properties[0].verdict, Verdict::fails) << at;
+    ASSERT_EQ(r.properties[1].verdict, Verdict::holds) << at;
+    for (const PropertyResult& pr : r.properties) {
+      ASSERT_TRUE(pr.counterexample) << at;
+      EXPECT_EQ(unfair_or_broken(model, *pr.counterexample), "") << at;
+    }
+  }
+  // A claim whose witness is no lasso stays undecided there.
+  const Property* success = &properties::find_claim("success")->property();
+  const Property* one[] = {success};
+  EXPECT_EQ(search(model, one, SearchOptions{}).properties[0].verdict, Verdict::unknown);
+}
+
+// Issue 20, defect 13: docs/checker.md said that partial-order reduction is
+// never used under crashes, while the code used it once the crash budget was
+// spent, where it saved no state and only lost the count. It is off under
+// crash:f: the same states and the exact count with or without it asked for.
+TEST(LayeredSearch, NoPartialOrderReductionUnderCrashes) {
+  const std::vector<const Property*> props = all_properties();
+  const Graph spider = Graph::from_edges(5, {{0, 1}, {1, 2}, {0, 3}, {3, 4}});
+  for (const char* name : {"async+crash:1", "async+crash:2"}) {
+    const Model model(spider, 3, reading(name));
+    SearchOptions with, without;
+    without.reductions.partial_order = false;
+    const SearchResult a = search(model, props, with), b = search(model, props, without);
+    ASSERT_TRUE(a.complete && b.complete) << name;
+    EXPECT_EQ(a.summary.states, b.summary.states) << name;
+    EXPECT_EQ(a.summary.executions.kind(), Count::Kind::finite) << name;
+    EXPECT_EQ(to_string(a.summary.executions), to_string(b.summary.executions)) << name;
+    for (std::size_t p = 0; p < props.size(); ++p) EXPECT_EQ(a.properties[p].verdict, b.properties[p].verdict);
+  }
+  // Without crashes it still pays.
+  const Model plain(spider, 3, reading("async"));
+  SearchOptions without;
+  without.reductions.partial_order = false;
+  EXPECT_LT(search(plain, props, SearchOptions{}).summary.states, search(plain, props, without).summary.states);
+}
+
 }  // namespace
 }  // namespace mrdfs::checker
