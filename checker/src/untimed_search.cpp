@@ -61,8 +61,7 @@ class UntimedSearch final : public Engine {
   bool fair_cycle(std::vector<std::uint32_t>& members, std::uint32_t& entry);
   std::optional<Counterexample> lasso();
   std::vector<std::uint32_t> parent_chain(std::uint32_t i) const;
-  ConcretePath read_states(const std::vector<std::uint32_t>& states, std::optional<std::uint32_t> ordinal,
-                           bool last_reduce);
+  ConcretePath read_states(const std::vector<std::uint32_t>& states, std::optional<std::uint32_t> ordinal);
 
   // The phases of run().
   // Stores every reachable state breadth first, counting incoming transitions.
@@ -167,13 +166,13 @@ std::vector<std::uint32_t> UntimedSearch::parent_chain(std::uint32_t i) const {
 }
 
 Engine::ConcretePath UntimedSearch::read_states(const std::vector<std::uint32_t>& states,
-                                                std::optional<std::uint32_t> ordinal, bool last_reduce) {
+                                                std::optional<std::uint32_t> ordinal) {
   return read_back(
       states.size() - 1,
       [&](std::size_t s, std::uint32_t, const std::uint8_t* candidate) {
         return std::memcmp(candidate, at(states[s + 1]), layout_.identity_bytes) == 0;
       },
-      ordinal, last_reduce);
+      ordinal, false);  // no partial-order reduction in the stored search
 }
 
 // Tarjan's algorithm over the states left over, iteratively; returns true and
@@ -494,7 +493,7 @@ SearchResult UntimedSearch::run() {
       [&](std::size_t p, const Seen& s) -> std::optional<Counterexample> {
         if (needs_exact_rerun(p)) return exact_counterexample(p);
         ConcretePath path = read_states(parent_chain(s.state),
-                                        s.at_step ? std::optional<std::uint32_t>(s.ordinal) : std::nullopt, false);
+                                        s.at_step ? std::optional<std::uint32_t>(s.ordinal) : std::nullopt);
         Counterexample cx = counterexample_of(path, std::nullopt);
         cx.explanation = explain(p, path, s.at_step);
         return cx;
