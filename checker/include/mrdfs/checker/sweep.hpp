@@ -97,6 +97,7 @@ struct SweepOptions {
   std::vector<Rules> variants{Rules{}};
   Reductions reductions;
   std::uint64_t max_states = 0;  // per search; 0: no limit
+  std::uint64_t max_memory = 0;  // the process's resident bytes past which searches stop; 0: no limit
   std::optional<std::chrono::steady_clock::time_point> deadline;  // for the whole sweep
   std::size_t jobs = 1;
   // Robot counts that a reading cannot have (crash:f with f >= k) are skipped
@@ -151,6 +152,7 @@ struct Row {
   std::uint64_t sum_max_time = 0;
   std::map<std::string, std::uint64_t> violations;  // claim id -> instances where it fails
   std::map<std::string, std::uint64_t> decided;     // claim id -> searches where it applied and was decided
+  std::map<std::string, std::uint64_t> undecided;   // claim id -> searches where it applied and a limit left it unknown
   // Per measure of SweepOptions::tightness (same order): the worst execution,
   // or nullopt where the measure never applied.
   std::vector<std::optional<TightnessEntry>> tightness;
