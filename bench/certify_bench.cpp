@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "mrdfs/checker/certify.hpp"
-#include "mrdfs/checker/trace.hpp"
+#include "mrdfs/certify/certify.hpp"
+#include "mrdfs/certify/trace.hpp"
 #include "mrdfs/model/policy.hpp"
 #include "mrdfs/model/simulate.hpp"
 #include "mrdfs/properties/registry.hpp"

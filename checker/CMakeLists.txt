@@ -1,16 +1,10 @@
-# State-space search over the model, traces, replay and certification. Knows no claim by name.
+# The state-space search over the model and its reductions, sweeps, sampling,
+# checkpoints and the distributed exchange. Knows no claim by name, no trace
+# and no report format (certify/ and report/ build on it).
 add_library(mrdfs_checker
-  src/referee.cpp
-  src/trace_evaluator.cpp
-  src/protocol.cpp
   src/execution.cpp
   src/sample.cpp
   src/draw.cpp
-  src/live.cpp
-  src/live_reduction.cpp
-  src/trace.cpp
-  src/counterexample_trace.cpp
-  src/simulation.cpp
   src/search.cpp
   src/exchange.cpp
   src/untimed_search.cpp
@@ -22,8 +16,6 @@ add_library(mrdfs_checker
   src/pool.cpp
   src/sweep.cpp
   src/estimate.cpp
-  src/report.cpp
-  src/report_reader.cpp
   src/checkpoint.cpp
 )
 add_library(mrdfs::checker ALIAS mrdfs_checker)
@@ -32,25 +24,16 @@ target_include_directories(mrdfs_checker PUBLIC $<BUILD_INTERFACE:${CMAKE_CURREN
 target_link_libraries(mrdfs_checker PUBLIC mrdfs::model nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
 # sweep.cpp and sample.cpp run worker threads.
 target_link_libraries(mrdfs_checker PRIVATE Threads::Threads)
+target_link_libraries(mrdfs_checker PUBLIC mrdfs_report)  # removed with checkpoint.hpp's split
 mrdfs_install_library(mrdfs_checker checker HEADERS
-  mrdfs/checker/certify.hpp
   mrdfs/checker/checkpoint.hpp
   mrdfs/checker/count.hpp
-  mrdfs/checker/counterexample_trace.hpp
   mrdfs/checker/draw.hpp
   mrdfs/checker/execution.hpp
-  mrdfs/checker/live.hpp
   mrdfs/checker/property.hpp
-  mrdfs/checker/protocol.hpp
-  mrdfs/checker/referee.hpp
-  mrdfs/checker/report.hpp
-  mrdfs/checker/report_reader.hpp
   mrdfs/checker/sample.hpp
   mrdfs/checker/search.hpp
-  mrdfs/checker/simulation.hpp
   mrdfs/checker/sweep.hpp
-  mrdfs/checker/trace.hpp
-  mrdfs/checker/trace_evaluator.hpp
 )
 
 # The MPI layer of a distributed sweep (distributed.hpp): a library of its own,
@@ -58,5 +41,5 @@ mrdfs_install_library(mrdfs_checker checker HEADERS
 if(MRDFS_MPI)
   add_library(mrdfs_checker_mpi src/distributed.cpp)
   add_library(mrdfs::checker_mpi ALIAS mrdfs_checker_mpi)
-  target_link_libraries(mrdfs_checker_mpi PUBLIC mrdfs::checker PRIVATE MPI::MPI_CXX fmt::fmt Threads::Threads)
+  target_link_libraries(mrdfs_checker_mpi PUBLIC mrdfs::checker mrdfs::report PRIVATE MPI::MPI_CXX fmt::fmt Threads::Threads)
 endif()

@@ -13,7 +13,6 @@ add_executable(mrdfs
   generate_command.cpp
   certify_command.cpp
   mutants_command.cpp
-  subprocess_implementation.cpp
   reproduce_command.cpp
   report_command.cpp
   merge_command.cpp
@@ -21,7 +20,7 @@ add_executable(mrdfs
   long_run.cpp
 )
 target_compile_definitions(mrdfs PRIVATE MRDFS_VERSION="${PROJECT_VERSION}")
-target_link_libraries(mrdfs PRIVATE mrdfs::properties mrdfs::proofs mrdfs::checker mrdfs::generators mrdfs::model
+target_link_libraries(mrdfs PRIVATE mrdfs::properties mrdfs::proofs mrdfs::certify mrdfs::report mrdfs::checker mrdfs::generators mrdfs::model
                       CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
 # The commands' logic: the Section V experiments, the findings page, the HTML report.
 target_link_libraries(mrdfs PRIVATE mrdfs::experiments mrdfs::findings mrdfs::html)

@@ -25,14 +25,14 @@
 
 #include "commands.hpp"
 #include "long_run.hpp"
-#include "mrdfs/checker/certify.hpp"
-#include "mrdfs/checker/live.hpp"
+#include "mrdfs/certify/certify.hpp"
+#include "mrdfs/certify/live.hpp"
 #include "mrdfs/generators/instances.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/properties/registry.hpp"
 #include "options.hpp"
 #include "output.hpp"
-#include "subprocess_implementation.hpp"
+#include "mrdfs/certify/subprocess_implementation.hpp"
 
 namespace mrdfs::cli {
 

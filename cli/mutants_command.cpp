@@ -24,7 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "mrdfs/checker/certify.hpp"
+#include "mrdfs/certify/certify.hpp"
 #include "mrdfs/checker/search.hpp"
 #include "mrdfs/generators/instances.hpp"
 #include "mrdfs/model/errors.hpp"

@@ -11,8 +11,8 @@
 
 #include "commands.hpp"
 #include "mrdfs/checker/draw.hpp"
-#include "mrdfs/checker/simulation.hpp"
-#include "mrdfs/checker/trace.hpp"
+#include "mrdfs/certify/simulation.hpp"
+#include "mrdfs/certify/trace.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/simulate.hpp"
 #include "options.hpp"

@@ -23,9 +23,9 @@
 #include <thread>
 
 #include "commands.hpp"
-#include "mrdfs/checker/report.hpp"
+#include "mrdfs/report/report.hpp"
 #include "mrdfs/checker/sample.hpp"
-#include "mrdfs/checker/trace.hpp"
+#include "mrdfs/certify/trace.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/policy.hpp"
 #include "mrdfs/model/simulate.hpp"

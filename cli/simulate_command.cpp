@@ -10,8 +10,8 @@
 
 #include "commands.hpp"
 #include "mrdfs/checker/draw.hpp"
-#include "mrdfs/checker/simulation.hpp"
-#include "mrdfs/checker/trace.hpp"
+#include "mrdfs/certify/simulation.hpp"
+#include "mrdfs/certify/trace.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/events.hpp"
 #include "options.hpp"

@@ -13,7 +13,7 @@
 #include "long_run.hpp"
 #include "mrdfs/checker/checkpoint.hpp"
 #include "mrdfs/checker/estimate.hpp"
-#include "mrdfs/checker/report_reader.hpp"
+#include "mrdfs/report/report_reader.hpp"
 #include "mrdfs/generators/instances.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "options.hpp"

@@ -26,7 +26,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mrdfs/checker/estimate.hpp"
-#include "mrdfs/checker/report.hpp"
+#include "mrdfs/report/report.hpp"
 #include "mrdfs/checker/sweep.hpp"
 #include "mrdfs/generators/instances.hpp"
 

@@ -23,13 +23,13 @@
 #include <thread>
 
 #include "commands.hpp"
-#include "mrdfs/checker/counterexample_trace.hpp"
+#include "mrdfs/certify/counterexample_trace.hpp"
 #include "mrdfs/checker/draw.hpp"
-#include "mrdfs/checker/report.hpp"
-#include "mrdfs/checker/report_reader.hpp"
+#include "mrdfs/report/report.hpp"
+#include "mrdfs/report/report_reader.hpp"
 #include "mrdfs/checker/search.hpp"
 #include "mrdfs/checker/sweep.hpp"
-#include "mrdfs/checker/trace.hpp"
+#include "mrdfs/certify/trace.hpp"
 #include "mrdfs/html/page.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/successors.hpp"

@@ -9,7 +9,7 @@ add_library(mrdfs_findings
 add_library(mrdfs::findings ALIAS mrdfs_findings)
 target_include_directories(mrdfs_findings PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(mrdfs_findings PUBLIC mrdfs::checker mrdfs::model nlohmann_json::nlohmann_json
+target_link_libraries(mrdfs_findings PUBLIC mrdfs::certify mrdfs::report mrdfs::checker mrdfs::model nlohmann_json::nlohmann_json
                       PRIVATE mrdfs::properties mrdfs::generators fmt::fmt)
 mrdfs_install_library(mrdfs_findings findings HEADERS
   mrdfs/findings/counterexample.hpp

@@ -24,7 +24,7 @@ add_library(mrdfs::html ALIAS mrdfs_html)
 target_include_directories(mrdfs_html PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
-target_link_libraries(mrdfs_html PUBLIC mrdfs::findings mrdfs::checker mrdfs::model nlohmann_json::nlohmann_json
+target_link_libraries(mrdfs_html PUBLIC mrdfs::findings mrdfs::certify mrdfs::report mrdfs::checker mrdfs::model nlohmann_json::nlohmann_json
                       PRIVATE PkgConfig::GVC fmt::fmt)
 mrdfs_install_library(mrdfs_html html HEADERS
   mrdfs/html/frames.hpp

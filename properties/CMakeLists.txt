@@ -36,7 +36,7 @@ add_library(mrdfs_properties
 add_library(mrdfs::properties ALIAS mrdfs_properties)
 target_include_directories(mrdfs_properties PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(mrdfs_properties PUBLIC mrdfs::checker mrdfs::model PRIVATE fmt::fmt)
+target_link_libraries(mrdfs_properties PUBLIC mrdfs::report mrdfs::checker mrdfs::model PRIVATE fmt::fmt)
 mrdfs_install_library(mrdfs_properties properties HEADERS
   mrdfs/properties/registry.hpp
   mrdfs/properties/tightness.hpp

@@ -36,7 +36,7 @@ foreach(file IN LISTS MRDFS_PYTHON_PACKAGE_FILES)
 endforeach()
 set_target_properties(mrdfs_python PROPERTIES OUTPUT_NAME _mrdfs LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/mrdfs)
 target_compile_definitions(mrdfs_python PRIVATE MRDFS_VERSION="${PROJECT_VERSION}")
-target_link_libraries(mrdfs_python PRIVATE mrdfs::properties mrdfs::checker mrdfs::generators mrdfs::model
+target_link_libraries(mrdfs_python PRIVATE mrdfs::properties mrdfs::certify mrdfs::report mrdfs::checker mrdfs::generators mrdfs::model
                       fmt::fmt)
 # Keep the static libraries' symbols inside the module, so that another
 # extension in the same interpreter linking its own copy does not bind to ours.

@@ -12,10 +12,10 @@
 
 #include <sstream>
 
-#include "mrdfs/checker/certify.hpp"
-#include "mrdfs/checker/live.hpp"
-#include "mrdfs/checker/simulation.hpp"
-#include "mrdfs/checker/trace.hpp"
+#include "mrdfs/certify/certify.hpp"
+#include "mrdfs/certify/live.hpp"
+#include "mrdfs/certify/simulation.hpp"
+#include "mrdfs/certify/trace.hpp"
 #include "mrdfs/generators/instances.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/simulate.hpp"

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "mrdfs/checker/live.hpp"
+#include "mrdfs/certify/live.hpp"
 
 namespace mrdfs::python {
 

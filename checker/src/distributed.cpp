@@ -34,7 +34,7 @@
 #include <optional>
 #include <thread>
 
-#include "mrdfs/checker/report_reader.hpp"
+#include "mrdfs/report/report_reader.hpp"
 #include "mrdfs/model/errors.hpp"
 
 namespace mrdfs::checker::mpi {

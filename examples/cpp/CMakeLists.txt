@@ -17,4 +17,4 @@ find_package(mrdfs 0.1 CONFIG REQUIRED)
 
 add_executable(certify_my_robots certify_my_robots.cpp spreading_robots.cpp)
 target_compile_options(certify_my_robots PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion)
-target_link_libraries(certify_my_robots PRIVATE mrdfs::checker mrdfs::generators)
+target_link_libraries(certify_my_robots PRIVATE mrdfs::certify mrdfs::checker mrdfs::generators)

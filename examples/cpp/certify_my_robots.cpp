@@ -21,7 +21,7 @@
 #include <utility>
 #include <vector>
 
-#include <mrdfs/checker/live.hpp>
+#include <mrdfs/certify/live.hpp>
 #include <mrdfs/generators/instances.hpp>
 #include <mrdfs/model/errors.hpp>
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include <mrdfs/checker/live.hpp>
+#include <mrdfs/certify/live.hpp>
 
 class SpreadingRobots final : public mrdfs::Implementation {
  public:

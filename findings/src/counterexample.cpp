@@ -8,7 +8,7 @@
 
 #include <sstream>
 
-#include "mrdfs/checker/counterexample_trace.hpp"
+#include "mrdfs/certify/counterexample_trace.hpp"
 #include "mrdfs/checker/draw.hpp"
 #include "mrdfs/generators/instances.hpp"
 #include "mrdfs/model/errors.hpp"

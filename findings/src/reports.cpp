@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <optional>
 
-#include "mrdfs/checker/report.hpp"
+#include "mrdfs/report/report.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/rules.hpp"
 #include "mrdfs/properties/registry.hpp"

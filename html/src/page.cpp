@@ -11,7 +11,7 @@
 #include <set>
 #include <sstream>
 
-#include "mrdfs/checker/report.hpp"
+#include "mrdfs/report/report.hpp"
 #include "mrdfs/findings/counterexample.hpp"
 #include "mrdfs/html/assets.hpp"
 #include "mrdfs/html/frames.hpp"

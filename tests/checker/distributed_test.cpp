@@ -11,7 +11,7 @@
 #include <mutex>
 
 #include "instances.hpp"
-#include "mrdfs/checker/report.hpp"
+#include "mrdfs/report/report.hpp"
 #include "mrdfs/checker/search.hpp"
 #include "mrdfs/generators/automorphisms.hpp"
 #include "mrdfs/properties/registry.hpp"

@@ -9,7 +9,7 @@
 #include <map>
 
 #include "instances.hpp"
-#include "mrdfs/checker/report.hpp"
+#include "mrdfs/report/report.hpp"
 #include "mrdfs/checker/search.hpp"
 #include "mrdfs/checker/sweep.hpp"
 #include "mrdfs/generators/automorphisms.hpp"

@@ -13,7 +13,7 @@ user found by certifying an implementation nobody on this project wrote.
   Asynchronous             issue 12 item 4: trace format v2 and live certification under async
   CounterexampleReplay     issue 12 item 5: verify's counterexamples of the new readings replay
 
-Item 7 (linear time) is tests/checker/certify_memory_test.cpp and bench/certify_bench.cpp.
+Item 7 (linear time) is tests/certify/certify_memory_test.cpp and bench/certify_bench.cpp.
 The misbehaving implementations are tests/cli/implementations/misbehaving.py.
 """
 import json
@@ -516,7 +516,7 @@ class Asynchronous(unittest.TestCase):
         with tempfile.TemporaryDirectory() as d:
             out = os.path.join(d, "c.json")
             # One run per equivalence class of event orders (DPOR): the classes of
-            # the trees up to 2 edges with k <= 2, as tests/checker/live_orders.hpp counts them.
+            # the trees up to 2 edges with k <= 2, as tests/certify/live_orders.hpp counts them.
             r = run("certify", "--exec", REFERENCE, "trees:e=1..2", "--robots", "1..2", "--variant", "async",
                     "--max-runs", "100000", "--json", out)
             self.assertEqual(r.returncode, 0, r.stdout + r.stderr)

@@ -41,6 +41,6 @@ mrdfs_fuzz(graph6 LIBS mrdfs::generators)
 # The instance language builds up to 10^6 parameter tuples for wide ranges
 # (path:n=1..928201: 0.2 s in the release build, 12 s under the sanitizers).
 mrdfs_fuzz(instances TIMEOUT 30 LIBS mrdfs::generators)
-mrdfs_fuzz(trace LIBS mrdfs::checker mrdfs::properties)
-mrdfs_fuzz(protocol LIBS mrdfs::checker)
-mrdfs_fuzz(report_reader LIBS mrdfs::checker)
+mrdfs_fuzz(trace LIBS mrdfs::certify mrdfs::checker mrdfs::properties)
+mrdfs_fuzz(protocol LIBS mrdfs::certify mrdfs::checker)
+mrdfs_fuzz(report_reader LIBS mrdfs::report mrdfs::checker)

@@ -1,8 +1,8 @@
-// Fuzzes the live protocol's answer parsers (checker/src/protocol.cpp): each
+// Fuzzes the live protocol's answer parsers (certify/src/protocol.cpp): each
 // returns or throws ImplementationFailure, whatever line an implementation
 // writes; a decision it returns is a port number or kNoPort.
 #include "fuzz.hpp"
-#include "mrdfs/checker/protocol.hpp"
+#include "mrdfs/certify/protocol.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace mrdfs;

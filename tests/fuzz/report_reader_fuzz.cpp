@@ -11,8 +11,8 @@
 #include <cstdint>
 #include <string_view>
 
-#include "mrdfs/checker/report.hpp"
-#include "mrdfs/checker/report_reader.hpp"
+#include "mrdfs/report/report.hpp"
+#include "mrdfs/report/report_reader.hpp"
 #include "mrdfs/model/errors.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,4 +1,4 @@
-// Fuzzes the trace reader (checker/src/trace.cpp) and what runs on what it
+// Fuzzes the trace reader (certify/src/trace.cpp) and what runs on what it
 // reads: read_trace returns or throws InputError; a trace it returns is
 // certified (every claim of the paper evaluated if it conforms) and replayed
 // with the one trace evaluator, which must not crash on any line the reader
@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "fuzz.hpp"
-#include "mrdfs/checker/certify.hpp"
-#include "mrdfs/checker/trace.hpp"
+#include "mrdfs/certify/certify.hpp"
+#include "mrdfs/certify/trace.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/properties/registry.hpp"
 

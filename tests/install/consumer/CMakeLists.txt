@@ -9,5 +9,5 @@ find_package(mrdfs 0.1 CONFIG REQUIRED)
 
 add_executable(consumer consumer.cpp)
 target_compile_options(consumer PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion)
-target_link_libraries(consumer PRIVATE mrdfs::html mrdfs::findings mrdfs::properties mrdfs::checker
+target_link_libraries(consumer PRIVATE mrdfs::html mrdfs::findings mrdfs::properties mrdfs::certify mrdfs::report mrdfs::checker
                       mrdfs::generators mrdfs::model)

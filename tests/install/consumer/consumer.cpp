@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "mrdfs/checker/report.hpp"
+#include "mrdfs/report/report.hpp"
 #include "mrdfs/checker/sweep.hpp"
 #include "mrdfs/findings/counterexample.hpp"
 #include "mrdfs/generators/instances.hpp"

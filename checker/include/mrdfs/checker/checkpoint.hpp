@@ -20,7 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "mrdfs/checker/report.hpp"
+#include "mrdfs/report/report.hpp"
 #include "mrdfs/checker/sweep.hpp"
 
 namespace mrdfs::checker {

@@ -46,7 +46,7 @@
 
 #include "mrdfs/checker/exchange.hpp"
 #include "mrdfs/checker/property.hpp"
-#include "mrdfs/checker/report.hpp"
+#include "mrdfs/report/report.hpp"
 #include "mrdfs/checker/sweep.hpp"
 
 namespace mrdfs::checker::mpi {

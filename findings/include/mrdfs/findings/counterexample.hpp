@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mrdfs/checker/search.hpp"
-#include "mrdfs/checker/trace.hpp"
+#include "mrdfs/certify/trace.hpp"
 #include "mrdfs/model/world.hpp"
 
 namespace mrdfs::findings {

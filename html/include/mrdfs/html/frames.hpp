@@ -23,7 +23,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "mrdfs/checker/trace.hpp"
+#include "mrdfs/certify/trace.hpp"
 #include "mrdfs/html/layout.hpp"
 #include "mrdfs/model/events.hpp"
 #include "mrdfs/model/world.hpp"

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "mrdfs/checker/property.hpp"
-#include "mrdfs/checker/report.hpp"
+#include "mrdfs/report/report.hpp"
 
 namespace mrdfs::properties {
 

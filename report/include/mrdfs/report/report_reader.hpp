@@ -22,7 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mrdfs/checker/checkpoint.hpp"
-#include "mrdfs/checker/report.hpp"
+#include "mrdfs/report/report.hpp"
 #include "mrdfs/checker/sweep.hpp"
 
 namespace mrdfs::checker {

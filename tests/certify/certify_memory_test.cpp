@@ -12,8 +12,8 @@
 #include <new>
 
 #include "../model/fixtures.hpp"
-#include "mrdfs/checker/certify.hpp"
-#include "mrdfs/checker/trace.hpp"
+#include "mrdfs/certify/certify.hpp"
+#include "mrdfs/certify/trace.hpp"
 
 namespace {
 

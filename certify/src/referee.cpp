@@ -3,7 +3,7 @@
 // announce) applied in place. What it adds is the bookkeeping of a step
 // refereed decision by decision: who acts where, whose turn it is, what was
 // announced in which order, and the words of a departure.
-#include "mrdfs/checker/referee.hpp"
+#include "mrdfs/certify/referee.hpp"
 
 #include <fmt/format.h>
 

@@ -5,9 +5,9 @@
 
 #include <sstream>
 
-#include "instances.hpp"
+#include "../checker/instances.hpp"
 #include "mrdfs/checker/checkpoint.hpp"
-#include "mrdfs/checker/report_reader.hpp"
+#include "mrdfs/report/report_reader.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/properties/registry.hpp"
 #include "mrdfs/properties/tightness.hpp"

@@ -1,6 +1,6 @@
 // Reading and writing JSON Lines traces (see trace.hpp and
 // docs/trace-format.md). Replay is in trace_evaluator.cpp.
-#include "mrdfs/checker/trace.hpp"
+#include "mrdfs/certify/trace.hpp"
 
 #include <fmt/format.h>
 

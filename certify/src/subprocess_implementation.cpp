@@ -2,13 +2,13 @@
 // and docs/certify-protocol.md). Every read waits at most the time-out; a
 // child that exits, closes its output, or answers something malformed is
 // reported, never waited for forever. The messages themselves are built and
-// parsed in checker/src/protocol.cpp; this file only moves lines.
+// parsed in certify/src/protocol.cpp; this file only moves lines.
 //
 // The command runs under /bin/sh in a process group of its own, and this
 // process is a child subreaper (Linux), so that whatever the implementation
 // starts can be killed with the group and reaped here: an implementation that
 // ignores "bye" or hangs leaves no process behind.
-#include "subprocess_implementation.hpp"
+#include "mrdfs/certify/subprocess_implementation.hpp"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -26,9 +26,9 @@
 #include <cstring>
 #include <fmt/format.h>
 
-#include "mrdfs/checker/protocol.hpp"
+#include "mrdfs/certify/protocol.hpp"
 
-namespace mrdfs::cli {
+namespace mrdfs {
 
 namespace {
 
@@ -279,4 +279,4 @@ void SubprocessImplementation::end_run(std::uint64_t run) {
   send(protocol::end_request(run));
 }
 
-}  // namespace mrdfs::cli
+}  // namespace mrdfs

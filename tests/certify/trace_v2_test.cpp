@@ -14,10 +14,10 @@
 #include <random>
 #include <sstream>
 
-#include "instances.hpp"
-#include "mrdfs/checker/certify.hpp"
-#include "mrdfs/checker/counterexample_trace.hpp"
-#include "mrdfs/checker/live.hpp"
+#include "../checker/instances.hpp"
+#include "mrdfs/certify/certify.hpp"
+#include "mrdfs/certify/counterexample_trace.hpp"
+#include "mrdfs/certify/live.hpp"
 #include "mrdfs/checker/search.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/events.hpp"

@@ -10,8 +10,8 @@
 #include <span>
 
 #include "mrdfs/checker/property.hpp"
-#include "mrdfs/checker/trace.hpp"
-#include "mrdfs/checker/trace_evaluator.hpp"
+#include "mrdfs/certify/trace.hpp"
+#include "mrdfs/certify/trace_evaluator.hpp"
 
 namespace mrdfs {
 

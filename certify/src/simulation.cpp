@@ -1,7 +1,7 @@
 // One run, simulated or replayed (see simulation.hpp). The rules are the
 // model's (run_policy, run_events) and the evaluator's (replay_trace); this
 // file only writes the trace lines and counts what the run did.
-#include "mrdfs/checker/simulation.hpp"
+#include "mrdfs/certify/simulation.hpp"
 
 #include <fmt/format.h>
 

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "mrdfs/checker/live.hpp"
+#include "mrdfs/certify/live.hpp"
 
-namespace mrdfs::cli {
+namespace mrdfs {
 
 class SubprocessImplementation final : public Implementation {
  public:
@@ -61,4 +61,4 @@ class SubprocessImplementation final : public Implementation {
   std::vector<Asked> asked_;
 };
 
-}  // namespace mrdfs::cli
+}  // namespace mrdfs

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "mrdfs/checker/trace.hpp"
+#include "mrdfs/certify/trace.hpp"
 #include "mrdfs/model/simulate.hpp"
 #include "mrdfs/model/world.hpp"
 

@@ -9,7 +9,7 @@
 // prefix; the events a reversed race moves), each answer must be the one
 // given then: otherwise the implementation contradicts itself, and the check
 // departs with both runs named (Nondeterminism).
-#include "mrdfs/checker/live.hpp"
+#include "mrdfs/certify/live.hpp"
 
 #include <fmt/format.h>
 

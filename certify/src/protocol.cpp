@@ -1,6 +1,6 @@
 // The live certification protocol's messages (see protocol.hpp and
 // docs/certify-protocol.md).
-#include "mrdfs/checker/protocol.hpp"
+#include "mrdfs/certify/protocol.hpp"
 
 #include <fmt/format.h>
 

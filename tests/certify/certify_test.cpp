@@ -11,10 +11,10 @@
 #include <map>
 #include <set>
 
-#include "instances.hpp"
-#include "mrdfs/checker/certify.hpp"
+#include "../checker/instances.hpp"
+#include "mrdfs/certify/certify.hpp"
 #include "mrdfs/checker/execution.hpp"
-#include "mrdfs/checker/live.hpp"
+#include "mrdfs/certify/live.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/successors.hpp"
 #include "mrdfs/properties/registry.hpp"

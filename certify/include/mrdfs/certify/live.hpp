@@ -27,7 +27,7 @@
 #include <vector>
 
 #include "mrdfs/checker/property.hpp"
-#include "mrdfs/checker/referee.hpp"
+#include "mrdfs/certify/referee.hpp"
 
 namespace mrdfs {
 

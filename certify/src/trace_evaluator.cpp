@@ -14,14 +14,14 @@
 // if that fails the step is decided by the successor enumerator; only then
 // is a whole world copied. Where no order works the culprit is the first
 // robot, in increasing id, whose port is not allowed at the first such vertex.
-#include "mrdfs/checker/trace_evaluator.hpp"
+#include "mrdfs/certify/trace_evaluator.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include <algorithm>
 
-#include "mrdfs/checker/certify.hpp"
+#include "mrdfs/certify/certify.hpp"
 #include "mrdfs/model/errors.hpp"
 
 namespace mrdfs {

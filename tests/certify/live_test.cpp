@@ -1,7 +1,7 @@
 // In-process certification: the reference robots conform on every small
 // instance under every announcement order; broken robots are rejected with
 // the step, the robot and the rule named.
-#include "mrdfs/checker/live.hpp"
+#include "mrdfs/certify/live.hpp"
 
 #include <fmt/format.h>
 #include <gmock/gmock.h>

@@ -1,5 +1,5 @@
 // The independent side of the tests of live certification's order search
-// (checker/src/live_reduction.hpp): robots whose memory can be copied, with
+// (certify/src/live_reduction.hpp): robots whose memory can be copied, with
 // seeded faults, and an enumeration of their asynchronous runs that does not
 // use the reduction, the referee or the live driver, only the model's events
 // (check_event, apply_event). It gives
@@ -23,7 +23,7 @@
 #include <unordered_set>
 #include <vector>
 
-#include "mrdfs/checker/live.hpp"
+#include "mrdfs/certify/live.hpp"
 #include "mrdfs/model/events.hpp"
 
 namespace mrdfs::test {

@@ -29,8 +29,8 @@
 #include <vector>
 
 #include "mrdfs/checker/execution.hpp"
-#include "mrdfs/checker/referee.hpp"
-#include "mrdfs/checker/trace.hpp"
+#include "mrdfs/certify/referee.hpp"
+#include "mrdfs/certify/trace.hpp"
 #include "mrdfs/model/successors.hpp"
 
 namespace mrdfs {

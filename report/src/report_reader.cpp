@@ -2,7 +2,7 @@
 // the path of the value in hand, so every message can say where it is; the
 // checks follow docs/report-format.md key by key, then the sums that tie the
 // claims, the rows and the top level together.
-#include "mrdfs/checker/report_reader.hpp"
+#include "mrdfs/report/report_reader.hpp"
 
 #include <fmt/format.h>
 

@@ -1,5 +1,5 @@
 // The claims table and the JSON report of a sweep (see report.hpp).
-#include "mrdfs/checker/report.hpp"
+#include "mrdfs/report/report.hpp"
 
 #include <fmt/format.h>
 

@@ -1,7 +1,7 @@
 // The messages of live certification (docs/certify-protocol.md, version 2):
 // the JSON Lines requests the suite writes to an implementation, and the
 // parsers of its answers. The transport (a subprocess's stdin and stdout,
-// time-outs) is cli/subprocess_implementation.cpp; keeping the parsers here
+// time-outs) is certify/src/subprocess_implementation.cpp; keeping the parsers here
 // lets them be tested and fuzzed without a process.
 //
 // Every parser either returns what the answer says or throws
@@ -13,7 +13,7 @@
 #include <string>
 #include <string_view>
 
-#include "mrdfs/checker/live.hpp"
+#include "mrdfs/certify/live.hpp"
 
 namespace mrdfs::protocol {
 

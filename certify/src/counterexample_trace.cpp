@@ -5,14 +5,14 @@
 // report may be wrong; the departure names the rule it breaks), the world it
 // reaches decides where crashes leave no step to write, and the end line is
 // the evaluator's world and work. Nothing of the rules is repeated here.
-#include "mrdfs/checker/counterexample_trace.hpp"
+#include "mrdfs/certify/counterexample_trace.hpp"
 
 #include <fmt/format.h>
 
 #include <ostream>
 
-#include "mrdfs/checker/trace.hpp"
-#include "mrdfs/checker/trace_evaluator.hpp"
+#include "mrdfs/certify/trace.hpp"
+#include "mrdfs/certify/trace_evaluator.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/events.hpp"
 

@@ -1,0 +1,3 @@
+mrdfs_test(report_reader_tests LABEL unit
+  SOURCES report_reader_test.cpp
+  LIBS mrdfs::report mrdfs::checker mrdfs::properties mrdfs::model)
