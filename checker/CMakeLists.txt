@@ -24,7 +24,6 @@ target_include_directories(mrdfs_checker PUBLIC $<BUILD_INTERFACE:${CMAKE_CURREN
 target_link_libraries(mrdfs_checker PUBLIC mrdfs::model nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
 # sweep.cpp and sample.cpp run worker threads.
 target_link_libraries(mrdfs_checker PRIVATE Threads::Threads)
-target_link_libraries(mrdfs_checker PUBLIC mrdfs_report)  # removed with checkpoint.hpp's split
 mrdfs_install_library(mrdfs_checker checker HEADERS
   mrdfs/checker/checkpoint.hpp
   mrdfs/checker/count.hpp
@@ -41,5 +40,5 @@ mrdfs_install_library(mrdfs_checker checker HEADERS
 if(MRDFS_MPI)
   add_library(mrdfs_checker_mpi src/distributed.cpp)
   add_library(mrdfs::checker_mpi ALIAS mrdfs_checker_mpi)
-  target_link_libraries(mrdfs_checker_mpi PUBLIC mrdfs::checker mrdfs::report PRIVATE MPI::MPI_CXX fmt::fmt Threads::Threads)
+  target_link_libraries(mrdfs_checker_mpi PUBLIC mrdfs::checker PRIVATE MPI::MPI_CXX fmt::fmt Threads::Threads)
 endif()

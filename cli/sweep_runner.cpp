@@ -96,6 +96,15 @@ std::optional<Session>& mpi_session() {
   static std::optional<Session> session;
   return session;
 }
+
+// The reports between ranks: report/'s JSON, read back checked.
+checker::mpi::ReportCodec report_codec(const std::vector<checker::ClaimLabel>& labels,
+                                       const std::vector<std::string>& specs) {
+  return {[labels, specs](const checker::SweepReport& report) { return checker::report_json(report, labels, specs); },
+          [](const nlohmann::json& report, const std::string& source) {
+            return checker::read_report(report, source).report;
+          }};
+}
 #else
 struct Session {};
 #endif
@@ -194,7 +203,7 @@ checker::SweepReport run_here(const std::vector<std::string>& specs, std::span<c
 #ifdef MRDFS_HAVE_MPI
   if (session != nullptr)
     options.coordinate = checker::mpi::coordinator(
-        *session, labels, specs, [&progress](std::uint64_t bytes) { if (progress) progress->set_other_memory(bytes); },
+        *session, report_codec(labels, specs), [&progress](std::uint64_t bytes) { if (progress) progress->set_other_memory(bytes); },
         std::chrono::duration<double>(parse_seconds("--rank-timeout", o.rank_timeout)));
 #endif
 
@@ -250,7 +259,7 @@ std::optional<checker::SweepReport> run_long_sweep(const std::vector<std::string
         return run_here(specs, properties, labels, options, o, nullptr);
       }
       if (session->rank() != 0) {
-        checker::mpi::serve(*session, properties, labels, specs, options, resident_memory);
+        checker::mpi::serve(*session, properties, report_codec(labels, specs), options, resident_memory);
         return std::nullopt;
       }
       return run_here(specs, properties, labels, options, o, &*session);

@@ -1,5 +1,5 @@
 // Checkpoints of a sweep (see checkpoint.hpp): the set of finished
-// instances, the checkpoint's JSON, and the settings a resumed run must share
+// instances and the settings a resumed run must share
 // with the run it continues.
 #include "mrdfs/checker/checkpoint.hpp"
 
@@ -38,15 +38,6 @@ bool PositionSet::insert_range(std::uint64_t begin, std::uint64_t end) {
 bool PositionSet::contains(std::uint64_t p) const {
   auto it = ranges_.upper_bound(p);
   return it != ranges_.begin() && std::prev(it)->second > p;
-}
-
-nlohmann::json checkpoint_json(const SweepCheckpoint& checkpoint, const std::vector<ClaimLabel>& labels,
-                               const std::vector<std::string>& specs) {
-  nlohmann::json j = report_json(checkpoint.finished, labels, specs);
-  nlohmann::json done = nlohmann::json::array();
-  for (const auto& [begin, end] : checkpoint.done.ranges()) done.push_back({begin, end});
-  j["checkpoint"] = {{"done", done}};
-  return j;
 }
 
 std::vector<std::string> settings_differences(const SweepReport& a, const SweepReport& b,

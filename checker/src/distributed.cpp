@@ -4,7 +4,7 @@
 // message, tagged by kind:
 //   worker -> 0: request {count}  (ask for that many instances; once, at start)
 //                result {position, memory, report}  (one instance's report,
-//                        as report_json writes it; asks for one more instance)
+//                        as ReportCodec::write writes it; asks for one more instance)
 //                error {message, input}
 //                heartbeat {}  (nothing else sent for kHeartbeatInterval)
 //   0 -> worker: work {position, family, size, name, graph}
@@ -34,7 +34,6 @@
 #include <optional>
 #include <thread>
 
-#include "mrdfs/report/report_reader.hpp"
 #include "mrdfs/model/errors.hpp"
 
 namespace mrdfs::checker::mpi {
@@ -121,12 +120,15 @@ std::optional<json> poll(MPI_Status& status) {
   return json::from_cbor(bytes);
 }
 
+// The graph's edges go in port order, as read_work reads them back.
 json work_json(const SweepInstance& instance, std::uint64_t position) {
+  json edges = json::array();
+  for (const Edge& e : instance.graph.edges()) edges.push_back({e.u, e.v});
   return {{"position", position},
           {"family", instance.family},
           {"size", instance.size},
           {"name", instance.name},
-          {"graph", graph_json(instance.graph)},
+          {"graph", {{"vertices", instance.graph.vertex_count()}, {"edges", edges}, {"root", instance.graph.root()}}},
           {"automorphisms", instance.automorphisms}};  // generators, as the feed computed them
 }
 
@@ -287,11 +289,10 @@ std::unique_ptr<Exchange> layer_exchange(const Session& session, std::chrono::du
   return std::make_unique<LayerExchange>(session, rank_timeout);
 }
 
-std::function<void(SweepDispatch&)> coordinator(const Session& session, std::vector<ClaimLabel> labels,
-                                                std::vector<std::string> specs,
+std::function<void(SweepDispatch&)> coordinator(const Session& session, ReportCodec codec,
                                                 std::function<void(std::uint64_t)> memory,
                                                 std::chrono::duration<double> rank_timeout) {
-  return [&session, labels = std::move(labels), specs = std::move(specs), memory = std::move(memory),
+  return [&session, codec = std::move(codec), memory = std::move(memory),
           rank_timeout](SweepDispatch& d) {
     const int size = session.size();
     struct Worker {
@@ -378,8 +379,8 @@ std::function<void(SweepDispatch&)> coordinator(const Session& session, std::vec
             for (const Worker& other : workers) sum += other.memory;
             memory(sum);
           }
-          ReadReport part = read_report(m->at("report"), fmt::format("the report rank {} sent", from));
-          d.finish(m->at("position").get<std::uint64_t>(), std::move(part.report));
+          SweepReport part = codec.read(m->at("report"), fmt::format("the report rank {} sent", from));
+          d.finish(m->at("position").get<std::uint64_t>(), std::move(part));
           hand(from);
           break;
         }
@@ -404,8 +405,8 @@ std::function<void(SweepDispatch&)> coordinator(const Session& session, std::vec
   };
 }
 
-void serve(const Session& session, std::span<const Property* const> properties, const std::vector<ClaimLabel>& labels,
-           const std::vector<std::string>& specs, const SweepOptions& options, std::function<std::uint64_t()> memory) {
+void serve(const Session& session, std::span<const Property* const> properties, const ReportCodec& codec,
+           const SweepOptions& options, std::function<std::uint64_t()> memory) {
   MRDFS_INVARIANT(session.rank() != 0, "rank 0 coordinates; it does not serve");
   std::atomic<bool> stop{false};
   SweepOptions local = options;
@@ -438,7 +439,7 @@ void serve(const Session& session, std::span<const Property* const> properties, 
         std::pair<int, json> result;
         try {
           const SweepReport part = search_instance(item.second, item.first, properties, local);
-          result = {kResult, {{"position", item.first}, {"report", report_json(part, labels, specs)}}};
+          result = {kResult, {{"position", item.first}, {"report", codec.write(part)}}};
         } catch (const InputError& e) {
           result = {kError, {{"message", e.what()}, {"input", true}}};
         } catch (const std::exception& e) {

@@ -190,6 +190,15 @@ nlohmann::json row_json(const RowKey& key, const Row& row) {
 
 }  // namespace
 
+nlohmann::json checkpoint_json(const SweepCheckpoint& checkpoint, const std::vector<ClaimLabel>& labels,
+                               const std::vector<std::string>& specs) {
+  nlohmann::json j = report_json(checkpoint.finished, labels, specs);
+  nlohmann::json done = nlohmann::json::array();
+  for (const auto& [begin, end] : checkpoint.done.ranges()) done.push_back({begin, end});
+  j["checkpoint"] = {{"done", done}};
+  return j;
+}
+
 nlohmann::json graph_json(const Graph& graph) {
   nlohmann::json edges = nlohmann::json::array();
   for (const Edge& e : graph.edges()) edges.push_back({e.u, e.v});

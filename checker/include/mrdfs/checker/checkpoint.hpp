@@ -8,8 +8,9 @@
 // or at the state limit; one stopped by the time limit or a signal is left
 // out and searched again on resume. Since a sweep's report is the merge of
 // its instances' reports (sweep.hpp), a resumed run's final report is the one
-// an uninterrupted run writes. Reading a checkpoint back is the report
-// reader's (report_reader.hpp).
+// an uninterrupted run writes. Writing a checkpoint as JSON and reading it
+// back are the report's (report/: checkpoint_json in report.hpp,
+// read_checkpoint in report_reader.hpp).
 #pragma once
 
 #include <cstdint>
@@ -18,9 +19,6 @@
 #include <string_view>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
-#include "mrdfs/report/report.hpp"
 #include "mrdfs/checker/sweep.hpp"
 
 namespace mrdfs::checker {
@@ -51,11 +49,6 @@ struct SweepCheckpoint {
   // shard are shard_index + i * shard_count).
   PositionSet done;
 };
-
-// Returns the checkpoint as JSON: the report of the finished instances
-// (report_json) with "checkpoint": {"done": [[begin, end], ...]}.
-nlohmann::json checkpoint_json(const SweepCheckpoint& checkpoint, const std::vector<ClaimLabel>& labels,
-                               const std::vector<std::string>& specs);
 
 // Returns the differences between the settings of two reports (a checkpoint
 // and the run that wants to continue it, or two shards): one line per setting

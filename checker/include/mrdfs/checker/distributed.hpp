@@ -7,7 +7,7 @@
 // search too) and, beside it, a coordinator (SweepOptions::coordinate) that
 // hands instances of the feed to the other ranks one at a time, as they ask,
 // and merges the report each sends back for each instance (read with the
-// report reader, merged with merge_reports). Work is dynamic: a rank that
+// ReportCodec's reader, merged with merge_reports). Work is dynamic: a rank that
 // finishes early asks for more, and none is assigned ahead except a small
 // prefetch of twice its threads. Every other rank searches what it is handed
 // with --jobs threads and sends back one report per instance. The merge is
@@ -44,9 +44,10 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "mrdfs/checker/exchange.hpp"
 #include "mrdfs/checker/property.hpp"
-#include "mrdfs/report/report.hpp"
 #include "mrdfs/checker/sweep.hpp"
 
 namespace mrdfs::checker::mpi {
@@ -94,25 +95,35 @@ class RankLost : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Returns the coordinator for rank 0's sweep (SweepOptions::coordinate).
-// `labels` and `specs` are those of the report (the other ranks send theirs
-// with the same); `memory` is called with the sum of the other ranks' latest
+// How an instance's report travels between ranks. The checker knows no
+// report format: the caller passes report/'s writer and checked reader
+// (report_json with the run's labels and specs, read_report).
+struct ReportCodec {
+  // Returns the report as JSON; called on a serving rank.
+  std::function<nlohmann::json(const SweepReport&)> write;
+  // Returns the report read back; throws InputError naming `source` for
+  // anything wrong; called on rank 0.
+  std::function<SweepReport(const nlohmann::json&, const std::string& source)> read;
+};
+
+// Returns the coordinator for rank 0's sweep (SweepOptions::coordinate),
+// which reads the other ranks' reports with `codec.read`; `memory` is called with the sum of the other ranks' latest
 // resident memory, in bytes, whenever one reports it (may be empty). A rank
 // silent for `rank_timeout` while it holds instances is lost (above). The
 // coordinator rethrows an error another rank reports.
-std::function<void(SweepDispatch&)> coordinator(const Session& session, std::vector<ClaimLabel> labels,
-                                                std::vector<std::string> specs,
+std::function<void(SweepDispatch&)> coordinator(const Session& session, ReportCodec codec,
                                                 std::function<void(std::uint64_t)> memory,
                                                 std::chrono::duration<double> rank_timeout);
 
 // Serves rank 0 on any other rank: searches each instance it is handed with
-// options.jobs threads (search_instance) and sends back its report, until
+// options.jobs threads (search_instance) and sends back its report
+// (`codec.write`), until
 // rank 0 has no more. `memory` returns this process's resident memory in
 // bytes, sent along with each report (may be empty). Requires the options,
-// properties, labels and specs to be rank 0's (every rank parses the same
-// command line).
-void serve(const Session& session, std::span<const Property* const> properties, const std::vector<ClaimLabel>& labels,
-           const std::vector<std::string>& specs, const SweepOptions& options, std::function<std::uint64_t()> memory);
+// properties and codec to be rank 0's (every rank parses the same command
+// line).
+void serve(const Session& session, std::span<const Property* const> properties, const ReportCodec& codec,
+           const SweepOptions& options, std::function<std::uint64_t()> memory);
 
 // The Exchange of a search split between every rank (exchange.hpp;
 // `--distribute states`): point-to-point messages of at most 1 GiB on a

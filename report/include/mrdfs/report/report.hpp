@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "mrdfs/checker/checkpoint.hpp"
 #include "mrdfs/checker/sweep.hpp"
 
 namespace mrdfs::checker {
@@ -33,6 +34,11 @@ void print_claims_table(std::ostream& out, const SweepReport& report, const std:
 // Returns the JSON report: version, settings, rows, claims (see docs/report-format.md).
 nlohmann::json report_json(const SweepReport& report, const std::vector<ClaimLabel>& labels,
                            const std::vector<std::string>& specs);
+
+// Returns the checkpoint as JSON (checkpoint.hpp): the report of the finished
+// instances (report_json) with "checkpoint": {"done": [[begin, end], ...]}.
+nlohmann::json checkpoint_json(const SweepCheckpoint& checkpoint, const std::vector<ClaimLabel>& labels,
+                               const std::vector<std::string>& specs);
 
 // Writes a JUnit XML report: one test suite, one test case per claim
 // (failure: the smallest counterexample; skipped: not applicable or unknown).
