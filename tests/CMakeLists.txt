@@ -9,7 +9,7 @@ function(mrdfs_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(part compiler model generators checker certify report properties proofs cli fuzz)
+foreach(part compiler layout model generators checker certify report properties proofs cli fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()
