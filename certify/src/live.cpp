@@ -112,6 +112,10 @@ std::optional<std::string> live_refusal(const Rules& rules) {
   if (rules.erase_finished > 0)
     return "live certification does not take erase-finished (its runs need not end, so a run could not be told "
            "from an implementation that never stops); certify its traces instead";
+  if (rules.durations > 0)
+    return "live certification does not take durations:D (the protocol asks robots for decisions, and a "
+           "traversal's duration is no robot's decision); certify its traces instead (trace format v2 records "
+           "each traversal's duration)";
   return std::nullopt;
 }
 

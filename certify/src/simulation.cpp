@@ -11,6 +11,8 @@
 
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/events.hpp"
+#include "mrdfs/model/policy.hpp"
+#include "mrdfs/model/step.hpp"
 
 namespace mrdfs {
 
@@ -109,22 +111,34 @@ RunRecord simulate_run(const Model& model, const SimulationOptions& o, std::ostr
   Tally tally(model);
   std::size_t lines = 0;
   World world, observed = model.genesis();
+  // Under durations:D a step line records the duration of each traversal it
+  // begins, known only when the traversal ends: the lines (each with the
+  // fault lines before it) are written once the run is over.
+  struct PendingLine {
+    std::vector<Event> faults;
+    TraceStep step;
+  };
+  std::vector<PendingLine> pending;
+  auto write_line = [&](const PendingLine& line) {
+    for (const Event& e : line.faults) write_trace_event(*trace, e);
+    write_trace_step(*trace, line.step);
+  };
   r.summary = run_policy(
       model, *policy, max_steps, world,
       [&](const StepRecord& record, const std::uint8_t* w) {
         tally.step(record);
         // The faults made before this step come first (trace format v2).
-        std::vector<Event> made;
-        for (RobotId robot : record.crashed) made.push_back(Event{EventKind::crash, robot, kNoPort, 0});
-        if (record.erased_slot != kNoSlot) made.push_back(erasure_of_slot(model.graph(), record.erased_slot));
-        r.events += made.size();
+        PendingLine line;
+        for (RobotId robot : record.crashed) line.faults.push_back(Event{EventKind::crash, robot, kNoPort, 0});
+        if (record.erased_slot != kNoSlot) line.faults.push_back(erasure_of_slot(model.graph(), record.erased_slot));
+        r.events += line.faults.size();
         if (trace) {
-          for (const Event& e : made) write_trace_event(*trace, e);
-          TraceStep step{static_cast<std::uint32_t>(lines), {}, record.choices};
-          for (std::size_t i = 0; i < model.robots(); ++i)
-            step.moves.push_back(model.layout().status(w, i) == RobotStatus::active ? model.layout().next_port(w, i)
-                                                                                    : kNoPort);
-          write_trace_step(*trace, step);
+          line.step = TraceStep{static_cast<std::uint32_t>(lines), {}, record.choices};
+          for (Port p : joint_move_of(model, record, w)) line.step.moves.push_back(p == kCrashed ? kNoPort : p);
+          if (rules.durations != 0)
+            pending.push_back(std::move(line));
+          else
+            write_line(line);
         }
         ++lines;
         observed.assign(w, w + model.layout().bytes);
@@ -143,6 +157,15 @@ RunRecord simulate_run(const Model& model, const SimulationOptions& o, std::ostr
     if (L.status(world.data(), i) == RobotStatus::crashed && L.status(observed.data(), i) != RobotStatus::crashed)
       last_faults.push_back(Event{EventKind::crash, static_cast<RobotId>(i), kNoPort, 0});
   r.events += last_faults.size();
+  if (trace && !pending.empty()) {
+    std::vector<std::vector<Port>> moves;
+    for (const PendingLine& line : pending) moves.push_back(line.step.moves);
+    const std::vector<std::vector<std::uint8_t>> durations = traversal_durations(moves);
+    for (std::size_t t = 0; t < pending.size(); ++t) {
+      pending[t].step.durations = durations[t];
+      write_line(pending[t]);
+    }
+  }
   if (trace)
     for (const Event& e : last_faults) write_trace_event(*trace, e);
   r.complete = r.summary.complete;

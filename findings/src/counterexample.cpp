@@ -111,6 +111,8 @@ checker::Counterexample parse_counterexample(const nlohmann::json& cx, const Mod
         move.push_back(kNoPort);
       else if (p.is_string() && p.get<std::string>() == "crash")
         move.push_back(kCrashed);
+      else if (p.is_string() && p.get<std::string>() == "travel")  // durations:D: still on its way
+        move.push_back(kTravelling);
       else
         move.push_back(static_cast<Port>(natural(p, where + ": a port", kMaxDegree - 1)));
     }
