@@ -17,6 +17,7 @@ add_library(mrdfs_checker
   src/sweep.cpp
   src/estimate.cpp
   src/checkpoint.cpp
+  src/long_run.cpp
 )
 add_library(mrdfs::checker ALIAS mrdfs_checker)
 target_include_directories(mrdfs_checker PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -29,6 +30,7 @@ mrdfs_install_library(mrdfs_checker checker HEADERS
   mrdfs/checker/count.hpp
   mrdfs/checker/draw.hpp
   mrdfs/checker/execution.hpp
+  mrdfs/checker/long_run.hpp
   mrdfs/checker/property.hpp
   mrdfs/checker/sample.hpp
   mrdfs/checker/search.hpp

@@ -17,7 +17,6 @@ add_executable(mrdfs
   report_command.cpp
   merge_command.cpp
   sweep_runner.cpp
-  long_run.cpp
 )
 target_compile_definitions(mrdfs PRIVATE MRDFS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(mrdfs PRIVATE mrdfs::properties mrdfs::proofs mrdfs::certify mrdfs::report mrdfs::checker mrdfs::generators mrdfs::model

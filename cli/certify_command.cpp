@@ -24,7 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "long_run.hpp"
+#include "mrdfs/checker/long_run.hpp"
 #include "mrdfs/certify/certify.hpp"
 #include "mrdfs/certify/live.hpp"
 #include "mrdfs/generators/instances.hpp"

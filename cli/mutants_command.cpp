@@ -30,7 +30,7 @@
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/simulate.hpp"
 #include "mrdfs/properties/registry.hpp"
-#include "long_run.hpp"
+#include "mrdfs/checker/long_run.hpp"
 #include "options.hpp"
 #include "output.hpp"
 

@@ -24,7 +24,7 @@
 #include "mrdfs/model/bounds.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/proofs/claims.hpp"
-#include "long_run.hpp"
+#include "mrdfs/checker/long_run.hpp"
 #include "mrdfs/proofs/linear_bound.hpp"
 #include "mrdfs/properties/worst_cases.hpp"
 #include "options.hpp"

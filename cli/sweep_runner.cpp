@@ -10,7 +10,7 @@
 #include <limits>
 #include <map>
 
-#include "long_run.hpp"
+#include "mrdfs/checker/long_run.hpp"
 #include "mrdfs/checker/checkpoint.hpp"
 #include "mrdfs/checker/estimate.hpp"
 #include "mrdfs/report/report_reader.hpp"

@@ -1,5 +1,5 @@
 // Signals and progress for long runs (see long_run.hpp).
-#include "long_run.hpp"
+#include "mrdfs/checker/long_run.hpp"
 
 #include <unistd.h>
 
@@ -10,7 +10,7 @@
 #include <fstream>
 #include <iostream>
 
-namespace mrdfs::cli {
+namespace mrdfs {
 namespace {
 
 // Set by the handler; an atomic that is always lock-free is safe to store
@@ -170,4 +170,4 @@ void ProgressLine::run() {
   }
 }
 
-}  // namespace mrdfs::cli
+}  // namespace mrdfs

@@ -14,7 +14,7 @@
 
 #include "mrdfs/checker/estimate.hpp"
 
-namespace mrdfs::cli {
+namespace mrdfs {
 
 // Catches SIGINT and SIGTERM while it lives. The first one sets flag() (the
 // run stops its searches and writes its partial report, marked incomplete,
@@ -95,4 +95,4 @@ class ProgressLine {
   std::thread thread_;
 };
 
-}  // namespace mrdfs::cli
+}  // namespace mrdfs
