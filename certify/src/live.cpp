@@ -718,14 +718,9 @@ std::vector<std::string> LiveCertificate::never_reached() const {
   return out;
 }
 
-namespace {
-
-// Returns "1 run", "2 runs", ...
 std::string counted(std::uint64_t n, std::string_view noun) {
   return fmt::format("{} {}{}", n, noun, n == 1 ? "" : "s");
 }
-
-}  // namespace
 
 std::string LiveCertificate::summary(std::string_view max_runs_option) const {
   const bool async = rules.async;

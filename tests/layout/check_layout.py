@@ -23,7 +23,7 @@ LIBRARIES = {
     "model": set(),
     "generators": {"model"},
     "checker": {"model"},
-    "certify": {"checker", "model"},
+    "certify": {"report", "checker", "model"},
     "report": {"checker", "model"},
     "proofs": {"model"},
     "properties": {"certify", "report", "checker", "model"},

@@ -148,6 +148,9 @@ enum class LiveVerdict : std::uint8_t {
   fails,            // the implementation failed (crash, time-out, protocol error, no termination)
 };
 
+// Returns "1 run", "2 runs", ...: a count and its noun, for the summaries.
+std::string counted(std::uint64_t n, std::string_view noun);
+
 // Returns "conforms", "sampled", "partial", "nothing checked", "departs" or "fails".
 std::string_view verdict_word(LiveVerdict verdict);
 // Returns the exit status of the verdict: 0 conforms and sampled, 1 departs
