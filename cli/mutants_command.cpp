@@ -29,6 +29,7 @@
 #include "mrdfs/generators/instances.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/simulate.hpp"
+#include "mrdfs/properties/mutants.hpp"
 #include "mrdfs/properties/registry.hpp"
 #include "mrdfs/checker/long_run.hpp"
 #include "options.hpp"
@@ -38,6 +39,11 @@ namespace mrdfs::cli {
 
 namespace {
 
+using properties::Kill;
+using properties::Mutant;
+using properties::Reference;
+using properties::policy_trace;
+
 struct MutantsOptions {
   std::vector<std::string> specs{"trees:e=1..4", "graphs:n=2..3"};
   std::string robots = "1..3";
@@ -46,48 +52,6 @@ struct MutantsOptions {
   std::uint64_t max_states = 200000;
   std::string json_out;
   bool progress = false;
-};
-
-// One execution of `model` under `policy`, as a trace (moves and choices).
-Trace policy_trace(const Model& model, Policy& policy) {
-  Trace trace;
-  trace.header = TraceHeader{model.graph(), model.robots(), model.rules(), policy.name()};
-  World world;
-  run_policy(model, policy, 8 * model.graph().edge_count() + 16, world,
-             [&](const StepRecord& record, const std::uint8_t* w) {
-               TraceStep step{record.time, {}, std::nullopt};
-               for (Port p : joint_move_of(model, record, w)) step.moves.push_back(p == kCrashed ? kNoPort : p);
-               trace.steps.push_back(std::move(step));
-             });
-  return trace;
-}
-
-struct Kill {
-  std::uint64_t instances = 0;
-  std::string first;  // the first instance and the explanation
-};
-
-// A mutant: a seeded fault (or the literal reading of Algorithm 1 line 2,
-// which the issue lists among the faults to kill), added to each reading.
-struct Mutant {
-  std::string name, summary, reading;  // reading: where the fault is meant to show
-  Mutation mutation = Mutation::none;
-  bool literal_bounce = false;
-
-  Rules under(Rules reading_rules) const {
-    reading_rules.mutation = mutation;
-    reading_rules.literal_bounce = reading_rules.literal_bounce || literal_bounce;
-    return reading_rules;
-  }
-};
-
-// The reference verdicts of one search of the canonical rules of a reading:
-// the claims that apply there, and whether the search could be made at all.
-struct Reference {
-  std::vector<const checker::Property*> chosen;
-  std::vector<std::string_view> ids;
-  checker::SearchResult result;
-  bool usable = false;  // complete, and no model limit hit
 };
 
 // Per mutant and reading: the columns that killed it.
@@ -108,11 +72,7 @@ int run_mutants(const MutantsOptions& o) {
   columns.emplace_back("no-termination");
   columns.emplace_back("certify");
 
-  std::vector<Mutant> mutants;
-  for (const MutationInfo& m : mutations())
-    mutants.push_back({std::string(m.name), std::string(m.summary), std::string(m.reading), m.mutation, false});
-  mutants.push_back({"literal-bounce", "the rule variant: a bounce sets \"last left\" (Algorithm 1 line 2, literally)",
-                     "canonical", Mutation::none, true});
+  const std::vector<Mutant> mutants = properties::seeded_mutants();
 
   // kills[mutant][reading][column]
   std::vector<std::vector<KillMap>> kills(mutants.size(), std::vector<KillMap>(readings.size()));

@@ -1,6 +1,7 @@
 # The paper's claims, one per file, tabled in registry.cpp.
 add_library(mrdfs_properties
   registry.cpp
+  mutants.cpp
   tree_usage.cpp
   lemma1_edge_use.cpp
   lemma2_same_finish.cpp
@@ -39,8 +40,9 @@ add_library(mrdfs_properties
 add_library(mrdfs::properties ALIAS mrdfs_properties)
 target_include_directories(mrdfs_properties PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(mrdfs_properties PUBLIC mrdfs::report mrdfs::checker mrdfs::model PRIVATE fmt::fmt)
+target_link_libraries(mrdfs_properties PUBLIC mrdfs::certify mrdfs::report mrdfs::checker mrdfs::model PRIVATE fmt::fmt)
 mrdfs_install_library(mrdfs_properties properties HEADERS
   mrdfs/properties/registry.hpp
   mrdfs/properties/tightness.hpp
+  mrdfs/properties/mutants.hpp
 )
