@@ -24,6 +24,7 @@
 #include "mrdfs/model/bounds.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/proofs/claims.hpp"
+#include "mrdfs/proofs/stop_signals.hpp"
 #include "mrdfs/checker/long_run.hpp"
 #include "mrdfs/proofs/linear_bound.hpp"
 #include "mrdfs/properties/worst_cases.hpp"
@@ -45,47 +46,6 @@ struct ProveCommandOptions {
 // Thrown from the result callback once SIGINT or SIGTERM has come: the claim
 // in progress stops after the attempt that just ended.
 struct Interrupted {};
-
-// SIGINT and SIGTERM for `prove`, taken by a thread of their own while every
-// other thread blocks them. Z3 installs a SIGINT handler of its own around
-// each check, and proofs/ runs two checks at once in two threads: a SIGINT
-// delivered there would only cancel one query (and can reach a handler of a
-// check already over). Blocked, the signals never reach a handler; the first
-// sets raised(), the second ends the process at once (128 + the signal).
-class WaitedStopSignals {
- public:
-  WaitedStopSignals() {
-    sigemptyset(&set_);
-    sigaddset(&set_, SIGINT);
-    sigaddset(&set_, SIGTERM);
-    pthread_sigmask(SIG_BLOCK, &set_, &previous_);
-    thread_ = std::thread([this] {
-      const timespec tick{0, 100'000'000};
-      while (!done_) {
-        const int signal = sigtimedwait(&set_, nullptr, &tick);
-        if (signal < 0) continue;
-        if (raised_) _exit(128 + signal);
-        raised_ = true;
-        std::cerr << fmt::format("\nmrdfs: {}: stopping after the proof attempt in progress; the partial report "
-                                 "follows (again to quit at once)\n",
-                                 signal == SIGINT ? "SIGINT" : "SIGTERM");
-      }
-    });
-  }
-  ~WaitedStopSignals() {
-    done_ = true;
-    thread_.join();
-    pthread_sigmask(SIG_SETMASK, &previous_, nullptr);
-  }
-  WaitedStopSignals(const WaitedStopSignals&) = delete;
-  WaitedStopSignals& operator=(const WaitedStopSignals&) = delete;
-  bool raised() const { return raised_; }
-
- private:
-  sigset_t set_{}, previous_{};
-  std::atomic<bool> done_{false}, raised_{false};
-  std::thread thread_;
-};
 
 std::string claims_help() {
   std::string text = "Claims (default: all of them, in this order):\n";
@@ -134,7 +94,7 @@ int run_prove(ProveCommandOptions& o) {
   std::cout << fmt::format("{:<21} {:<14} {:<15} {:>9}\n", "claim", "parameters", "result", "seconds");
   // SIGINT and SIGTERM stop after the attempt in progress (a Z3 query ends
   // within --timeout): the rows so far and the partial report stand (exit 3).
-  WaitedStopSignals signals;
+  proofs::WaitedStopSignals signals;
   std::optional<ProgressLine> progress;
   const bool terminal = isatty(STDERR_FILENO) != 0;
   if (o.progress || terminal) progress.emplace("prove", "claims", "attempts", selected.size(), 0, terminal);
@@ -331,16 +291,7 @@ int run_linear_bound(LinearBoundOptions& o) {
     }
   }
   // Per (e, r): the worst case against the lower bound, Theorem 2 and the fits.
-  struct Cell {
-    std::size_t trees = 0;
-    std::uint64_t worst = 0;
-  };
-  std::map<std::pair<std::uint64_t, std::uint64_t>, Cell> cells;
-  for (const proofs::WorstCase& w : fitted) {
-    Cell& c = cells[{w.edges, w.radius}];
-    ++c.trees;
-    c.worst = std::max(c.worst, w.time);
-  }
+  const auto cells = proofs::worst_by_class(fitted);
   nlohmann::json comparison = nlohmann::json::array();
   double widest_gap = 0, worst_ratio = 0;
   std::string ratio_at, gap_at;

@@ -15,6 +15,7 @@ add_library(mrdfs_proofs
   src/bounded_model_check.cpp
   src/section5_linear_bound.cpp
   src/claims.cpp
+  src/stop_signals.cpp
 )
 add_library(mrdfs::proofs ALIAS mrdfs_proofs)
 target_include_directories(mrdfs_proofs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -22,6 +22,7 @@
 // optimal (verdict proved).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <map>
 #include <sstream>
 #include <utility>
@@ -242,6 +243,16 @@ ProofResult check_dominates_lower_bound(const LinearCoefficients& bound, std::ui
                       ? "unsat: the bound is at least max(2e/k, 2r) for all reals e >= r >= 1"
                       : "the bound falls below max(2e/k, 2r) somewhere: " + result.detail;
   return result;
+}
+
+std::map<std::pair<std::uint64_t, std::uint64_t>, WorstOfClass> worst_by_class(std::span<const WorstCase> cases) {
+  std::map<std::pair<std::uint64_t, std::uint64_t>, WorstOfClass> cells;
+  for (const WorstCase& w : cases) {
+    WorstOfClass& c = cells[{w.edges, w.radius}];
+    ++c.trees;
+    c.worst = std::max(c.worst, static_cast<std::uint64_t>(w.time));
+  }
+  return cells;
 }
 
 }  // namespace mrdfs::proofs

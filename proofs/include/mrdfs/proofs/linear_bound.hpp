@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
@@ -93,5 +94,15 @@ std::optional<std::size_t> first_violation(const LinearCoefficients& bound, std:
 // Proves with Z3 that the bound is at least max(2e/k, 2r) for all reals
 // e >= r >= 1 (the necessary conditions hold): unsat of the negation = proved.
 ProofResult check_dominates_lower_bound(const LinearCoefficients& bound, std::uint64_t robots, unsigned timeout_ms);
+
+// The trees of one (edges, radius) among some worst cases: how many, and the
+// largest exploration time among them (prove linear-bound's comparison table).
+struct WorstOfClass {
+  std::size_t trees = 0;
+  std::uint64_t worst = 0;
+};
+
+// Returns the cases grouped by (edges, radius), in that order.
+std::map<std::pair<std::uint64_t, std::uint64_t>, WorstOfClass> worst_by_class(std::span<const WorstCase> cases);
 
 }  // namespace mrdfs::proofs
