@@ -5,6 +5,9 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME layout.includes
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_layout.py ${PROJECT_SOURCE_DIR} includes)
 set_tests_properties(layout.includes PROPERTIES LABELS unit)
+add_test(NAME layout.cli_types
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_layout.py ${PROJECT_SOURCE_DIR} cli-types)
+set_tests_properties(layout.cli_types PROPERTIES LABELS unit)
 # ... and that the checks fail where they should, on trees of their own.
 add_test(NAME layout.check_layout
          COMMAND ${Python3_EXECUTABLE} -m unittest -v check_layout_test
