@@ -205,8 +205,231 @@ void check_durations(const Trace& trace, const std::string& source) {
   }
 }
 
+// The header line: the format and version, the graph with its ports and root,
+// k, the rules (declared, or `undeclared`), the policy.
+void read_header(const Reader& r, const json& j, const Rules& undeclared, Trace& trace) {
+  const std::string& source = r.source;
+  if (r.text(j, "format", "") != "mrdfs-trace")
+    r.fail("the first line must be the header, with \"format\": \"mrdfs-trace\"");
+  std::uint64_t version = r.natural(r.field(j, "version", "a version number"), "\"version\"");
+  if (version != 1 && version != 2)
+    r.fail(fmt::format("trace version {} is not supported (this mrdfs reads versions 1 and 2)", version));
+  trace.version = static_cast<int>(version);
+  const json& g = r.field(j, "graph", "{\"vertices\": N, \"edges\": [[u, v], ...], \"root\": R}");
+  const std::uint64_t n = r.natural(r.field(g, "vertices", "the number of vertices"), "\"vertices\"");
+  std::vector<Edge> edges;
+  const json& list = r.list(r.field(g, "edges", "a list of [u, v] pairs"), "\"edges\"");
+  // A connected graph on n vertices has at least n - 1 edges; saying so
+  // now spares building a graph of a billion vertices to find it out.
+  if (n > list.size() + 1)
+    r.fail(fmt::format("the graph is disconnected: {} vertices need at least {} edges, \"edges\" lists {}", n,
+                       n - 1, list.size()));
+  for (const json& e : list) {
+    if (!e.is_array() || e.size() != 2)
+      r.fail(fmt::format("edge {} is not a [u, v] pair, got {}", edges.size() + 1, Reader::shown(e)));
+    const std::uint64_t u = r.natural(e[0], "an edge endpoint"), v = r.natural(e[1], "an edge endpoint");
+    if (u >= n || v >= n)
+      r.fail(fmt::format("edge [{}, {}]: endpoint is not a vertex (expected 0..{})", u, v, n - 1));
+    edges.push_back({static_cast<Vertex>(u), static_cast<Vertex>(v)});
+  }
+  const std::uint64_t root = g.contains("root") ? r.natural(g["root"], "\"root\"") : 0;
+  if (n > 0 && root >= n) r.fail(fmt::format("root {} is not a vertex (expected 0..{})", root, n - 1));
+  trace.header.graph = Graph::from_edges(n, edges, static_cast<Vertex>(root), fmt::format("{}:{}", source, r.line));
+  trace.header.rules = undeclared;
+  if (undeclared.algorithm == Algorithm::tree && !trace.header.graph.is_tree())
+    r.fail("Algorithm 2 (asked for) is for trees only, and this graph is not a tree");
+  trace.header.robots = r.natural(r.field(j, "robots", "the number of robots k"), "\"robots\"");
+  if (trace.header.robots < 1 || trace.header.robots > kMaxRobots)
+    r.fail(fmt::format("\"robots\" must be between 1 and {}", kMaxRobots));
+  if (j.contains("rules")) {
+    const json& rules = j["rules"];
+    if (!rules.is_object()) r.fail("\"rules\" must be an object {\"algorithm\": 1 or 2, \"variant\": NAME}");
+    std::uint64_t algorithm = rules.contains("algorithm") ? r.natural(rules["algorithm"], "\"algorithm\"") : 1;
+    if (algorithm != 1 && algorithm != 2) r.fail("\"algorithm\" must be 1 or 2");
+    std::string variant = r.text(rules, "variant", "canonical");
+    std::string why;
+    auto parsed = parse_variant(variant, static_cast<Algorithm>(algorithm), &why);
+    if (!parsed) r.fail(fmt::format("unknown rule variant \"{}\"{}", variant, why.empty() ? "" : " (" + why + ")"));
+    trace.header.rules = *parsed;
+    trace.header.rules_declared = true;
+    if (parsed->algorithm == Algorithm::tree && !trace.header.graph.is_tree())
+      r.fail("\"algorithm\": 2 is for trees only, and this graph is not a tree");
+  }
+  trace.header.policy = r.text(j, "policy", "");
+  if (trace.version == 1 && trace.header.rules.async)
+    r.fail(fmt::format("under {} a run is a sequence of events, which needs \"version\": 2",
+                       trace.header.rules.variant_name()));
+}
+
+// The end line: the exploration time and finishing times under a clock, each
+// robot's work without one.
+TraceEnd read_end(const Reader& r, const json& j, const Trace& trace) {
+  const std::size_t k = trace.header.robots;
+  const Rules& rules = trace.header.rules;
+  if (trace.loop)
+    r.fail(fmt::format("a lasso never ends: the loop marker of line {} and an end line exclude each other",
+                       trace.loop->line));
+  const json& e = j["end"];
+  TraceEnd end;
+  end.line = r.line;
+  if (rules.timed()) {
+    end.exploration_time = static_cast<std::uint32_t>(r.natural(
+        r.field(e, "exploration_time", "the exploration time t_c"), "\"exploration_time\"", UINT32_MAX));
+    const json& finish = r.list(r.field(e, "finish_times", "one finishing time per robot"), "\"finish_times\"");
+    if (finish.size() != k)
+      r.fail(fmt::format("\"finish_times\" must list exactly {} entries, one per robot", k));
+    for (const json& f : finish)
+      end.finish_times.push_back(static_cast<std::uint32_t>(r.natural(f, "a finishing time", UINT32_MAX)));
+  } else {
+    // No clock: the end line gives each robot's work instead.
+    const std::string expected = "one number of edge traversals per robot (" + rules.variant_name() +
+                                 " has no clock)";
+    const json& work = r.list(r.field(e, "work", expected.c_str()), "\"work\"");
+    if (work.size() != k) r.fail(fmt::format("\"work\" must list exactly {} entries, one per robot", k));
+    for (const json& w : work) end.work.push_back(r.natural(w, "a robot's work"));
+  }
+  return end;
+}
+
+// The loop marker of a lasso (version 2, readings without a clock).
+TraceLoop read_loop_marker(const Reader& r, const json& j, const Trace& trace) {
+  const Rules& rules = trace.header.rules;
+  if (trace.version < 2) r.fail("a loop marker needs \"version\": 2");
+  if (j.size() != 1) r.fail("the loop marker is {\"loop\": true} and nothing else");
+  if (!j["loop"].is_boolean() || !j["loop"].get<bool>())
+    r.fail(fmt::format("the loop marker is {{\"loop\": true}}, got \"loop\": {}", Reader::shown(j["loop"])));
+  if (trace.loop) r.fail(fmt::format("a second loop marker (the first is on line {})", trace.loop->line));
+  if (rules.timed())
+    r.fail(fmt::format("a lasso needs a reading without a clock (async or erase-finished): under {} time "
+                       "grows with every step, so no run returns to a world it was in",
+                       rules.variant_name()));
+  return TraceLoop{trace.steps.size(), trace.events.size(), r.line};
+}
+
+// An event line (version 2): under async any event, under the synchronous
+// readings a crash or an erasure between two steps. Exact: a field its kind
+// does not take is refused.
+TraceEvent read_event(const Reader& r, const json& j, const Trace& trace) {
+  const std::size_t k = trace.header.robots;
+  const Rules& rules = trace.header.rules;
+  if (trace.version < 2) r.fail("event lines (\"kind\") need \"version\": 2");
+  const std::string kind = r.text(j, "kind", "");
+  TraceEvent te;
+  te.line = r.line;
+  te.steps_before = trace.steps.size();
+  Event& e = te.event;
+  if (kind == "choose") e.kind = EventKind::choose;
+  else if (kind == "arrive") e.kind = EventKind::arrive;
+  else if (kind == "crash") e.kind = EventKind::crash;
+  else if (kind == "erase") e.kind = EventKind::erase;
+  else r.fail(fmt::format("\"kind\" must be choose, arrive, crash or erase, got {}", Reader::shown(j["kind"])));
+  // Events are exact: a field the kind does not take is refused, never ignored.
+  const std::vector<std::string> fields = e.kind == EventKind::choose  ? std::vector<std::string>{"robot", "port"}
+                                          : e.kind == EventKind::erase ? std::vector<std::string>{"vertex", "port"}
+                                                                       : std::vector<std::string>{"robot"};
+  for (const auto& [key, value] : j.items())
+    if (key != "kind" && std::find(fields.begin(), fields.end(), key) == fields.end()) {
+      if ((key == "robot" && e.kind == EventKind::erase) || (key == "port" && e.kind != EventKind::choose &&
+                                                             e.kind != EventKind::erase))
+        continue;  // named by the checks below, with their own words
+      std::string takes;
+      for (std::size_t f = 0; f < fields.size(); ++f)
+        takes += (f == 0 ? "" : f + 1 == fields.size() ? " and " : ", ") + fields[f];
+      r.fail(fmt::format("unknown field \"{}\" in a{} {} event (it takes kind, {})", key,
+                         kind == "arrive" || kind == "erase" ? "n" : "", kind, takes));
+    }
+  if (!rules.async && (e.kind == EventKind::choose || e.kind == EventKind::arrive))
+    r.fail(fmt::format("{} events are for the async reading; under {} a step is one line with \"t\" and "
+                       "\"moves\", and only crash and erase events come between steps",
+                       kind, rules.variant_name()));
+  if (e.kind == EventKind::erase) {
+    if (j.contains("robot")) r.fail("an erase event is the adversary's: it names no robot");
+    e.vertex = static_cast<Vertex>(r.natural(r.field(j, "vertex", "the vertex whose finished mark is cleared"),
+                                             "\"vertex\"", trace.header.graph.vertex_count() - 1));
+    e.port = static_cast<Port>(
+        r.natural(r.field(j, "port", "the port whose finished mark is cleared"), "\"port\"", kMaxDegree - 1));
+  } else {
+    e.robot = static_cast<RobotId>(r.natural(r.field(j, "robot", "the robot that acts"), "\"robot\"", k - 1));
+    if (e.kind == EventKind::choose)
+      e.port = r.port(r.field(j, "port", "the port taken, or null to terminate"), "\"port\"");
+    else if (j.contains("port"))
+      r.fail(fmt::format("a{} {} event takes no port", kind == "arrive" ? "n" : "", kind));
+  }
+  return te;
+}
+
+// A step line: t, the joint move, durations under durations:D, and the
+// announcements made at t if recorded; t follows the step before it.
+TraceStep read_step(const Reader& r, const json& j, const Trace& trace) {
+  const std::size_t k = trace.header.robots;
+  const Rules& rules = trace.header.rules;
+  if (!j.contains("t") && trace.version >= 2)
+    r.fail("expected a step line (\"t\"), an event line (\"kind\"), a loop marker ({\"loop\": true}) or "
+           "the end line (\"end\")");
+  if (rules.async)
+    r.fail(fmt::format("under {} every line after the header is an event ({{\"robot\": R, \"kind\": ...}}); "
+                       "step lines (\"t\") are for the synchronous readings",
+                       rules.variant_name()));
+  TraceStep step;
+  step.line = r.line;
+  step.time = static_cast<std::uint32_t>(r.natural(r.field(j, "t", "the time step"), "\"t\"", UINT32_MAX));
+  const json& moves = r.field(j, "moves", "a list with one port (or null) per robot");
+  if (!moves.is_array() || moves.size() != k)
+    r.fail(fmt::format("\"moves\" must list exactly {} entries, one per robot", k));
+  for (const json& m : moves) {
+    if (m.is_string() && m.get<std::string>() == "travel") {
+      if (rules.durations == 0)
+        r.fail(fmt::format("\"travel\" (a robot still on its way) needs the reading durations:D, not {}",
+                           rules.variant_name()));
+      step.moves.push_back(kTravelling);
+      continue;
+    }
+    step.moves.push_back(r.port(m, "a move"));
+  }
+  if (j.contains("durations")) {
+    if (rules.durations == 0)
+      r.fail(fmt::format("\"durations\" need the reading durations:D, not {}", rules.variant_name()));
+    const json& list = r.list(j["durations"], "\"durations\"");
+    if (list.size() != k)
+      r.fail(fmt::format("\"durations\" must list exactly {} entries, one per robot", k));
+    for (const json& d : list) {
+      const std::uint64_t n = d.is_null() ? 0 : r.natural(d, "a duration in \"durations\" (1 to D, or null)", rules.durations);
+      if (!d.is_null() && n == 0) r.fail("a duration in \"durations\" is at least 1 (null: none, or unknown)");
+      step.durations.push_back(static_cast<std::uint8_t>(n));
+    }
+  } else if (rules.durations != 0) {
+    r.fail(fmt::format("under {} a step line records \"durations\": per robot the duration (1 to {}) of the "
+                       "traversal it begins at t, or null",
+                       rules.variant_name(), rules.longest_traversal()));
+  }
+  if (j.contains("choices")) {
+    StepChoices choices;
+    for (const json& c : r.list(j["choices"], "\"choices\"")) {
+      VertexChoices vc;
+      vc.vertex = static_cast<Vertex>(
+          r.natural(r.field(c, "vertex", "a vertex"), "\"vertex\"", trace.header.graph.vertex_count() - 1));
+      for (const json& o : r.list(r.field(c, "order", "the announcement order"), "\"order\""))
+        vc.order.push_back(static_cast<RobotId>(r.natural(o, "a robot in \"order\"", k - 1)));
+      for (const json& p : r.list(r.field(c, "ports", "the ports taken, in announcement order"), "\"ports\""))
+        vc.ports.push_back(r.port(p, "a port in \"ports\""));
+      if (vc.order.size() != vc.ports.size())
+        r.fail(fmt::format("at vertex {}: \"order\" and \"ports\" differ in length", vc.vertex));
+      choices.push_back(std::move(vc));
+    }
+    step.choices = std::move(choices);
+  }
+  if (!trace.steps.empty() && step.time != trace.steps.back().time + 1)
+    r.fail(fmt::format("step t = {} follows t = {} (expected t = {})", step.time,
+                       trace.steps.back().time, trace.steps.back().time + 1));
+  if (trace.steps.empty() && step.time != 0) r.fail("the first step must be t = 0");
+  return step;
+}
+
 }  // namespace
 
+// Reads the trace line by line: the header first, then each line by what it
+// is (the end, the loop marker, an event, a step); then the checks of the
+// whole (a lasso's loop is not empty, durations add up).
 Trace read_trace(std::istream& in, const std::string& source, const Rules& undeclared) {
   Reader r{source};
   Trace trace;
@@ -224,207 +447,17 @@ Trace read_trace(std::istream& in, const std::string& source, const Rules& undec
     if (!j.is_object()) r.fail("expected a JSON object on each line");
     if (trace.end) r.fail("a line follows the \"end\" line");
     if (!have_header) {
-      if (r.text(j, "format", "") != "mrdfs-trace")
-        r.fail("the first line must be the header, with \"format\": \"mrdfs-trace\"");
-      std::uint64_t version = r.natural(r.field(j, "version", "a version number"), "\"version\"");
-      if (version != 1 && version != 2)
-        r.fail(fmt::format("trace version {} is not supported (this mrdfs reads versions 1 and 2)", version));
-      trace.version = static_cast<int>(version);
-      const json& g = r.field(j, "graph", "{\"vertices\": N, \"edges\": [[u, v], ...], \"root\": R}");
-      const std::uint64_t n = r.natural(r.field(g, "vertices", "the number of vertices"), "\"vertices\"");
-      std::vector<Edge> edges;
-      const json& list = r.list(r.field(g, "edges", "a list of [u, v] pairs"), "\"edges\"");
-      // A connected graph on n vertices has at least n - 1 edges; saying so
-      // now spares building a graph of a billion vertices to find it out.
-      if (n > list.size() + 1)
-        r.fail(fmt::format("the graph is disconnected: {} vertices need at least {} edges, \"edges\" lists {}", n,
-                           n - 1, list.size()));
-      for (const json& e : list) {
-        if (!e.is_array() || e.size() != 2)
-          r.fail(fmt::format("edge {} is not a [u, v] pair, got {}", edges.size() + 1, Reader::shown(e)));
-        const std::uint64_t u = r.natural(e[0], "an edge endpoint"), v = r.natural(e[1], "an edge endpoint");
-        if (u >= n || v >= n)
-          r.fail(fmt::format("edge [{}, {}]: endpoint is not a vertex (expected 0..{})", u, v, n - 1));
-        edges.push_back({static_cast<Vertex>(u), static_cast<Vertex>(v)});
-      }
-      const std::uint64_t root = g.contains("root") ? r.natural(g["root"], "\"root\"") : 0;
-      if (n > 0 && root >= n) r.fail(fmt::format("root {} is not a vertex (expected 0..{})", root, n - 1));
-      trace.header.graph = Graph::from_edges(n, edges, static_cast<Vertex>(root), fmt::format("{}:{}", source, r.line));
-      trace.header.rules = undeclared;
-      if (undeclared.algorithm == Algorithm::tree && !trace.header.graph.is_tree())
-        r.fail("Algorithm 2 (asked for) is for trees only, and this graph is not a tree");
-      trace.header.robots = r.natural(r.field(j, "robots", "the number of robots k"), "\"robots\"");
-      if (trace.header.robots < 1 || trace.header.robots > kMaxRobots)
-        r.fail(fmt::format("\"robots\" must be between 1 and {}", kMaxRobots));
-      if (j.contains("rules")) {
-        const json& rules = j["rules"];
-        if (!rules.is_object()) r.fail("\"rules\" must be an object {\"algorithm\": 1 or 2, \"variant\": NAME}");
-        std::uint64_t algorithm = rules.contains("algorithm") ? r.natural(rules["algorithm"], "\"algorithm\"") : 1;
-        if (algorithm != 1 && algorithm != 2) r.fail("\"algorithm\" must be 1 or 2");
-        std::string variant = r.text(rules, "variant", "canonical");
-        std::string why;
-        auto parsed = parse_variant(variant, static_cast<Algorithm>(algorithm), &why);
-        if (!parsed) r.fail(fmt::format("unknown rule variant \"{}\"{}", variant, why.empty() ? "" : " (" + why + ")"));
-        trace.header.rules = *parsed;
-        trace.header.rules_declared = true;
-        if (parsed->algorithm == Algorithm::tree && !trace.header.graph.is_tree())
-          r.fail("\"algorithm\": 2 is for trees only, and this graph is not a tree");
-      }
-      trace.header.policy = r.text(j, "policy", "");
-      if (trace.version == 1 && trace.header.rules.async)
-        r.fail(fmt::format("under {} a run is a sequence of events, which needs \"version\": 2",
-                           trace.header.rules.variant_name()));
+      read_header(r, j, undeclared, trace);
       have_header = true;
-      continue;
+    } else if (j.contains("end")) {
+      trace.end = read_end(r, j, trace);
+    } else if (j.contains("loop")) {
+      trace.loop = read_loop_marker(r, j, trace);
+    } else if (j.contains("kind")) {
+      trace.events.push_back(read_event(r, j, trace));
+    } else {
+      trace.steps.push_back(read_step(r, j, trace));
     }
-    const std::size_t k = trace.header.robots;
-    const Rules& rules = trace.header.rules;
-    if (j.contains("end")) {
-      if (trace.loop)
-        r.fail(fmt::format("a lasso never ends: the loop marker of line {} and an end line exclude each other",
-                           trace.loop->line));
-      const json& e = j["end"];
-      TraceEnd end;
-      end.line = r.line;
-      if (rules.timed()) {
-        end.exploration_time = static_cast<std::uint32_t>(r.natural(
-            r.field(e, "exploration_time", "the exploration time t_c"), "\"exploration_time\"", UINT32_MAX));
-        const json& finish = r.list(r.field(e, "finish_times", "one finishing time per robot"), "\"finish_times\"");
-        if (finish.size() != k)
-          r.fail(fmt::format("\"finish_times\" must list exactly {} entries, one per robot", k));
-        for (const json& f : finish)
-          end.finish_times.push_back(static_cast<std::uint32_t>(r.natural(f, "a finishing time", UINT32_MAX)));
-      } else {
-        // No clock: the end line gives each robot's work instead.
-        const std::string expected = "one number of edge traversals per robot (" + rules.variant_name() +
-                                     " has no clock)";
-        const json& work = r.list(r.field(e, "work", expected.c_str()), "\"work\"");
-        if (work.size() != k) r.fail(fmt::format("\"work\" must list exactly {} entries, one per robot", k));
-        for (const json& w : work) end.work.push_back(r.natural(w, "a robot's work"));
-      }
-      trace.end = std::move(end);
-      continue;
-    }
-    if (j.contains("loop")) {
-      if (trace.version < 2) r.fail("a loop marker needs \"version\": 2");
-      if (j.size() != 1) r.fail("the loop marker is {\"loop\": true} and nothing else");
-      if (!j["loop"].is_boolean() || !j["loop"].get<bool>())
-        r.fail(fmt::format("the loop marker is {{\"loop\": true}}, got \"loop\": {}", Reader::shown(j["loop"])));
-      if (trace.loop) r.fail(fmt::format("a second loop marker (the first is on line {})", trace.loop->line));
-      if (rules.timed())
-        r.fail(fmt::format("a lasso needs a reading without a clock (async or erase-finished): under {} time "
-                           "grows with every step, so no run returns to a world it was in",
-                           rules.variant_name()));
-      trace.loop = TraceLoop{trace.steps.size(), trace.events.size(), r.line};
-      continue;
-    }
-    if (j.contains("kind")) {
-      if (trace.version < 2) r.fail("event lines (\"kind\") need \"version\": 2");
-      const std::string kind = r.text(j, "kind", "");
-      TraceEvent te;
-      te.line = r.line;
-      te.steps_before = trace.steps.size();
-      Event& e = te.event;
-      if (kind == "choose") e.kind = EventKind::choose;
-      else if (kind == "arrive") e.kind = EventKind::arrive;
-      else if (kind == "crash") e.kind = EventKind::crash;
-      else if (kind == "erase") e.kind = EventKind::erase;
-      else r.fail(fmt::format("\"kind\" must be choose, arrive, crash or erase, got {}", Reader::shown(j["kind"])));
-      // Events are exact: a field the kind does not take is refused, never ignored.
-      const std::vector<std::string> fields = e.kind == EventKind::choose  ? std::vector<std::string>{"robot", "port"}
-                                              : e.kind == EventKind::erase ? std::vector<std::string>{"vertex", "port"}
-                                                                           : std::vector<std::string>{"robot"};
-      for (const auto& [key, value] : j.items())
-        if (key != "kind" && std::find(fields.begin(), fields.end(), key) == fields.end()) {
-          if ((key == "robot" && e.kind == EventKind::erase) || (key == "port" && e.kind != EventKind::choose &&
-                                                                 e.kind != EventKind::erase))
-            continue;  // named by the checks below, with their own words
-          std::string takes;
-          for (std::size_t f = 0; f < fields.size(); ++f)
-            takes += (f == 0 ? "" : f + 1 == fields.size() ? " and " : ", ") + fields[f];
-          r.fail(fmt::format("unknown field \"{}\" in a{} {} event (it takes kind, {})", key,
-                             kind == "arrive" || kind == "erase" ? "n" : "", kind, takes));
-        }
-      if (!rules.async && (e.kind == EventKind::choose || e.kind == EventKind::arrive))
-        r.fail(fmt::format("{} events are for the async reading; under {} a step is one line with \"t\" and "
-                           "\"moves\", and only crash and erase events come between steps",
-                           kind, rules.variant_name()));
-      if (e.kind == EventKind::erase) {
-        if (j.contains("robot")) r.fail("an erase event is the adversary's: it names no robot");
-        e.vertex = static_cast<Vertex>(r.natural(r.field(j, "vertex", "the vertex whose finished mark is cleared"),
-                                                 "\"vertex\"", trace.header.graph.vertex_count() - 1));
-        e.port = static_cast<Port>(
-            r.natural(r.field(j, "port", "the port whose finished mark is cleared"), "\"port\"", kMaxDegree - 1));
-      } else {
-        e.robot = static_cast<RobotId>(r.natural(r.field(j, "robot", "the robot that acts"), "\"robot\"", k - 1));
-        if (e.kind == EventKind::choose)
-          e.port = r.port(r.field(j, "port", "the port taken, or null to terminate"), "\"port\"");
-        else if (j.contains("port"))
-          r.fail(fmt::format("a{} {} event takes no port", kind == "arrive" ? "n" : "", kind));
-      }
-      trace.events.push_back(te);
-      continue;
-    }
-    if (!j.contains("t") && trace.version >= 2)
-      r.fail("expected a step line (\"t\"), an event line (\"kind\"), a loop marker ({\"loop\": true}) or "
-             "the end line (\"end\")");
-    if (rules.async)
-      r.fail(fmt::format("under {} every line after the header is an event ({{\"robot\": R, \"kind\": ...}}); "
-                         "step lines (\"t\") are for the synchronous readings",
-                         rules.variant_name()));
-    TraceStep step;
-    step.line = r.line;
-    step.time = static_cast<std::uint32_t>(r.natural(r.field(j, "t", "the time step"), "\"t\"", UINT32_MAX));
-    const json& moves = r.field(j, "moves", "a list with one port (or null) per robot");
-    if (!moves.is_array() || moves.size() != k)
-      r.fail(fmt::format("\"moves\" must list exactly {} entries, one per robot", k));
-    for (const json& m : moves) {
-      if (m.is_string() && m.get<std::string>() == "travel") {
-        if (rules.durations == 0)
-          r.fail(fmt::format("\"travel\" (a robot still on its way) needs the reading durations:D, not {}",
-                             rules.variant_name()));
-        step.moves.push_back(kTravelling);
-        continue;
-      }
-      step.moves.push_back(r.port(m, "a move"));
-    }
-    if (j.contains("durations")) {
-      if (rules.durations == 0)
-        r.fail(fmt::format("\"durations\" need the reading durations:D, not {}", rules.variant_name()));
-      const json& list = r.list(j["durations"], "\"durations\"");
-      if (list.size() != k)
-        r.fail(fmt::format("\"durations\" must list exactly {} entries, one per robot", k));
-      for (const json& d : list) {
-        const std::uint64_t n = d.is_null() ? 0 : r.natural(d, "a duration in \"durations\" (1 to D, or null)", rules.durations);
-        if (!d.is_null() && n == 0) r.fail("a duration in \"durations\" is at least 1 (null: none, or unknown)");
-        step.durations.push_back(static_cast<std::uint8_t>(n));
-      }
-    } else if (rules.durations != 0) {
-      r.fail(fmt::format("under {} a step line records \"durations\": per robot the duration (1 to {}) of the "
-                         "traversal it begins at t, or null",
-                         rules.variant_name(), rules.longest_traversal()));
-    }
-    if (j.contains("choices")) {
-      StepChoices choices;
-      for (const json& c : r.list(j["choices"], "\"choices\"")) {
-        VertexChoices vc;
-        vc.vertex = static_cast<Vertex>(
-            r.natural(r.field(c, "vertex", "a vertex"), "\"vertex\"", trace.header.graph.vertex_count() - 1));
-        for (const json& o : r.list(r.field(c, "order", "the announcement order"), "\"order\""))
-          vc.order.push_back(static_cast<RobotId>(r.natural(o, "a robot in \"order\"", k - 1)));
-        for (const json& p : r.list(r.field(c, "ports", "the ports taken, in announcement order"), "\"ports\""))
-          vc.ports.push_back(r.port(p, "a port in \"ports\""));
-        if (vc.order.size() != vc.ports.size())
-          r.fail(fmt::format("at vertex {}: \"order\" and \"ports\" differ in length", vc.vertex));
-        choices.push_back(std::move(vc));
-      }
-      step.choices = std::move(choices);
-    }
-    if (!trace.steps.empty() && step.time != trace.steps.back().time + 1)
-      r.fail(fmt::format("step t = {} follows t = {} (expected t = {})", step.time,
-                         trace.steps.back().time, trace.steps.back().time + 1));
-    if (trace.steps.empty() && step.time != 0) r.fail("the first step must be t = 0");
-    trace.steps.push_back(std::move(step));
   }
   if (in.bad()) throw InputError(source + ": cannot be read to the end");
   if (!have_header) throw InputError(source + ": empty trace (expected a header line)");
