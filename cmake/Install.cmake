@@ -1,6 +1,6 @@
 # `cmake --install` for users' own CMake projects (docs/library.md): the
 # public headers, the static libraries of model/, generators/, checker/,
-# properties/, findings/ and html/, and a package config, so that a project can
+# certify/, report/, properties/, findings/ and html/, and a package config, so that a project can
 #     find_package(mrdfs CONFIG REQUIRED)
 #     target_link_libraries(my_robots PRIVATE mrdfs::checker mrdfs::generators)
 # with the same target names as in this build tree. Components: development
