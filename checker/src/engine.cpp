@@ -1,7 +1,12 @@
 // What the timed and the untimed search share (see engine.hpp).
 #include "engine.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
 
 #include "mrdfs/checker/pool.hpp"
 #include "mrdfs/model/errors.hpp"
@@ -17,8 +22,12 @@ Engine::Engine(const Model& model, std::span<const Property* const> properties, 
     if (layout_.slots[p].applies && properties[p]->observes_steps()) step_properties_.push_back(p);
   // The independence argument of local_robot() is made for the rules of
   // SEMANTICS.md; a seeded fault (mutation analysis) is searched in full.
+  // Under crash:f it is not used at all: before the budget is spent a crash
+  // may come between any two events, and after it every world is also
+  // reached straight from a fully expanded one by its crash, so it saved no
+  // state and only lost the count (docs/checker.md).
   por_ = model.rules().async && options.reductions.partial_order && model.rules().erase_finished == 0 &&
-         model.rules().mutation == Mutation::none;
+         model.rules().crash == 0 && model.rules().mutation == Mutation::none;
   // durations:D: a traversal takes up to D steps of time, so the default horizon is D times longer.
   horizon_ = options.limits.max_time != 0
                  ? options.limits.max_time
@@ -58,7 +67,6 @@ void Engine::genesis_state(std::uint8_t* out) const {
 int Engine::local_robot(Context&, const std::uint8_t* w) const {
   const WorldLayout& L = model_.layout();
   const Graph& g = model_.graph();
-  if (crash_budget(model_, w) > 0) return -1;
   Port allowed[256];
   for (std::size_t i = 0; i < L.robots; ++i) {
     const RobotId r = static_cast<RobotId>(i);
@@ -184,6 +192,22 @@ Counterexample Engine::counterexample_of(const ConcretePath& path, std::optional
   return cx;
 }
 
+bool Engine::concretely_fair(const Counterexample& cx) const {
+  if (!model_.rules().async || !cx.loop_start) return true;
+  World w = model_.genesis();
+  std::vector<std::uint8_t> acts(model_.robots(), 0), live(model_.robots(), 0);
+  for (std::size_t e = 0; e < cx.events.size(); ++e) {
+    if (e == *cx.loop_start)
+      for (std::size_t i = 0; i < model_.robots(); ++i) live[i] = model_.live(w.data(), i);
+    const Event& event = cx.events[e];
+    if (e >= *cx.loop_start && event.kind != EventKind::erase) acts[event.robot] = 1;
+    apply_event(model_, w.data(), event);
+  }
+  for (std::size_t i = 0; i < model_.robots(); ++i)
+    if (live[i] && !acts[i]) return false;
+  return true;
+}
+
 std::string Engine::explain(std::size_t p, const ConcretePath& path, bool at_step) const {
   const Property& property = *properties_[p];
   if (!at_step) return property.explain_end(model_, path.last.data(), layout_.monitor(path.last.data(), p, exact()));
@@ -218,11 +242,48 @@ std::optional<Counterexample> Engine::exact_counterexample(std::size_t p) const 
   return cx;
 }
 
+std::uint64_t resident_memory() {
+  std::ifstream statm("/proc/self/statm");
+  std::uint64_t size = 0, resident = 0;
+  if (!(statm >> size >> resident)) return 0;
+  return resident * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
+}
+
+std::optional<std::uint64_t> parse_memory_size(std::string_view text) {
+  double value = 0;
+  const char* end = text.data() + text.size();
+  auto [at, error] = std::from_chars(text.data(), end, value);
+  if (error != std::errc() || at == text.data() || !std::isfinite(value) || value <= 0) return std::nullopt;
+  double unit = 1;
+  if (at != end) {
+    constexpr std::string_view kUnits = "KMGT";
+    const std::size_t u = kUnits.find(static_cast<char>(*at & ~0x20));
+    if (u == std::string_view::npos || at + 1 != end) return std::nullopt;
+    unit = std::pow(1024.0, static_cast<double>(u + 1));
+  }
+  const double bytes = value * unit;
+  if (bytes < 1 || bytes > 9.0e18) return std::nullopt;
+  return static_cast<std::uint64_t>(bytes);
+}
+
+bool Engine::memory_exceeded() {
+  const std::uint64_t limit = options_.limits.max_memory;
+  if (limit == 0) return false;
+  // Reading /proc costs a system call: at most once every 10 ms per search.
+  const std::int64_t now = std::chrono::steady_clock::now().time_since_epoch().count();
+  std::int64_t due = next_memory_check_.load(std::memory_order_relaxed);
+  if (now < due || !next_memory_check_.compare_exchange_strong(due, now + 10'000'000)) return memory_over_;
+  memory_over_ = resident_memory() > limit;
+  return memory_over_;
+}
+
 bool Engine::limit_hit(std::uint64_t states_stored, std::uint64_t depth) {
   const SearchLimits& limits = options_.limits;
   const char* why = nullptr;
   if (limits.max_states != 0 && states_stored > limits.max_states)
     why = "max-states";
+  else if (memory_exceeded())
+    why = "max-memory";
   else if (limits.deadline && std::chrono::steady_clock::now() > *limits.deadline)
     why = "time-limit";
   else if (limits.stop && limits.stop->load(std::memory_order_relaxed))
@@ -251,8 +312,11 @@ void Engine::assemble(SearchResult& result, std::vector<Seen>& seen, bool comple
       r.not_applicable_reason = property.not_applicable_reason(model_);
       continue;
     }
+    // A fair lasso found in the part of a space searched before a limit is
+    // a run of the semantics: it decides the claims whose witness it is.
+    const bool decided = complete || (result.summary.nonterminating && property.over_all_witness() == Property::Witness::lasso);
     if (property.quantifier() == Quantifier::existential) {
-      if (complete && property.over_all_executions(model_, result.summary)) {
+      if (decided && property.over_all_executions(model_, result.summary)) {
         r.verdict = Verdict::holds;
         r.counterexample = witness(property.over_all_witness());
         if (r.counterexample) r.counterexample->explanation = property.explain_over_all(model_, result.summary);
@@ -269,7 +333,7 @@ void Engine::assemble(SearchResult& result, std::vector<Seen>& seen, bool comple
       }
       seen[p].found = false;  // not confirmed in exact mode: no violation
     }
-    if (complete && any_final && !property.over_all_executions(model_, result.summary)) {
+    if (decided && any_final && !property.over_all_executions(model_, result.summary)) {
       r.verdict = Verdict::fails;
       r.counterexample = witness(property.over_all_witness());
       if (r.counterexample) r.counterexample->explanation = property.explain_over_all(model_, result.summary);

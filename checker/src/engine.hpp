@@ -7,6 +7,7 @@
 #pragma once
 
 #include <boost/multiprecision/cpp_int.hpp>
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -119,6 +120,11 @@ class Engine {
   // whose next event commutes with all others forever), or -1.
   int local_robot(Context& c, const std::uint8_t* world) const;
 
+  // Returns true iff the lasso `cx` (concrete, async) is a fair run: every
+  // robot live where its loop starts acts in the loop. Synchronous lassos
+  // are fair (every live robot moves in every step).
+  bool concretely_fair(const Counterexample& cx) const;
+
   // Fills a Counterexample from a concrete path.
   Counterexample counterexample_of(const ConcretePath& path, std::optional<std::size_t> loop_start) const;
 
@@ -137,6 +143,9 @@ class Engine {
 
   // Returns true iff a limit stops the search now (stopped_by_ says which).
   bool limit_hit(std::uint64_t states_stored, std::uint64_t depth);
+  // Returns true iff the process's resident memory is past max_memory (read
+  // at most every 10 ms).
+  bool memory_exceeded();
 
   // The verdicts and counterexamples once the search is over; `seen` per
   // property; `witness` reads back the execution of an over-all failure.
@@ -155,6 +164,8 @@ class Engine {
   std::mutex stop_lock_;
   bool por_ = false;  // partial-order reduction in effect for this model
   std::uint64_t horizon_ = 0;
+  std::atomic<std::int64_t> next_memory_check_{0};
+  std::atomic<bool> memory_over_{false};
 };
 
 template <class Visit>
@@ -205,8 +216,18 @@ std::size_t Engine::expand(Context& c, const std::uint8_t* state, bool reduce, b
   });
 }
 
-// The search of a timed space (search.cpp) and of an untimed one (untimed_search.cpp).
-SearchResult timed_search(const Model& model, std::span<const Property* const> properties, const SearchOptions& options);
+// Returns the layer key of a world: under the timed readings its time (one
+// more once running, so that the first step from genesis at time 0 raises it
+// too), under the others the progress measure (model/events.hpp). Every
+// transition of an acyclic reading raises it; a future clocked reading (a
+// traversal of several time units) keys its layers by the time the same way.
+std::uint32_t layer_key(const Model& model, const std::uint8_t* world);
+
+// The layered search (search.cpp), and the stored search for spaces that may
+// have cycles (untimed_search.cpp), which the layered one calls when a
+// transition does not raise the layer key.
+SearchResult layered_search(const Model& model, std::span<const Property* const> properties,
+                            const SearchOptions& options);
 SearchResult untimed_search(const Model& model, std::span<const Property* const> properties,
                             const SearchOptions& options);
 

@@ -103,6 +103,7 @@ bool count_verdict(ClaimTotals& totals, Row& row, Verdict verdict, const Count& 
   ++totals.instances;
   totals.executions += executions;
   if (verdict != Verdict::unknown) ++row.decided[totals.id];
+  if (verdict == Verdict::unknown) ++row.undecided[totals.id];
   if (verdict == Verdict::holds) ++totals.holds;
   if (verdict == Verdict::unknown) ++totals.unknown;
   if (verdict != Verdict::fails) return false;
@@ -221,6 +222,7 @@ void merge_reports(SweepReport& total, const SweepReport& part) {
     r.sum_max_time += p.sum_max_time;
     for (const auto& [claim, count] : p.violations) r.violations[claim] += count;
     for (const auto& [claim, count] : p.decided) r.decided[claim] += count;
+    for (const auto& [claim, count] : p.undecided) r.undecided[claim] += count;
     if (p.tightness.empty()) continue;
     r.tightness.resize(total.tightness_measures.size());
     for (std::size_t m = 0; m < p.tightness.size(); ++m)
@@ -248,6 +250,7 @@ SweepReport search_instance(const SweepInstance& instance, std::uint64_t positio
       SearchOptions search_options;
       search_options.reductions = options.reductions;
       search_options.limits.max_states = options.max_states;
+      search_options.limits.max_memory = options.max_memory;
       search_options.limits.deadline = options.deadline;
       search_options.limits.stop = options.stop;
       search_options.record_largest = !options.tightness.empty();
@@ -426,6 +429,11 @@ class Sweep final : public SweepDispatch {
       std::uint64_t position = 0;
       while (take(instance, position))
         finish(position, search_instance(instance, position, properties_, options_, pool_, worker));
+    } catch (const std::bad_alloc&) {
+      // Out of memory outside a search (which stops by itself, "memory"):
+      // the sweep stops as at a limit, and its partial report is kept.
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop("memory");
     } catch (...) {
       fail(std::current_exception());
     }

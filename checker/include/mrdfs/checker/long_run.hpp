@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "mrdfs/checker/estimate.hpp"
+#include "mrdfs/checker/search.hpp"
 
 namespace mrdfs {
 
@@ -31,9 +32,7 @@ class StopSignals {
   bool raised() const { return flag().load(); }
 };
 
-// Returns this process's resident memory (RSS) in bytes, or 0 where the
-// system does not say (/proc/self/statm).
-std::uint64_t resident_memory();
+using checker::resident_memory;
 
 // A progress report on stderr, printed by its own thread: items done and in
 // all, work per second, memory, and the time left. That is, for a sweep
