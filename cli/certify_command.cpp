@@ -2,11 +2,11 @@
 // another implementation against the reference model, from the traces it
 // wrote or live, decision by decision, and writes a certificate.
 //
-// Live, the verdict, its words and the summary line are the checker's
-// (LiveCertificate in live.hpp), the same as the C++ API's and the Python
-// module's; this file parses, starts the implementation, handles signals and
-// writes the files. SIGINT and SIGTERM are caught by StopSignals
-// (long_run.hpp) as verify catches them, SIGHUP here: each stops the check in
+// The verdicts, their words, the summary lines, the certificate's JSON and
+// its JUnit are certify/'s (live.hpp, certification.hpp), the same as the C++
+// API's and the Python module's; this file parses, starts the implementation,
+// handles signals and writes the files. SIGINT and SIGTERM are caught by StopSignals
+// (long_run.hpp) as verify catches them, SIGHUP by HangupSignal: each stops the check in
 // progress, kills and reaps the implementation's process group, and writes
 // the partial certificate (exit 3).
 #include <fmt/format.h>
