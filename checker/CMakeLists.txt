@@ -29,6 +29,7 @@ mrdfs_install_library(mrdfs_checker checker HEADERS
   mrdfs/checker/checkpoint.hpp
   mrdfs/checker/count.hpp
   mrdfs/checker/draw.hpp
+  mrdfs/checker/estimate.hpp
   mrdfs/checker/execution.hpp
   mrdfs/checker/long_run.hpp
   mrdfs/checker/property.hpp
