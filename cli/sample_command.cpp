@@ -23,14 +23,14 @@
 #include <thread>
 
 #include "commands.hpp"
-#include "mrdfs/checker/report.hpp"
+#include "mrdfs/report/report.hpp"
 #include "mrdfs/checker/sample.hpp"
-#include "mrdfs/checker/trace.hpp"
+#include "mrdfs/certify/trace.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/policy.hpp"
 #include "mrdfs/model/simulate.hpp"
 #include "mrdfs/properties/registry.hpp"
-#include "long_run.hpp"
+#include "mrdfs/checker/long_run.hpp"
 #include "options.hpp"
 #include "output.hpp"
 #include "sweep_runner.hpp"
