@@ -2,6 +2,7 @@
 // the worlds it goes through, the graph it records or its spec names, the
 // faults, events and loops of the readings beyond the synchronous model, and
 // counterexamples that do not replay.
+#include <functional>
 #include <gtest/gtest.h>
 
 #include "mrdfs/findings/counterexample.hpp"
@@ -112,8 +113,13 @@ TEST(Counterexample, AsyncEventsBecomeEventLinesWithTheirWork) {
   }
 }
 
-TEST(Counterexample, EveryCommittedFindingReplaysToItsTime) {
-  const Report r = test::read_report(test::docs("findings/verify.json"));
+// Replays every smallest counterexample of the committed report `report`
+// (under docs/), expecting each to reach its time; calls `also` with each
+// claim's id, trace and replay; returns how many were replayed.
+std::size_t replay_every_counterexample(
+    const std::string& report,
+    const std::function<void(const std::string&, const CounterexampleTrace&, const Replay&)>& also = {}) {
+  const Report r = test::read_report(test::docs(report));
   std::size_t replayed = 0;
   for (const nlohmann::json& c : r.json["claims"]) {
     const nlohmann::json& cx = c["smallest_counterexample"];
@@ -122,29 +128,26 @@ TEST(Counterexample, EveryCommittedFindingReplaysToItsTime) {
     const Replay x = replay_counterexample(t);
     EXPECT_EQ(t.model.layout().time(x.last.data()), cx["time"].get<std::uint32_t>()) << c["id"];
     ++replayed;
-    if (c["id"] == "lemma2") {
-      // "the robots finish at different times: robot 0 at 10, robot 1 at 12"
-      EXPECT_EQ(t.model.layout().finish_time(x.last.data(), 0), 10u);
-      EXPECT_EQ(t.model.layout().finish_time(x.last.data(), 1), 12u);
-    }
+    if (also) also(c["id"].get<std::string>(), t, x);
   }
+  return replayed;
+}
+
+TEST(Counterexample, EveryCommittedFindingReplaysToItsTime) {
+  const std::size_t replayed = replay_every_counterexample(
+      "findings/verify.json", [](const std::string& id, const CounterexampleTrace& t, const Replay& x) {
+        if (id != "lemma2") return;
+        // "the robots finish at different times: robot 0 at 10, robot 1 at 12"
+        EXPECT_EQ(t.model.layout().finish_time(x.last.data(), 0), 10u);
+        EXPECT_EQ(t.model.layout().finish_time(x.last.data(), 1), 12u);
+      });
   EXPECT_EQ(replayed, 4u);  // lemma2, lemma3-statement, remark2, nary-symmetry
 }
 
 TEST(Counterexample, DurationsCounterexamplesReplayWithTheirTravelMarks) {
   // docs/findings/durations.json: under durations:D a robot on its way has
   // "travel" in the joint move; every counterexample replays to its time.
-  const Report r = test::read_report(test::docs("findings/durations.json"));
-  std::size_t replayed = 0;
-  for (const nlohmann::json& c : r.json["claims"]) {
-    const nlohmann::json& cx = c["smallest_counterexample"];
-    if (cx.is_null()) continue;
-    const CounterexampleTrace t = counterexample_trace(cx, c["id"]);
-    const Replay x = replay_counterexample(t);
-    EXPECT_EQ(t.model.layout().time(x.last.data()), cx["time"].get<std::uint32_t>()) << c["id"];
-    ++replayed;
-  }
-  EXPECT_EQ(replayed, 23u);
+  EXPECT_EQ(replay_every_counterexample("findings/durations.json"), 23u);
   // theorem3-scaled on the root with two leaves, k = 2, durations:2: t_c = 7.
   const nlohmann::json cx = nlohmann::json::parse(R"({"instance": "trees:e=2,index=1", "family": "trees", "size": 2,
     "robots": 2, "variant": "durations:2", "time": 7,
