@@ -15,6 +15,7 @@ add_library(mrdfs_checker
   src/count.cpp
   src/pool.cpp
   src/sweep.cpp
+  src/sweep_settings.cpp
   src/estimate.cpp
   src/checkpoint.cpp
   src/long_run.cpp
@@ -36,6 +37,7 @@ mrdfs_install_library(mrdfs_checker checker HEADERS
   mrdfs/checker/sample.hpp
   mrdfs/checker/search.hpp
   mrdfs/checker/sweep.hpp
+  mrdfs/checker/sweep_settings.hpp
 )
 
 # The MPI layer of a distributed sweep (distributed.hpp): a library of its own,

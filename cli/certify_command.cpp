@@ -27,6 +27,7 @@
 #include "mrdfs/checker/long_run.hpp"
 #include "mrdfs/certify/certification.hpp"
 #include "mrdfs/certify/live.hpp"
+#include "mrdfs/generators/feeds.hpp"
 #include "mrdfs/generators/instances.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/properties/registry.hpp"
@@ -133,13 +134,6 @@ int run_live(const CertifyOptions& o) {
     std::uint64_t runs_before = 0, checks_before = 0;
     if (progress)
       options.progress = [&](std::uint64_t runs) { progress->update(checks_before, runs_before + runs); };
-    generators::Instance instance{"", 0, "", Graph::from_edges(1, {})};
-    auto next = [&](std::string& instance_name, Graph& graph) {
-      if (!source.next(instance)) return false;
-      instance_name = instance.name;
-      graph = instance.graph;
-      return true;
-    };
     auto after_check = [&](const LiveCertificate& c, const LiveResult& r) {
       runs_before = c.runs;
       checks_before = c.checks;
@@ -154,7 +148,7 @@ int run_live(const CertifyOptions& o) {
       skipped_cases += failure.empty() && !skipped.empty() ? 1 : 0;
       cases += junit_case(fmt::format("{} k={}", r.instance, r.robots), failure, skipped);
     };
-    certificate = certify_live_instances(next, robots, rules, *started, options, after_check);
+    certificate = certify_live_instances(generators::named_graphs(source), robots, rules, *started, options, after_check);
     if (!certificate.bad && !certificate.interrupted) {
       // A last answer nobody asked for, written after the last request.
       try {

@@ -15,6 +15,8 @@
 #include <nlohmann/json.hpp>
 
 #include "mrdfs/checker/sweep.hpp"
+#include "mrdfs/checker/sweep_settings.hpp"
+#include "mrdfs/generators/feeds.hpp"
 #include "mrdfs/generators/instances.hpp"
 #include "mrdfs/model/rules.hpp"
 #include "mrdfs/model/world.hpp"
@@ -31,39 +33,16 @@ std::string variant_help();
 // Returns the graph of --graph FILE or --family SPEC (exactly one must be given).
 Graph load_instance(const std::string& graph_file, const std::string& family);
 
-// Parses a non-negative integer given to `option`; throws InputError naming both.
-std::uint64_t parse_count(const std::string& option, std::string_view text);
-
-// Parses --robots: K, A..B or a comma-separated list of those (1 <= k <= 254),
-// in the order given, without repeats; throws InputError otherwise.
-std::vector<std::size_t> parse_robots(const std::string& text);
-
-// Parses --robots "K" or "A..B" only (a range; the commands that loop over
-// k from A to B); throws InputError otherwise.
-std::pair<std::size_t, std::size_t> parse_robot_range(const std::string& text);
-
-// Parses a number of seconds given to `option`: a decimal number >= 0, or
-// "inf" (returned as infinity, as is a number too large for a double, e.g.
-// 1e400); throws InputError naming both for anything else (nan, a negative
-// number, text).
-double parse_seconds(const std::string& option, std::string_view text);
-
-// Parses --jobs: 0 (the default: one thread per core, at most
-// checker::kMaxJobs) or 1..kMaxJobs; throws InputError naming the text.
-std::size_t parse_jobs(std::string_view text);
-
-// Returns the deadline `seconds` (parse_seconds) from now for --time-limit:
-// nullopt for 0 and for a limit that the clock cannot reach (infinity, or
-// past the steady clock's range of about 292 years), which is no limit;
-// throws InputError for what parse_seconds refuses.
-std::optional<std::chrono::steady_clock::time_point> deadline_after(const std::string& seconds);
-
-// Returns a feed of the instances of the specs (the instance language), for
-// the checker's sweeps; throws InputError on a bad spec.
-checker::InstanceFeed instance_feed(const std::vector<std::string>& specs);
-// Returns a feed of the instances of a source parsed already (so that a
-// `file:` is read once: it may be a pipe).
-checker::InstanceFeed instance_feed(std::shared_ptr<generators::InstanceSource> source);
+// The sweeps' settings are checker/'s (sweep_settings.hpp), their feeds
+// generators/' (feeds.hpp).
+using checker::deadline_after;
+using checker::parse_count;
+using checker::parse_jobs;
+using checker::parse_robot_range;
+using checker::parse_robots;
+using checker::parse_seconds;
+using checker::parse_variants;
+using generators::instance_feed;
 
 // The largest report, checkpoint or other JSON file read (a report of the
 // largest sweeps takes a few MiB): a larger file, or /dev/zero, is refused.
@@ -76,12 +55,6 @@ std::string read_json_text(const std::string& option, const std::string& path);
 // Reads a JSON file given to `option`; throws InputError naming the option,
 // the file, and whether it is unreadable, too large or not JSON.
 nlohmann::json read_json_file(const std::string& option, const std::string& path);
-
-// Parses --variant (or the option named `option`): a comma-separated list of
-// rule variants ('+' joins flags), in the order given, without repeats (a
-// variant named twice, in any spelling, is kept once); throws InputError
-// naming the option, the unknown one and listing the known ones.
-std::vector<Rules> parse_variants(const std::string& text, const std::string& option = "--variant");
 
 // Adds -k/--robots to a subcommand: what it means in every one, the number of
 // robots k (or, where the command runs several, K, A..B or a list of those).

@@ -289,13 +289,4 @@ void end_long_sweep([[maybe_unused]] int exit_code) {
 #endif
 }
 
-void write_baseline(const std::string& path, const checker::SweepReport& report, nlohmann::json j) {
-  if (!report.complete) {
-    std::cerr << fmt::format("--write-baseline {}: not written, the run is incomplete ({})\n", path, report.stopped_by);
-    return;
-  }
-  for (const char* key : {"seconds", "jobs", "ranks"}) j.erase(key);
-  write_file_atomically(path, [&](std::ostream& out) { out << j.dump(2) << '\n'; });
-}
-
 }  // namespace mrdfs::cli

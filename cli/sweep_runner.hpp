@@ -69,11 +69,6 @@ std::optional<checker::SweepReport> run_long_sweep(const std::vector<std::string
 // job with that code (MPI_Finalize would wait for the lost rank for ever).
 void end_long_sweep(int exit_code);
 
-// Writes the JSON report as a baseline for --baseline: without "seconds",
-// "jobs" and "ranks", so that the file changes only when the results do.
-// Writes nothing, and says so on stderr, if the run is incomplete.
-void write_baseline(const std::string& path, const checker::SweepReport& report, nlohmann::json report_json);
-
 // Returns how many instances of the specs fall into shard i/N, or nullopt if
 // more than 2^64-1.
 std::optional<std::uint64_t> shard_instance_count(const std::vector<std::string>& specs, std::size_t shard_index,

@@ -25,10 +25,12 @@
 #include "commands.hpp"
 #include "mrdfs/certify/counterexample_trace.hpp"
 #include "mrdfs/checker/draw.hpp"
+#include "mrdfs/report/baseline.hpp"
 #include "mrdfs/report/report.hpp"
 #include "mrdfs/report/report_reader.hpp"
 #include "mrdfs/checker/search.hpp"
 #include "mrdfs/checker/sweep.hpp"
+#include "mrdfs/checker/sweep_settings.hpp"
 #include "mrdfs/certify/trace.hpp"
 #include "mrdfs/html/page.hpp"
 #include "mrdfs/model/errors.hpp"
@@ -44,17 +46,10 @@ namespace {
 
 struct VerifyOptions {
   std::vector<std::string> specs;
-  std::string robots = "1..3";
-  std::string variants = "canonical";
+  checker::SweepSettings sweep;  // robots, variants, reductions, limits, jobs, shard
   std::string claims = "all";
-  std::string jobs = "0";
   std::string json_out;
-  std::string reductions = "robot-symmetry,automorphisms,partial-order";
-  std::string max_states = "0";
-  std::optional<std::string> max_memory;
-  std::string time_limit = "0";
   std::string counterexamples_dir;
-  std::string shard = "0/1";
   std::string junit_out;
   std::string baseline;
   bool tightness = false;
@@ -70,42 +65,6 @@ std::map<checker::RowKey, checker::Row> read_baseline(const std::string& path) {
       .report.rows;
 }
 
-// Writes one counterexample as DIR/<claim>.trace.jsonl (trace format v1 for
-// the synchronous readings, v2 with events, faults and a lasso's loop marker
-// for the others; the end line only if it ends in a final world) and its
-// violating world (a lasso: the world its loop returns to) drawn as
-// DIR/<claim>.dot.
-void write_counterexample(const std::string& dir, const std::string& claim, const checker::FoundCounterexample& found) {
-  Model model(found.graph, found.robots, found.rules);
-  const checker::Counterexample& cx = found.counterexample;
-  World world;
-  write_file_atomically(dir + "/" + claim + ".trace.jsonl", [&](std::ostream& out) {
-    world = write_counterexample_trace(out, model, cx, "mrdfs verify: counterexample to " + found.instance);
-  });
-  const std::string when = cx.loop_start ? fmt::format("a lasso looping from {} {}", model.rules().async ? "event" : "step", *cx.loop_start)
-                           : model.rules().async ? fmt::format("after {} events", cx.events.size())
-                                                 : fmt::format("t = {}", cx.time);
-  write_file_atomically(dir + "/" + claim + ".dot", [&](std::ostream& out) {
-    write_world_dot(out, model, world.data(),
-                    fmt::format("{} fails on {}, k = {}, {}, {}: {}", claim, found.instance, found.robots,
-                                found.rules.variant_name(), when, cx.explanation));
-  });
-}
-
-// Prints, per k, the worst t_c / OPT_k of the tightness table against Remark
-// 3's 2 - 1/k (no online strategy guarantees a better competitive factor).
-void print_remark3_summary(std::ostream& out, const checker::SweepReport& report) {
-  std::map<std::size_t, checker::TightnessEntry> worst;  // k -> worst t_c/OPT
-  for (const auto& [key, row] : report.rows)
-    if (!row.tightness.empty() && row.tightness[0]) {
-      auto it = worst.find(key.robots);
-      if (it == worst.end() || it->second.ratio < row.tightness[0]->ratio) worst[key.robots] = *row.tightness[0];
-    }
-  for (const auto& [k, e] : worst)
-    out << fmt::format("remark3: k = {}: worst t_c/OPT_k = {} = {:.3f} on {} (2 - 1/k = {:.3f})\n", k,
-                       checker::rational_text(e.ratio), e.ratio.value(), e.instance, 2.0 - 1.0 / static_cast<double>(k));
-}
-
 void run_verify(const VerifyOptions& o) {
   std::vector<std::string> specs = o.specs;
   if (specs.empty()) specs = {"trees:e=1..8", "graphs:n=2..5"};
@@ -113,43 +72,7 @@ void run_verify(const VerifyOptions& o) {
   std::vector<const checker::Property*> props = properties::properties_of(claims);
   std::vector<checker::ClaimLabel> labels = properties::labels_of(claims);
 
-  checker::SweepOptions options;
-  options.robots = parse_robots(o.robots);
-  options.variants = parse_variants(o.variants);
-  // crash:f needs f + 1 robots; a sweep's other robot counts still run, but
-  // a request that leaves nothing to search is bad usage.
-  for (const Rules& rules : options.variants) {
-    bool any = false;
-    for (std::size_t k : options.robots) any |= rules.crash < k;
-    if (!any)
-      throw InputError(fmt::format("--variant {} with --robots {}: crash:{} needs at least {} robots (at least one "
-                                   "survives)",
-                                   rules.variant_name(), o.robots, rules.crash, rules.crash + 1));
-  }
-  std::optional<checker::Reductions> reductions = checker::parse_reductions(o.reductions);
-  // An empty list, or an empty name in one, is a slip, not "none".
-  const bool empty_name = o.reductions.empty() || o.reductions.front() == ',' || o.reductions.back() == ',' ||
-                          o.reductions.find(",,") != std::string::npos;
-  if (!reductions || empty_name) {
-    std::string names;
-    for (std::string_view n : checker::reduction_names()) names += (names.empty() ? "" : ", ") + std::string(n);
-    throw InputError(fmt::format("--reductions '{}': expected 'none' or a comma-separated list of {}", o.reductions,
-                                 names));
-  }
-  options.reductions = *reductions;
-  options.max_states = parse_count("--max-states", o.max_states);
-  if (o.max_memory && !(options.max_memory = checker::parse_memory_size(*o.max_memory).value_or(0)))
-    throw InputError("--max-memory " + *o.max_memory + ": expected a positive size such as 800M or 2G");
-  options.deadline = deadline_after(o.time_limit);
-  options.jobs = parse_jobs(o.jobs);
-  {
-    std::size_t slash = o.shard.find('/');
-    if (slash == std::string::npos) throw InputError("--shard " + o.shard + ": expected i/N with 0 <= i < N");
-    options.shard_index = parse_count("--shard", std::string_view(o.shard).substr(0, slash));
-    options.shard_count = parse_count("--shard", std::string_view(o.shard).substr(slash + 1));
-    if (options.shard_count == 0 || options.shard_index >= options.shard_count)
-      throw InputError("--shard " + o.shard + ": expected i/N with 0 <= i < N");
-  }
+  checker::SweepOptions options = checker::sweep_options(o.sweep);
   if (o.tightness) options.tightness = properties::tightness_measures(options.variants);
   if (!o.counterexamples_dir.empty()) make_directory(o.counterexamples_dir);
   std::optional<std::map<checker::RowKey, checker::Row>> baseline;
@@ -167,18 +90,20 @@ void run_verify(const VerifyOptions& o) {
   if (o.tightness) {
     std::cout << '\n';
     checker::print_tightness_table(std::cout, report);
-    print_remark3_summary(std::cout, report);
+    checker::print_remark3_summary(std::cout, report);
   }
   nlohmann::json j = checker::report_json(report, labels, specs);
   if (!o.json_out.empty())
     write_file_atomically(o.json_out, [&](std::ostream& out) { out << j.dump(2) << '\n'; });
   if (!o.junit_out.empty())
     write_file_atomically(o.junit_out, [&](std::ostream& out) { checker::write_junit(out, report, labels); });
-  if (!o.long_run.write_baseline.empty()) write_baseline(o.long_run.write_baseline, report, j);
-  bool baseline_differs = false;
+  if (!o.long_run.write_baseline.empty() && !checker::write_baseline(o.long_run.write_baseline, report, j))
+    std::cerr << fmt::format("--write-baseline {}: not written, the run is incomplete ({})\n",
+                             o.long_run.write_baseline, report.stopped_by);
+  std::optional<std::size_t> baseline_differences;
   if (baseline) {
     std::vector<std::string> differences = checker::compare_rows(*baseline, report.rows);
-    baseline_differs = !differences.empty();
+    baseline_differences = differences.size();
     std::cout << fmt::format("baseline {}: {}\n", o.baseline,
                              differences.empty() ? "every row agrees"
                                                  : std::to_string(differences.size()) + " differences");
@@ -186,23 +111,18 @@ void run_verify(const VerifyOptions& o) {
   }
   // Counterexamples, and the witnesses of existential claims.
   for (const checker::ClaimTotals& t : report.claims)
-    if (t.smallest && !o.counterexamples_dir.empty()) write_counterexample(o.counterexamples_dir, t.id, *t.smallest);
+    if (t.smallest && !o.counterexamples_dir.empty())
+      write_counterexample_files(o.counterexamples_dir, t.id, *t.smallest,
+                                 "mrdfs verify: counterexample to " + t.smallest->instance);
   // After the traces, and never failing for a counterexample it cannot draw
   // (keep_going: the page names it instead).
   if (!o.html_out.empty())
     write_file_atomically(o.html_out, [&](std::ostream& out) {
       out << html::report_page({{j, "mrdfs verify"}, {}, "mrdfs verify", true});
     });
-  const bool any_fails = checker::any_claim_fails(report);
-  // With a baseline, its findings are known: only a difference fails the
-  // run. A counterexample outranks incomplete: it stands however the run ended.
-  int code = 0;
   if (!report.complete)
     std::cout << "incomplete: stopped by " << report.stopped_by << "; the verdicts above cover what was searched\n";
-  if (baseline ? baseline_differs : any_fails)
-    code = 1;
-  else if (!report.complete)
-    code = 3;
+  const int code = checker::sweep_exit_code(report, baseline_differences);
   end_long_sweep(code);
   throw CommandResult{code};
 }
@@ -220,24 +140,24 @@ void register_verify(CLI::App& app) {
   for (const RuleVariant& v : rule_variants()) variant_help_text += fmt::format("\n  {:<15} {}", v.name, v.summary);
   cmd->add_option("spec", o->specs,
                   "Instance specs (mrdfs help instances); default: trees:e=1..8 graphs:n=2..5");
-  add_robots_option(*cmd, o->robots, "Robot counts: K, A..B or a comma-separated list")->capture_default_str();
-  cmd->add_option("--variant", o->variants, variant_help_text)->capture_default_str();
+  add_robots_option(*cmd, o->sweep.robots, "Robot counts: K, A..B or a comma-separated list")->capture_default_str();
+  cmd->add_option("--variant", o->sweep.variants, variant_help_text)->capture_default_str();
   cmd->add_option("--claims", o->claims, claim_help)->capture_default_str();
-  cmd->add_option("--jobs", o->jobs, fmt::format("Worker threads, 1 to {} (default 0: one per core)", checker::kMaxJobs));
+  cmd->add_option("--jobs", o->sweep.jobs, fmt::format("Worker threads, 1 to {} (default 0: one per core)", checker::kMaxJobs));
   add_json_option(*cmd, o->json_out, "the report (docs/report-format.md)");
   cmd->footer(exit_status({{0, "every claim checked holds, or an existential claim is confirmed by a witness (with --baseline: every row agrees with it)"},
                            {1, "a counterexample (with --baseline: a difference from it)"},
                            {2, "bad usage or input (the message names what and where)"},
                            {3, "incomplete: a limit, a signal or a lost MPI rank stopped the sweep; the partial report is written"}}));
-  cmd->add_option("--reductions", o->reductions, "Reductions: 'none' or a comma-separated list of robot-symmetry, automorphisms, partial-order (async only; "
+  cmd->add_option("--reductions", o->sweep.reductions, "Reductions: 'none' or a comma-separated list of robot-symmetry, automorphisms, partial-order (async only; "
                   "execution counts are then not counted)")->capture_default_str();
-  cmd->add_option("--max-states", o->max_states, "Stop a search after this many states (0: no limit)");
-  cmd->add_option("--max-memory", o->max_memory, "Stop a search once the resident memory passes this size (e.g. 2G)");
-  cmd->add_option("--time-limit", o->time_limit, "Stop the sweep after this many seconds (0 or inf: no limit)");
+  cmd->add_option("--max-states", o->sweep.max_states, "Stop a search after this many states (0: no limit)");
+  cmd->add_option("--max-memory", o->sweep.max_memory, "Stop a search once the resident memory passes this size (e.g. 2G)");
+  cmd->add_option("--time-limit", o->sweep.time_limit, "Stop the sweep after this many seconds (0 or inf: no limit)");
   cmd->add_option("--counterexamples", o->counterexamples_dir,
                   "Write each failing claim's smallest counterexample into this directory: CLAIM.trace.jsonl\n"
                   "(replay it with mrdfs replay) and CLAIM.dot, the violating world drawn (dot -Tsvg)");
-  cmd->add_option("--shard", o->shard, "Check only instances i, i+N, i+2N, ... of the feed (i/N)")
+  cmd->add_option("--shard", o->sweep.shard, "Check only instances i, i+N, i+2N, ... of the feed (i/N)")
       ->capture_default_str();
   cmd->add_option("--html", o->html_out,
                   "Write the HTML report (docs/html-report.md: tables, counterexamples animated) to this file");

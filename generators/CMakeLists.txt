@@ -20,17 +20,20 @@ add_library(mrdfs_generators
   src/family_table.cpp
   src/instance_streams.cpp
   src/instances.cpp
+  src/feeds.cpp
   src/instance_language_help.cpp
 )
 add_library(mrdfs::generators ALIAS mrdfs_generators)
 target_include_directories(mrdfs_generators PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(mrdfs_generators PUBLIC mrdfs::model PRIVATE PkgConfig::NAUTY)
+# checker/: the sweeps' feed (feeds.hpp) carries checker::SweepInstance.
+target_link_libraries(mrdfs_generators PUBLIC mrdfs::checker mrdfs::model PRIVATE PkgConfig::NAUTY)
 mrdfs_install_library(mrdfs_generators generators HEADERS
   mrdfs/generators/automorphisms.hpp
   mrdfs/generators/connected_graphs.hpp
   mrdfs/generators/families.hpp
+  mrdfs/generators/feeds.hpp
   mrdfs/generators/graph_io.hpp
   mrdfs/generators/instances.hpp
   mrdfs/generators/limits.hpp

@@ -2,6 +2,7 @@
 add_library(mrdfs_properties
   registry.cpp
   mutants.cpp
+  mutation_analysis.cpp
   tree_usage.cpp
   lemma1_edge_use.cpp
   lemma2_same_finish.cpp

@@ -16,6 +16,7 @@
 #include "mrdfs/certify/live.hpp"
 #include "mrdfs/certify/simulation.hpp"
 #include "mrdfs/certify/trace.hpp"
+#include "mrdfs/generators/feeds.hpp"
 #include "mrdfs/generators/instances.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/simulate.hpp"
@@ -185,15 +186,8 @@ Certificate certify(py::object robot_class, const std::vector<std::string>& inst
   options.pct_depth = order_search->second;
   options.max_runs = max_runs;
   options.seed = seed;
-  generators::Instance instance{"", 0, "", Graph::from_edges(1, {})};
-  auto next = [&](std::string& instance_name, Graph& graph) {
-    if (!source.next(instance)) return false;
-    instance_name = instance.name;
-    graph = instance.graph;
-    return true;
-  };
   // Runs are numbered across the whole certification, as `mrdfs certify --exec` numbers them.
-  const LiveCertificate live = certify_live_instances(next, robots, rules, implementation, options);
+  const LiveCertificate live = certify_live_instances(generators::named_graphs(source), robots, rules, implementation, options);
 
   Certificate c;
   c.implementation = std::move(name);

@@ -12,6 +12,8 @@
 #include <ostream>
 
 #include "mrdfs/certify/trace.hpp"
+#include "mrdfs/checker/draw.hpp"
+#include "mrdfs/report/atomic_file.hpp"
 #include "mrdfs/certify/trace_evaluator.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/events.hpp"
@@ -127,6 +129,23 @@ World write_counterexample_trace(std::ostream& out, const Model& model, const ch
     }
   }
   return World(w, w + model.layout().bytes);
+}
+
+void write_counterexample_files(const std::string& dir, const std::string& claim,
+                                const checker::FoundCounterexample& found, const std::string& policy) {
+  Model model(found.graph, found.robots, found.rules);
+  const checker::Counterexample& cx = found.counterexample;
+  World world;
+  write_file_atomically(dir + "/" + claim + ".trace.jsonl",
+                        [&](std::ostream& out) { world = write_counterexample_trace(out, model, cx, policy); });
+  const std::string when = cx.loop_start ? fmt::format("a lasso looping from {} {}", model.rules().async ? "event" : "step", *cx.loop_start)
+                           : model.rules().async ? fmt::format("after {} events", cx.events.size())
+                                                 : fmt::format("t = {}", cx.time);
+  write_file_atomically(dir + "/" + claim + ".dot", [&](std::ostream& out) {
+    write_world_dot(out, model, world.data(),
+                    fmt::format("{} fails on {}, k = {}, {}, {}: {}", claim, found.instance, found.robots,
+                                found.rules.variant_name(), when, cx.explanation));
+  });
 }
 
 }  // namespace mrdfs

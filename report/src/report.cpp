@@ -140,6 +140,18 @@ void write_junit(std::ostream& out, const SweepReport& report, const std::vector
   out << "</testsuite></testsuites>\n";
 }
 
+void print_remark3_summary(std::ostream& out, const SweepReport& report) {
+  std::map<std::size_t, TightnessEntry> worst;  // k -> worst t_c/OPT
+  for (const auto& [key, row] : report.rows)
+    if (!row.tightness.empty() && row.tightness[0]) {
+      auto it = worst.find(key.robots);
+      if (it == worst.end() || it->second.ratio < row.tightness[0]->ratio) worst[key.robots] = *row.tightness[0];
+    }
+  for (const auto& [k, e] : worst)
+    out << fmt::format("remark3: k = {}: worst t_c/OPT_k = {} = {:.3f} on {} (2 - 1/k = {:.3f})\n", k,
+                       rational_text(e.ratio), e.ratio.value(), e.instance, 2.0 - 1.0 / static_cast<double>(k));
+}
+
 void print_tightness_table(std::ostream& out, const SweepReport& report) {
   std::vector<std::vector<std::string>> cells;
   std::vector<std::string> header{"family", "size", "k", "variant"};

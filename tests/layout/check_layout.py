@@ -21,7 +21,7 @@ from pathlib import Path
 # draws the same graph). A library may always include its own headers.
 LIBRARIES = {
     "model": set(),
-    "generators": {"model"},
+    "generators": {"checker", "model"},
     "checker": {"model"},
     "certify": {"report", "checker", "model"},
     "report": {"checker", "model"},

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "mrdfs/checker/search.hpp"
+#include "mrdfs/checker/sweep.hpp"
 #include "mrdfs/model/world.hpp"
 
 namespace mrdfs {
@@ -27,5 +28,12 @@ World counterexample_world(const Model& model, const checker::Counterexample& co
 // does, having written part of the trace: write into a buffer or an atomic file.
 World write_counterexample_trace(std::ostream& out, const Model& model, const checker::Counterexample& counterexample,
                                  const std::string& policy);
+
+// Writes a sweep's counterexample to `claim` as DIR/<claim>.trace.jsonl
+// (write_counterexample_trace; `policy` into its header) and its violating
+// world (a lasso: the world its loop returns to) drawn as DIR/<claim>.dot,
+// each file atomically (`mrdfs verify --counterexamples`, Python's verify).
+void write_counterexample_files(const std::string& dir, const std::string& claim,
+                                const checker::FoundCounterexample& found, const std::string& policy);
 
 }  // namespace mrdfs

@@ -7,11 +7,17 @@
 // state limit, or when certification rejects one of its executions.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "mrdfs/certify/live.hpp"
 #include "mrdfs/certify/trace.hpp"
 #include "mrdfs/checker/property.hpp"
 #include "mrdfs/checker/search.hpp"
@@ -56,5 +62,46 @@ std::vector<Mutant> seeded_mutants();
 // Returns one execution of `model` under `policy` as a trace (moves and
 // choices), for certification against the canonical model.
 Trace policy_trace(const Model& model, Policy& policy);
+
+// What one mutation analysis runs: the readings each mutant is checked
+// under, the robot counts k_min..k_max, the state limit past which a search
+// counts as non-terminating, a stop flag (SIGINT) and a progress callback
+// (instances finished over all readings, mutant searches made).
+struct MutationSettings {
+  std::vector<Rules> readings;
+  std::size_t min_robots = 1, max_robots = 3;
+  std::uint64_t max_states = 200000;
+  const std::atomic<bool>* stop = nullptr;
+  std::function<void(std::uint64_t instances, std::uint64_t searches)> progress;
+};
+
+// The kill matrix: per mutant and reading, the columns (claim ids, then
+// "no-termination" and "certify") that killed it, from the instances
+// finished before a stop.
+struct MutationAnalysis {
+  std::vector<Mutant> mutants;
+  std::vector<Rules> readings;
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::map<std::string, Kill>>> kills;  // [mutant][reading][column]
+  std::vector<std::uint64_t> reference_searches;                // per reading
+  std::uint64_t instances_done = 0;                             // over all readings
+  bool interrupted = false;  // stopped: a mutant not killed so far may be killed by the rest
+
+  // Returns how many mutants no reading killed.
+  std::size_t survivors() const;
+};
+
+// Runs every seeded mutant under every reading over the instances of a
+// fresh stream of `instances()` each (certify's InstanceStream), judged
+// against the reading's canonical rules on the same instance and k (see the
+// file comment). A reading no k can run (crash:f with f >= max_robots) is
+// the caller's to refuse.
+MutationAnalysis analyse_mutants(const std::function<InstanceStream()>& instances, const MutationSettings& settings);
+
+// Returns the kill matrix as the "mutants" array of `mrdfs mutants --json`:
+// per mutant its name, summary, reading meant for, per reading a cell
+// (variant, killed, killed_by per column, an example), the totals per
+// column, the readings that killed it and whether it survives.
+nlohmann::json kill_matrix_json(const MutationAnalysis& analysis);
 
 }  // namespace mrdfs::properties

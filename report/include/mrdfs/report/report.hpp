@@ -63,6 +63,10 @@ nlohmann::json joint_moves_json(const std::vector<std::vector<Port>>& joint_move
 // reference and the instance reaching it (report.tightness_measures order).
 void print_tightness_table(std::ostream& out, const SweepReport& report);
 
+// Prints, per k, the worst t_c / OPT_k of the tightness table against Remark
+// 3's 2 - 1/k (no online strategy guarantees a better competitive factor).
+void print_remark3_summary(std::ostream& out, const SweepReport& report);
+
 // Returns the tightness table as JSON: {"measures": [...], "rows": [{family,
 // size, robots, variant, "worst": {measure: {ratio, value, time, reference,
 // instance, joint_moves}}}]} (docs/report-format.md).
