@@ -40,15 +40,8 @@ struct MutantsOptions {
 };
 
 int run_mutants(const MutantsOptions& o) {
-  auto [k_min, k_max] = parse_robot_range(o.robots);
-  const std::vector<Rules> readings = parse_variants(o.variants, "--variants");
-  // crash:f needs f + 1 robots: a reading no robot count of the sweep can run is bad usage.
-  for (const Rules& r : readings)
-    if (r.crash >= k_max)
-      throw InputError(fmt::format("--variants {} with --robots {}: {} needs at least {} robots (at least one "
-                                   "survives)",
-                                   o.variants, o.robots, r.variant_name(), r.crash + 1));
-  properties::MutationSettings settings{readings, k_min, k_max, o.max_states, nullptr, {}};
+  properties::MutationSettings settings = properties::mutation_settings(o.robots, o.variants, o.max_states);
+  const std::vector<Rules>& readings = settings.readings;
   // SIGINT and SIGTERM stop the searches in progress; the kill matrix of the
   // instances finished so far is printed and written, marked incomplete (exit 3).
   StopSignals signals;
@@ -74,7 +67,8 @@ int run_mutants(const MutantsOptions& o) {
   const std::vector<std::uint64_t>& searches = analysis.reference_searches;
   std::uint64_t reference_total = 0;
   for (std::uint64_t n : searches) reference_total += n;
-  const nlohmann::json report = properties::kill_matrix_json(analysis);
+  const nlohmann::json json = properties::mutants_report_json(analysis, o.specs, o.robots);
+  const nlohmann::json& report = json["mutants"];
   const std::size_t survivors = analysis.survivors();
   const std::size_t mutant_count = analysis.mutants.size();
 
@@ -110,23 +104,14 @@ int run_mutants(const MutantsOptions& o) {
       std::cout << fmt::format("{}: {} under every reading\n", row["mutant"].get<std::string>(),
                                interrupted ? "not killed so far" : "SURVIVES");
   if (!o.json_out.empty())
-    write_file_atomically(o.json_out, [&](std::ostream& out) {
-      std::vector<std::string> names;
-      for (const Rules& r : readings) names.push_back(r.variant_name());
-      nlohmann::json j{{"format", "mrdfs-mutants"}, {"version", 2},     {"specs", o.specs},
-                       {"robots", o.robots},        {"variants", names}, {"mutants", report},
-                       {"complete", !interrupted}};
-      if (interrupted) j["stopped_by"] = "interrupted";
-      out << j.dump(2) << '\n';
-    });
+    write_file_atomically(o.json_out, [&](std::ostream& out) { out << json.dump(2) << '\n'; });
   std::cout << fmt::format("mutants: {} of {} killed\n", mutant_count - survivors, mutant_count);
   if (interrupted) {
     std::cout << fmt::format("incomplete: interrupted after {} instances ({} reference searches); a mutant not "
                              "killed so far may still be killed by the rest\n",
                              analysis.instances_done, reference_total);
-    return 3;
   }
-  return survivors ? 1 : 0;
+  return properties::mutants_exit_code(analysis);
 }
 
 }  // namespace

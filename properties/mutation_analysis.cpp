@@ -15,7 +15,10 @@
 // synchronous traces with a clock, so it is a column of the timed readings only.
 #include <fmt/format.h>
 
+#include <tuple>
+
 #include "mrdfs/certify/certify.hpp"
+#include "mrdfs/checker/sweep_settings.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/properties/mutants.hpp"
 #include "mrdfs/properties/registry.hpp"
@@ -115,6 +118,20 @@ std::size_t MutationAnalysis::survivors() const {
   return n;
 }
 
+MutationSettings mutation_settings(const std::string& robots, const std::string& variants, std::uint64_t max_states) {
+  MutationSettings s;
+  std::tie(s.min_robots, s.max_robots) = checker::parse_robot_range(robots);
+  s.readings = checker::parse_variants(variants, "--variants");
+  s.max_states = max_states;
+  // crash:f needs f + 1 robots: a reading no robot count of the sweep can run is bad usage.
+  for (const Rules& r : s.readings)
+    if (r.crash >= s.max_robots)
+      throw InputError(fmt::format("--variants {} with --robots {}: {} needs at least {} robots (at least one "
+                                   "survives)",
+                                   variants, robots, r.variant_name(), r.crash + 1));
+  return s;
+}
+
 MutationAnalysis analyse_mutants(const std::function<InstanceStream()>& instances, const MutationSettings& s) {
   const std::vector<const Claim*> claims = parse_claims("all");
   MutationAnalysis a;
@@ -193,5 +210,18 @@ nlohmann::json kill_matrix_json(const MutationAnalysis& a) {
   }
   return matrix;
 }
+
+nlohmann::json mutants_report_json(const MutationAnalysis& a, const std::vector<std::string>& specs,
+                                   const std::string& robots) {
+  std::vector<std::string> names;
+  for (const Rules& r : a.readings) names.push_back(r.variant_name());
+  nlohmann::json j{{"format", "mrdfs-mutants"}, {"version", 2},     {"specs", specs},
+                   {"robots", robots},          {"variants", names}, {"mutants", kill_matrix_json(a)},
+                   {"complete", !a.interrupted}};
+  if (a.interrupted) j["stopped_by"] = "interrupted";
+  return j;
+}
+
+int mutants_exit_code(const MutationAnalysis& a) { return a.interrupted ? 3 : a.survivors() ? 1 : 0; }
 
 }  // namespace mrdfs::properties

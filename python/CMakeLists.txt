@@ -29,7 +29,7 @@ endif()
 # names its contents, their type stubs (__init__.pyi) and the PEP 561 marker
 # py.typed. The build tree holds the package as it is installed
 # (build/<preset>/python/mrdfs/), so that PYTHONPATH=build/<preset>/python imports it.
-pybind11_add_module(mrdfs_python NO_EXTRAS module.cpp calls.cpp python_robots.cpp)
+pybind11_add_module(mrdfs_python NO_EXTRAS module.cpp calls.cpp sweeps.cpp python_robots.cpp)
 set(MRDFS_PYTHON_PACKAGE_FILES mrdfs/__init__.py mrdfs/__init__.pyi mrdfs/py.typed)
 foreach(file IN LISTS MRDFS_PYTHON_PACKAGE_FILES)
   configure_file(${file} ${CMAKE_CURRENT_BINARY_DIR}/${file} COPYONLY)

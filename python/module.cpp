@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "calls.hpp"
+#include "sweeps.hpp"
 #include "mrdfs/model/errors.hpp"
 
 namespace py = pybind11;
@@ -66,6 +67,17 @@ std::vector<std::size_t> robots_of(const py::object& robots) {
     out.push_back(static_cast<std::size_t>(k));
   }
   return out;
+}
+
+// A setting given as the command spells it (str), or as a number or a list
+// of numbers or names (robots=[1, 2], variant=["canonical", "async"]):
+// returns the command's text for it, the items joined by commas.
+std::string setting_text(const py::object& value) {
+  if (py::isinstance<py::str>(value) || py::isinstance<py::int_>(value) || py::isinstance<py::float_>(value))
+    return py::str(value).cast<std::string>();
+  std::string text;
+  for (const py::handle& item : value) text += (text.empty() ? "" : ",") + py::str(item).cast<std::string>();
+  return text;
 }
 
 std::string name_of(const py::object& robot_class) {
@@ -256,6 +268,102 @@ PYBIND11_MODULE(_mrdfs, m) {
       "an exception raised by decide is a failure of the robots. Returns a Certificate, true only if\n"
       "its verdict is 'conforms' or 'sampled'. Raises InputError for what `mrdfs certify` refuses\n"
       "(its words), TypeError for a robot_class that is not a class with decide().");
+  py::class_<SweepVerdicts>(m, "SweepReport",
+                            "What a verify sweep found (the JSON report of `mrdfs verify --json`). Its truth value\n"
+                            "is True only for exit_code 0: the sweep ran to the end and every claim checked holds\n"
+                            "(docs/python.md, \"Sweeps\").")
+      .def_readonly("specs", &SweepVerdicts::specs)
+      .def_readonly("complete", &SweepVerdicts::complete, "Every instance was searched to the end")
+      .def_readonly("stopped_by", &SweepVerdicts::stopped_by, "Why not ('max-states', 'time-limit', ...), or ''")
+      .def_readonly("exit_code", &SweepVerdicts::exit_code,
+                    "`mrdfs verify`'s: 0 every claim holds, 1 a counterexample, 3 incomplete")
+      .def_readonly("claims", &SweepVerdicts::claims,
+                    "Claim id -> the sweep's verdict: 'holds', 'fails', 'unknown' or 'not applicable' (as the\n"
+                    "report says: 'holds' only where every search it needs ran to the end)")
+      .def_readonly("instances", &SweepVerdicts::instances, "Instances searched")
+      .def_readonly("table", &SweepVerdicts::table, "The claims table `mrdfs verify` prints")
+      .def_readonly("json", &SweepVerdicts::json, "The JSON report (docs/report-format.md)")
+      .def("__bool__", [](const SweepVerdicts& v) { return v.exit_code == 0; })
+      .def("__repr__", [](const SweepVerdicts& v) {
+        return fmt::format("<mrdfs.SweepReport {} instances, {}, exit code {}>", v.instances,
+                           v.complete ? "complete" : "incomplete (" + v.stopped_by + ")", v.exit_code);
+      });
+  py::class_<MutantVerdict>(m, "Mutant", "One seeded fault of the model in the kill matrix.")
+      .def_readonly("name", &MutantVerdict::name)
+      .def_readonly("summary", &MutantVerdict::summary)
+      .def_readonly("meant_for", &MutantVerdict::meant_for, "The reading where the fault is meant to show")
+      .def_readonly("killed_under", &MutantVerdict::killed_under, "The readings that killed it")
+      .def_readonly("killed_by", &MutantVerdict::killed_by,
+                    "Column (claim id, 'no-termination', 'certify') -> instances it was killed on")
+      .def_readonly("examples", &MutantVerdict::examples, "Reading -> the first instance and what killed it there")
+      .def_readonly("survives", &MutantVerdict::survives, "No reading killed it (on the instances finished)")
+      .def("__repr__", [](const MutantVerdict& x) {
+        return fmt::format("<mrdfs.Mutant {} {}>", x.name, x.survives ? "survives" : "killed");
+      });
+  py::class_<MutationVerdicts>(m, "KillMatrix", "The kill matrix of `mrdfs mutants`.")
+      .def_readonly("specs", &MutationVerdicts::specs)
+      .def_readonly("variants", &MutationVerdicts::variants, "The readings each mutant was checked under")
+      .def_readonly("mutants", &MutationVerdicts::mutants)
+      .def_readonly("killed", &MutationVerdicts::killed)
+      .def_readonly("survivors", &MutationVerdicts::survivors)
+      .def_readonly("complete", &MutationVerdicts::complete,
+                    "False if stopped: a mutant not killed so far may be killed by the rest")
+      .def_readonly("exit_code", &MutationVerdicts::exit_code,
+                    "`mrdfs mutants`'s: 0 every mutant killed, 1 a survivor, 3 incomplete")
+      .def_readonly("json", &MutationVerdicts::json, "`mrdfs mutants --json`")
+      .def("__repr__", [](const MutationVerdicts& v) {
+        return fmt::format("<mrdfs.KillMatrix {} of {} killed>", v.killed, v.mutants.size());
+      });
+  py::class_<ClaimInfo>(m, "Claim", "A claim of the paper that verify checks (`mrdfs claims`).")
+      .def_readonly("id", &ClaimInfo::id)
+      .def_readonly("scope", &ClaimInfo::scope, "'trees' or 'graphs'")
+      .def_readonly("when", &ClaimInfo::when, "When it is checked: per step, at the end of each execution, ...")
+      .def_readonly("statement", &ClaimInfo::statement, "The paper's words, or the reading encoded")
+      .def("__repr__", [](const ClaimInfo& c) { return "<mrdfs.Claim " + c.id + ">"; });
+
+  m.def(
+      "verify",
+      [](const py::object& instances, const py::object& robots, const py::object& variant, const std::string& claims,
+         const std::string& reductions, std::uint64_t max_states, const std::optional<std::string>& max_memory,
+         const py::object& time_limit, std::size_t jobs, const std::string& shard, bool tightness,
+         const py::object& counterexamples) {
+        checker::SweepSettings settings{setting_text(robots), setting_text(variant),  reductions,
+                                        std::to_string(max_states), max_memory, setting_text(time_limit),
+                                        std::to_string(jobs), shard};
+        const std::vector<std::string> specs = specs_of(instances);
+        const std::string directory = counterexamples.is_none() ? "" : setting_text(py::module_::import("os").attr("fspath")(counterexamples));
+        py::gil_scoped_release release;  // the sweep calls no Python
+        return verify(specs, claims, settings, tightness, directory);
+      },
+      "instances"_a, "robots"_a = "1..3", py::kw_only(), "variant"_a = "canonical", "claims"_a = "all",
+      "reductions"_a = "robot-symmetry,automorphisms,partial-order", "max_states"_a = 0, "max_memory"_a = py::none(),
+      "time_limit"_a = 0, "jobs"_a = 0, "shard"_a = "0/1", "tightness"_a = false, "counterexamples"_a = py::none(),
+      "Checks the paper's claims exhaustively over every execution of every instance of `instances`\n"
+      "(specs), as `mrdfs verify` does: the same sweep, report and verdicts. robots: K, 'A..B', a\n"
+      "comma-separated list or a list of ints; variant: a reading (mrdfs help variants) or several,\n"
+      "comma-separated or as a list; claims: 'all', 'none' or ids; max_states, max_memory ('2G'),\n"
+      "time_limit (seconds) stop searches as the command's options do, and a sweep so stopped is\n"
+      "incomplete: its unfinished claims are 'unknown', never 'holds'. jobs: worker threads (0: one\n"
+      "per core). counterexamples: a directory for each failing claim's smallest counterexample\n"
+      "(CLAIM.trace.jsonl, CLAIM.dot). Returns a SweepReport, true only if exit_code is 0. Raises\n"
+      "InputError with the command's words (naming its options) for what it refuses.");
+  m.def(
+      "mutants",
+      [](const py::object& instances, const py::object& robots, const py::object& variants, std::uint64_t max_states) {
+        const std::vector<std::string> specs = specs_of(instances);
+        const std::string robots_text = setting_text(robots), variants_text = setting_text(variants);
+        py::gil_scoped_release release;  // the analysis calls no Python
+        return mutants(specs, robots_text, variants_text, max_states);
+      },
+      "instances"_a = std::vector<std::string>{"trees:e=1..4", "graphs:n=2..3"}, "robots"_a = "1..3", py::kw_only(),
+      "variants"_a = "canonical,async,crash:1,async+crash:1,erase-finished:1,async+erase-finished:inf,durations:1,durations:2",
+      "max_states"_a = 200000,
+      "Mutation analysis, as `mrdfs mutants` does: every seeded fault of the model under every reading\n"
+      "of `variants`, over the instances, killed when a claim fails on it where the reading's canonical\n"
+      "rules pass, when a search does not end within max_states states, or when one of its executions\n"
+      "fails certification (timed readings). robots: K or 'A..B'. Returns the KillMatrix. Raises\n"
+      "InputError with the command's words.");
+  m.def("claims", &claim_catalogue, "Returns the claims verify checks (`mrdfs claims`), in the paper's order.");
   m.def("instances", [](const py::object& specs) { return instance_names(specs_of(specs)); }, "specs"_a,
         "Returns the name of every instance the specs describe (a spec naming exactly it), in order.");
 }

@@ -91,6 +91,11 @@ struct MutationAnalysis {
   std::size_t survivors() const;
 };
 
+// Returns the settings `mrdfs mutants --robots R --variants V --max-states N`
+// spells (R: K or A..B); throws InputError naming the option for a bad
+// value and for a reading no k can run (crash:f needs f + 1 robots).
+MutationSettings mutation_settings(const std::string& robots, const std::string& variants, std::uint64_t max_states);
+
 // Runs every seeded mutant under every reading over the instances of a
 // fresh stream of `instances()` each (certify's InstanceStream), judged
 // against the reading's canonical rules on the same instance and k (see the
@@ -103,5 +108,14 @@ MutationAnalysis analyse_mutants(const std::function<InstanceStream()>& instance
 // (variant, killed, killed_by per column, an example), the totals per
 // column, the readings that killed it and whether it survives.
 nlohmann::json kill_matrix_json(const MutationAnalysis& analysis);
+
+// Returns `mrdfs mutants --json`: format, version, specs, robots, variants,
+// the kill matrix (kill_matrix_json), complete, and stopped_by if stopped.
+nlohmann::json mutants_report_json(const MutationAnalysis& analysis, const std::vector<std::string>& specs,
+                                   const std::string& robots);
+
+// Returns the exit code of an analysis: 3 if stopped, else 1 if a mutant
+// survives every reading, else 0.
+int mutants_exit_code(const MutationAnalysis& analysis);
 
 }  // namespace mrdfs::properties
