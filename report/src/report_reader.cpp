@@ -289,7 +289,19 @@ class ReportReader {
   }
 
  private:
+  // Reads the report's settings and totals, one part of the header at a time.
   void header() {
+    mode_and_specs();
+    reductions_and_parallelism();
+    robot_counts();
+    rule_variants();
+    limits_and_shard();
+    completion();
+    run_totals();
+  }
+
+  // Reads the sweep's mode and instance specs: what was swept.
+  void mode_and_specs() {
     SweepReport& report = out_.report;
     report.mode = r_.string_field(j_, "", "mode", "\"exhaustive\" or \"sampled\"");
     if (report.mode != "exhaustive" && report.mode != "sampled")
@@ -297,6 +309,11 @@ class ReportReader {
     const json& specs = r_.array(r_.field(j_, "", "specs", "the instance specs"), "/specs", "the instance specs");
     for (std::size_t i = 0; i < specs.size(); ++i)
       out_.specs.push_back(r_.string(specs[i], child("/specs", i), "an instance spec"));
+  }
+
+  // Reads the reductions, threads and processes: how it was searched (refused if a reduction is unknown or a count is 0).
+  void reductions_and_parallelism() {
+    SweepReport& report = out_.report;
     const std::string reductions = r_.string_field(j_, "", "reductions", "the reductions");
     std::optional<Reductions> parsed = parse_reductions(reductions);
     if (!parsed || parsed->names() != reductions)
@@ -306,6 +323,11 @@ class ReportReader {
     report.ranks = r_.natural_field(j_, "", "ranks", 1u << 24);
     if (report.jobs == 0) r_.fail("/jobs", "expected at least 1 thread");
     if (report.ranks == 0) r_.fail("/ranks", "expected at least 1 process");
+  }
+
+  // Reads the robot counts, each at least 1 and listed once, as a sweep takes them.
+  void robot_counts() {
+    SweepReport& report = out_.report;
     const json& robots = r_.array(r_.field(j_, "", "robots", "the robot counts"), "/robots", "the robot counts");
     for (std::size_t i = 0; i < robots.size(); ++i) {
       const std::size_t k = r_.natural(robots[i], child("/robots", i), kMaxRobots);
@@ -314,6 +336,11 @@ class ReportReader {
         r_.fail(child("/robots", i), fmt::format("robot count {} is listed twice", k));
       report.robots.push_back(k);
     }
+  }
+
+  // Reads the rule variants, each spelt as variant_name() spells it, so that rows match by name.
+  void rule_variants() {
+    SweepReport& report = out_.report;
     const json& variants = r_.array(r_.field(j_, "", "variants", "the rule variants"), "/variants", "the rule variants");
     for (std::size_t i = 0; i < variants.size(); ++i) {
       const std::string at = child("/variants", i);
@@ -323,6 +350,11 @@ class ReportReader {
         r_.fail(at, fmt::format("\"{}\" is not a rule variant (mrdfs help variants)", name));
       report.variants.push_back(name);
     }
+  }
+
+  // Reads the state limit and the shard "i/N" (0 <= i < N, written as i/N writes it).
+  void limits_and_shard() {
+    SweepReport& report = out_.report;
     report.max_states = r_.natural_field(j_, "", "max_states");
     const std::string shard = r_.string_field(j_, "", "shard", "the shard \"i/N\"");
     const std::size_t slash = shard.find('/');
@@ -336,6 +368,11 @@ class ReportReader {
     report.shard_count = part(std::string_view(shard).substr(slash + 1));
     if (report.shard_index >= report.shard_count || fmt::format("{}/{}", report.shard_index, report.shard_count) != shard)
       r_.fail("/shard", fmt::format("expected \"i/N\" with 0 <= i < N, got \"{}\"", shard));
+  }
+
+  // Reads whether the run finished, and if not what stopped it and how much it reached: a report never claims more than its run checked.
+  void completion() {
+    SweepReport& report = out_.report;
     report.complete = r_.boolean_field(j_, "", "complete");
     if (!report.complete) {
       report.stopped_by = r_.string_field(j_, "", "stopped_by", "the limits that stopped the run");
@@ -353,6 +390,11 @@ class ReportReader {
     } else if (j_.contains("sweep_instances")) {
       r_.fail("/sweep_instances", "only a report with \"all_instances_reached\": false counts the sweep's instances");
     }
+  }
+
+  // Reads the totals (instances, searches, executions, states, seconds), the instances no more than the sweep's.
+  void run_totals() {
+    SweepReport& report = out_.report;
     report.instances = r_.natural_field(j_, "", "instances");
     if (report.sweep_instances && *report.sweep_instances < report.instances)
       r_.fail("/sweep_instances", fmt::format("{} is fewer than the {} instances taken", *report.sweep_instances,
