@@ -6,6 +6,7 @@ add_executable(mrdfs
   claims_command.cpp
   findings_command.cpp
   prove_command.cpp
+  linear_bound_command.cpp
   options.cpp
   output.cpp
   simulate_command.cpp

@@ -33,6 +33,8 @@ void register_certify(CLI::App& app);
 void register_verify(CLI::App& app);
 void register_sample(CLI::App& app);
 void register_prove(CLI::App& app);
+// `mrdfs prove linear-bound`, a subcommand of prove (linear_bound_command.cpp).
+void register_linear_bound(CLI::App& prove);
 void register_mutants(CLI::App& app);
 void register_claims(CLI::App& app);
 void register_findings(CLI::App& app);

@@ -3,7 +3,9 @@
 add_library(mrdfs_experiments
   src/section5.cpp
   src/gnuplot.cpp
+  src/linear_bound_study.cpp
 )
 add_library(mrdfs::experiments ALIAS mrdfs_experiments)
 target_include_directories(mrdfs_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mrdfs_experiments PUBLIC mrdfs::model PRIVATE mrdfs::generators fmt::fmt Threads::Threads)
+target_link_libraries(mrdfs_experiments PUBLIC mrdfs::proofs mrdfs::properties mrdfs::model nlohmann_json::nlohmann_json
+                      PRIVATE mrdfs::report mrdfs::generators fmt::fmt Threads::Threads)

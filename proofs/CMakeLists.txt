@@ -16,7 +16,8 @@ add_library(mrdfs_proofs
   src/section5_linear_bound.cpp
   src/claims.cpp
   src/stop_signals.cpp
+  src/prove_run.cpp
 )
 add_library(mrdfs::proofs ALIAS mrdfs_proofs)
 target_include_directories(mrdfs_proofs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mrdfs_proofs PUBLIC mrdfs::model mrdfs::z3 PRIVATE fmt::fmt Threads::Threads)
+target_link_libraries(mrdfs_proofs PUBLIC mrdfs::model mrdfs::z3 nlohmann_json::nlohmann_json PRIVATE fmt::fmt Threads::Threads)

@@ -24,6 +24,8 @@ class WaitedStopSignals {
   WaitedStopSignals(const WaitedStopSignals&) = delete;
   WaitedStopSignals& operator=(const WaitedStopSignals&) = delete;
   bool raised() const { return raised_; }
+  // The flag raised() reads, for the calls that take a stop flag.
+  const std::atomic<bool>& flag() const { return raised_; }
 
  private:
   sigset_t set_{}, previous_{};
