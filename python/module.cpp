@@ -95,8 +95,9 @@ std::string name_of(const py::object& robot_class) {
 PYBIND11_MODULE(_mrdfs, m) {
   m.doc() =
       "mrdfs-verify's reference model of Multi-Robot Depth-First Search (Brass et al.) in Python:\n"
-      "simulate and replay executions, certify traces, and certify your own robots in process\n"
-      "under every announcement order (docs/python.md).";
+      "simulate and replay executions, certify traces, certify your own robots in process\n"
+      "under every announcement order, and run the exhaustive sweeps of `mrdfs verify` and the\n"
+      "mutation analysis of `mrdfs mutants` (docs/python.md).";
   m.attr("__version__") = MRDFS_VERSION;
   py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
 

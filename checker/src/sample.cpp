@@ -119,17 +119,12 @@ class Sampler {
     for (const Rules& rules : options.variants) result_.report.variants.push_back(rules.variant_name());
   }
 
+  // Draws the runs on the workers, then counts the instances cut short.
   SampleResult run() {
     const auto start = std::chrono::steady_clock::now();
-    const std::size_t jobs = std::max<std::size_t>(1, options_.jobs);
-    std::vector<std::thread> workers;
-    for (std::size_t j = 0; j < jobs; ++j) workers.emplace_back([this] { work(); });
-    for (std::thread& w : workers) w.join();
+    run_workers();
     if (error_) std::rethrow_exception(error_);
-    // Instances cut short by the time limit still count with the runs they had.
-    for (const std::shared_ptr<InstanceWork>& item : open_)
-      for (Combination& c : item->combinations)
-        if (c.runs_done > 0) fold_instance(*item, c);
+    fold_cut_short();
     result_.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return std::move(result_);
   }
@@ -137,42 +132,66 @@ class Sampler {
  private:
   using Key = std::tuple<std::size_t, std::size_t, std::size_t, std::uint32_t, std::uint64_t, std::uint64_t>;
 
+  // Runs work() on `jobs` threads, each drawing runs until none is left.
+  void run_workers() {
+    std::vector<std::thread> workers;
+    for (std::size_t j = 0; j < std::max<std::size_t>(1, options_.jobs); ++j) workers.emplace_back([this] { work(); });
+    for (std::thread& w : workers) w.join();
+  }
+
+  // Counts the instances cut short by a stop with the runs they had.
+  void fold_cut_short() {
+    for (const std::shared_ptr<InstanceWork>& item : open_)
+      for (Combination& c : item->combinations)
+        if (c.runs_done > 0) fold_instance(*item, c);
+  }
+
   // Hands out the next run; false at the end or past the deadline.
   bool take(std::shared_ptr<InstanceWork>& item, std::uint64_t& unit) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (stop_ || error_) return false;
-    // Stopped before the end: runs not drawn (SweepReport::all_instances_reached).
-    if (options_.stop && options_.stop->load()) {
-      mark_incomplete(result_.report, "interrupted");
-      result_.report.all_instances_reached = false;
-      stop_ = true;
-      return false;
-    }
-    if (options_.deadline && std::chrono::steady_clock::now() > *options_.deadline) {
-      mark_incomplete(result_.report, "time-limit");
-      result_.report.all_instances_reached = false;
-      stop_ = true;
-      return false;
-    }
+    if (stop_ || error_ || stopped_early()) return false;
     if (!current_ || current_->next_unit == current_->combinations.size() * options_.runs) {
-      auto next = std::make_shared<InstanceWork>();
-      if (!feed_(next->instance)) {
-        stop_ = true;
-        return false;
-      }
-      next->position = next_position_++;
-      for (std::size_t v = 0; v < options_.variants.size(); ++v)
-        for (std::size_t r = 0; r < options_.robots.size(); ++r)
-          next->combinations.push_back(
-              Combination{r, v, Model(next->instance.graph, options_.robots[r], options_.variants[v]), 0, 0, 0,
-                          false, false});
-      ++result_.report.instances;
-      current_ = next;
-      open_.push_back(next);
+      if (!open_next_instance()) return false;
       if (current_->combinations.empty()) return false;
     }
     item = current_;
     unit = current_->next_unit++;
+    return true;
+  }
+
+  // Returns true, and marks the report incomplete, if a signal or the
+  // deadline stops the sample before the end: runs not drawn
+  // (SweepReport::all_instances_reached; under the lock).
+  bool stopped_early() {
+    std::string why;
+    if (options_.stop && options_.stop->load())
+      why = "interrupted";
+    else if (options_.deadline && std::chrono::steady_clock::now() > *options_.deadline)
+      why = "time-limit";
+    if (why.empty()) return false;
+    mark_incomplete(result_.report, why);
+    result_.report.all_instances_reached = false;
+    stop_ = true;
+    return true;
+  }
+
+  // Takes the next instance of the feed with a model per (robots, variant);
+  // false, and stop_, at the end of the feed (under the lock).
+  bool open_next_instance() {
+    auto next = std::make_shared<InstanceWork>();
+    if (!feed_(next->instance)) {
+      stop_ = true;
+      return false;
+    }
+    next->position = next_position_++;
+    for (std::size_t v = 0; v < options_.variants.size(); ++v)
+      for (std::size_t r = 0; r < options_.robots.size(); ++r)
+        next->combinations.push_back(
+            Combination{r, v, Model(next->instance.graph, options_.robots[r], options_.variants[v]), 0, 0, 0, false,
+                        false});
+    ++result_.report.instances;
+    current_ = next;
+    open_.push_back(next);
     return true;
   }
 
@@ -211,11 +230,25 @@ class Sampler {
     row.sum_max_time += c.max_time;
   }
 
+  // Folds one run into the report: its counts, its claims' verdicts with the
+  // smallest counterexample of each, and its instance once all its runs are in.
   void fold(InstanceWork& item, std::uint64_t unit, const RunResult& r) {
     std::lock_guard<std::mutex> lock(mutex_);
-    SweepReport& report = result_.report;
     Combination& c = item.combinations[unit / options_.runs];
     Row& row = row_of(item, c);
+    count_run(c, row, r);
+    for (std::size_t p = 0; p < r.verdicts.size(); ++p)
+      if (count_verdict(result_.report.claims[p], row, r.verdicts[p].verdict, 1))
+        keep_smallest_counterexample(item, c, unit, r, p);
+    if (++c.runs_done == options_.runs) close_combination(item, c);
+    ++runs_done_;
+    if (options_.progress) options_.progress(runs_done_, result_.report.states);
+  }
+
+  // Counts one run's execution and steps, and its t_c among the least and
+  // largest of its combination (a run cut at max_steps makes it incomplete).
+  void count_run(Combination& c, Row& row, const RunResult& r) {
+    SweepReport& report = result_.report;
     ++report.searches;
     report.executions += 1;
     report.states += r.steps;
@@ -229,38 +262,43 @@ class Sampler {
       c.max_time = c.any_complete ? std::max(c.max_time, r.exploration_time) : r.exploration_time;
       c.any_complete = true;
     }
-    for (std::size_t p = 0; p < r.verdicts.size(); ++p) {
-      const ExecutionVerdict& v = r.verdicts[p];
-      ClaimTotals& totals = report.claims[p];
-      if (!count_verdict(totals, row, v.verdict, 1)) continue;
-      const Graph& g = item.instance.graph;
-      const Key key{g.edge_count(), g.vertex_count(), c.model.robots(), v.time, item.position, unit};
-      if (totals.smallest && !(key < keys_[p])) continue;
-      // The joint moves up to the violating world.
-      std::size_t length = 0;
-      while (length < r.times.size() && r.times[length] <= v.time) ++length;
-      Counterexample counterexample;
-      counterexample.joint_moves.assign(r.joint_moves.begin(),
-                                        r.joint_moves.begin() + static_cast<std::ptrdiff_t>(length));
-      counterexample.time = v.time;
-      counterexample.explanation =
-          fmt::format("{} (sampled run {} of {}, policy random with seed {})", v.explanation, unit % options_.runs,
-                      options_.runs, r.seed);
-      totals.smallest = FoundCounterexample{item.instance.name,       item.instance.family, item.instance.size, g,
-                                            c.model.robots(),         c.model.rules(),      std::move(counterexample),
-                                            item.position};
-      keys_[p] = key;
-      result_.counterexample_seeds[p] = r.seed;
-    }
-    if (++c.runs_done == options_.runs) {
-      fold_instance(item, c);
-      bool all_folded = true;
-      for (const Combination& other : item.combinations) all_folded &= other.folded;
-      if (all_folded)
-        std::erase_if(open_, [&item](const std::shared_ptr<InstanceWork>& open) { return open.get() == &item; });
-    }
-    ++runs_done_;
-    if (options_.progress) options_.progress(runs_done_, report.states);
+  }
+
+  // Keeps the run's counterexample to claim p if it is the smallest so far:
+  // the least (edges, vertices, robots, time, position, run), so that the
+  // result depends on no thread's timing.
+  void keep_smallest_counterexample(const InstanceWork& item, const Combination& c, std::uint64_t unit,
+                                    const RunResult& r, std::size_t p) {
+    const ExecutionVerdict& v = r.verdicts[p];
+    ClaimTotals& totals = result_.report.claims[p];
+    const Graph& g = item.instance.graph;
+    const Key key{g.edge_count(), g.vertex_count(), c.model.robots(), v.time, item.position, unit};
+    if (totals.smallest && !(key < keys_[p])) return;
+    // The joint moves up to the violating world.
+    std::size_t length = 0;
+    while (length < r.times.size() && r.times[length] <= v.time) ++length;
+    Counterexample counterexample;
+    counterexample.joint_moves.assign(r.joint_moves.begin(),
+                                      r.joint_moves.begin() + static_cast<std::ptrdiff_t>(length));
+    counterexample.time = v.time;
+    counterexample.explanation =
+        fmt::format("{} (sampled run {} of {}, policy random with seed {})", v.explanation, unit % options_.runs,
+                    options_.runs, r.seed);
+    totals.smallest = FoundCounterexample{item.instance.name,       item.instance.family, item.instance.size, g,
+                                          c.model.robots(),         c.model.rules(),      std::move(counterexample),
+                                          item.position};
+    keys_[p] = key;
+    result_.counterexample_seeds[p] = r.seed;
+  }
+
+  // Counts a combination whose runs are all in; an instance whose
+  // combinations are all counted is no longer open.
+  void close_combination(InstanceWork& item, Combination& c) {
+    fold_instance(item, c);
+    bool all_folded = true;
+    for (const Combination& other : item.combinations) all_folded &= other.folded;
+    if (all_folded)
+      std::erase_if(open_, [&item](const std::shared_ptr<InstanceWork>& open) { return open.get() == &item; });
   }
 
   const InstanceFeed& feed_;

@@ -279,52 +279,19 @@ class Sweep final : public SweepDispatch {
     start_ = last_checkpoint_ = std::chrono::steady_clock::now();
   }
 
+  // Searches the feed on the workers (beside a coordinator of other
+  // processes, if any), then makes the sweep's report.
   SweepReport run() {
-    const std::size_t jobs = std::max<std::size_t>(1, options_.jobs);
-    // One search per worker; a worker whose feed is empty helps the others'
-    // large layers (pool.hpp). A coordinator of other processes runs on this
-    // thread beside them.
-    WorkerPool pool(jobs - 1);
-    pool_ = &pool;
-    if (options_.coordinate) {
-      std::thread workers([&] { pool.run_on_all([this](std::size_t worker) { work(worker); }); });
-      try {
-        options_.coordinate(*this);
-      } catch (...) {
-        fail(std::current_exception());
-      }
-      workers.join();
-    } else {
-      pool.run_on_all([this](std::size_t worker) { work(worker); });
-    }
+    run_workers();
     if (error_) std::rethrow_exception(error_);
     if (options_.checkpoint) write_checkpoint(true);
-    SweepReport report = std::move(finished_);
-    for (const SweepReport& part : unfinished_) merge_reports(report, part);
-    for (const std::string& why : stop_reasons_) mark_incomplete(report, why);
-    report.all_instances_reached = reached_all();
-    report.seconds = seconds();
-    return report;
+    return final_report();
   }
 
   bool take(SweepInstance& instance, std::uint64_t& position) override {
     std::lock_guard<std::mutex> lock(mutex_);
     if (stop_ || error_ || exhausted_) return false;
-    std::string why;
-    if (options_.stop && options_.stop->load())
-      why = "interrupted";
-    else if (options_.deadline && std::chrono::steady_clock::now() > *options_.deadline)
-      why = "time-limit";
-    // Ranks searching together stop together, for the reasons any of them has.
-    if (options_.exchange) {
-      bool any = false;
-      for (const Bytes& b :
-           options_.exchange->all_gather(std::span(reinterpret_cast<const std::uint8_t*>(why.data()), why.size())))
-        if (!b.empty()) any = true, stop(std::string(b.begin(), b.end()));
-      if (any) return false;
-    } else if (!why.empty()) {
-      return stop(why);
-    }
+    if (stopped_everywhere(stop_reason_here())) return false;
     if (!next_to_search(instance, position)) return false;
     ++taken_;
     return true;
@@ -334,34 +301,10 @@ class Sweep final : public SweepDispatch {
     bool due = false;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      states_ += part.states;
-      ++instances_;
-      // Every row of one instance has its family and size.
-      SweepProgress progress;
-      progress.instance_states = part.states;
-      if (!part.rows.empty()) {
-        progress.family = part.rows.begin()->first.family;
-        progress.size = part.rows.begin()->first.size;
-      }
-      if (repeatable(part)) {
-        merge_reports(finished_, part);
-        done_.insert(position / options_.shard_count);
-      } else {
-        // Stopped by the deadline or a signal, here or in another process:
-        // the whole sweep stops, and the instance is searched again on resume.
-        stop_ = true;
-        unfinished_.push_back(std::move(part));
-      }
-      if (options_.progress) {
-        progress.instances = restored_ + instances_;
-        progress.states = states_;
-        options_.progress(progress);
-      }
-      const auto now = std::chrono::steady_clock::now();
-      if (options_.checkpoint && now - last_checkpoint_ >= options_.checkpoint_interval) {
-        last_checkpoint_ = now;
-        due = true;
-      }
+      const SweepProgress progress = progress_after(part);
+      fold_finished(position, std::move(part));
+      if (options_.progress) options_.progress(progress);
+      due = checkpoint_due();
     }
     if (due) write_checkpoint(false);
   }
@@ -377,6 +320,96 @@ class Sweep final : public SweepDispatch {
   }
 
  private:
+  // Runs work() on every worker; one search per worker, and a worker whose
+  // feed is empty helps the others' large layers (pool.hpp). A coordinator
+  // of other processes runs on this thread beside them.
+  void run_workers() {
+    WorkerPool pool(std::max<std::size_t>(1, options_.jobs) - 1);
+    pool_ = &pool;
+    if (!options_.coordinate) {
+      pool.run_on_all([this](std::size_t worker) { work(worker); });
+    } else {
+      std::thread workers([&] { pool.run_on_all([this](std::size_t worker) { work(worker); }); });
+      try {
+        options_.coordinate(*this);
+      } catch (...) {
+        fail(std::current_exception());
+      }
+      workers.join();
+    }
+    pool_ = nullptr;  // the pool ends here
+  }
+
+  // Returns the report of the finished instances with those cut short, marked
+  // incomplete for every reason the sweep stopped (a verdict never claims
+  // more than was searched).
+  SweepReport final_report() {
+    SweepReport report = std::move(finished_);
+    for (const SweepReport& part : unfinished_) merge_reports(report, part);
+    for (const std::string& why : stop_reasons_) mark_incomplete(report, why);
+    report.all_instances_reached = reached_all();
+    report.seconds = seconds();
+    return report;
+  }
+
+  // Returns why this process should stop handing out instances ("" if it
+  // should not): a signal, or the deadline passed (under the lock).
+  std::string stop_reason_here() const {
+    if (options_.stop && options_.stop->load()) return "interrupted";
+    if (options_.deadline && std::chrono::steady_clock::now() > *options_.deadline) return "time-limit";
+    return "";
+  }
+
+  // Returns true, having stopped, if the sweep stops for `why` or, when
+  // ranks search together, for the reasons any of them has: they stop
+  // together (under the lock).
+  bool stopped_everywhere(const std::string& why) {
+    if (!options_.exchange) return !why.empty() && !stop(why);
+    bool any = false;
+    for (const Bytes& b :
+         options_.exchange->all_gather(std::span(reinterpret_cast<const std::uint8_t*>(why.data()), why.size())))
+      if (!b.empty()) any = true, stop(std::string(b.begin(), b.end()));
+    return any;
+  }
+
+  // Counts one finished instance and returns the progress after it (every
+  // row of one instance has its family and size; under the lock).
+  SweepProgress progress_after(const SweepReport& part) {
+    states_ += part.states;
+    ++instances_;
+    SweepProgress progress;
+    progress.instance_states = part.states;
+    if (!part.rows.empty()) {
+      progress.family = part.rows.begin()->first.family;
+      progress.size = part.rows.begin()->first.size;
+    }
+    progress.instances = restored_ + instances_;
+    progress.states = states_;
+    return progress;
+  }
+
+  // Merges a finished instance into the report, or, if a deadline or a
+  // signal (here or in another process) cut it short, stops the whole sweep
+  // and keeps it apart: it is searched again on resume (under the lock).
+  void fold_finished(std::uint64_t position, SweepReport part) {
+    if (repeatable(part)) {
+      merge_reports(finished_, part);
+      done_.insert(position / options_.shard_count);
+    } else {
+      stop_ = true;
+      unfinished_.push_back(std::move(part));
+    }
+  }
+
+  // Returns true if a periodic checkpoint is due, and starts its interval
+  // again (under the lock).
+  bool checkpoint_due() {
+    const auto now = std::chrono::steady_clock::now();
+    if (!options_.checkpoint || now - last_checkpoint_ < options_.checkpoint_interval) return false;
+    last_checkpoint_ = now;
+    return true;
+  }
+
   // Stops handing out instances because of `why`; returns false for take().
   // Looks ahead in the feed once, under the lock, so that a sweep stopped
   // after its last instance still knows it reached them all.

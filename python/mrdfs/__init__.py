@@ -1,9 +1,9 @@
 """mrdfs-verify's reference model of Multi-Robot Depth-First Search (Brass et al.) in Python.
 
 Simulate and replay executions under every reading (synchronous, async, crash:f,
-erase-finished:m), certify traces, and certify your own robots in process under every
-announcement order (docs/python.md). Everything is the compiled module mrdfs._mrdfs (python/
-module.cpp); its types are in __init__.pyi beside this file (the package is typed: py.typed).
+erase-finished:m), certify traces, certify your own robots in process under every
+announcement order, and run verify sweeps and the mutation analysis (docs/python.md).
+Everything is the compiled module mrdfs._mrdfs (python/module.cpp); its types are in __init__.pyi beside this file (the package is typed: py.typed).
 """
 from . import _mrdfs
 from ._mrdfs import *  # noqa: F401,F403

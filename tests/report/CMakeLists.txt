@@ -1,3 +1,6 @@
 mrdfs_test(report_reader_tests LABEL unit
   SOURCES report_reader_test.cpp
   LIBS mrdfs::report mrdfs::checker mrdfs::properties mrdfs::model)
+mrdfs_test(report_baseline_tests LABEL unit
+  SOURCES baseline_test.cpp
+  LIBS mrdfs::report mrdfs::checker mrdfs::model)
