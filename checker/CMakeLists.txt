@@ -17,6 +17,7 @@ add_library(mrdfs_checker
   src/sweep.cpp
   src/estimate.cpp
   src/checkpoint.cpp
+  src/layer_checkpoint.cpp
   src/long_run.cpp
 )
 add_library(mrdfs::checker ALIAS mrdfs_checker)
@@ -25,12 +26,15 @@ target_include_directories(mrdfs_checker PUBLIC $<BUILD_INTERFACE:${CMAKE_CURREN
 target_link_libraries(mrdfs_checker PUBLIC mrdfs::model nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
 # sweep.cpp and sample.cpp run worker threads.
 target_link_libraries(mrdfs_checker PRIVATE Threads::Threads)
+# layer_checkpoint.cpp compresses the snapshots of a layered search.
+target_link_libraries(mrdfs_checker PRIVATE PkgConfig::ZSTD)
 mrdfs_install_library(mrdfs_checker checker HEADERS
   mrdfs/checker/checkpoint.hpp
   mrdfs/checker/count.hpp
   mrdfs/checker/draw.hpp
   mrdfs/checker/estimate.hpp
   mrdfs/checker/execution.hpp
+  mrdfs/checker/layer_checkpoint.hpp
   mrdfs/checker/long_run.hpp
   mrdfs/checker/property.hpp
   mrdfs/checker/sample.hpp

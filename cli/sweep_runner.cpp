@@ -27,7 +27,9 @@ namespace mrdfs::cli {
 void add_long_run_options(CLI::App& command, LongRunOptions& o) {
   command.add_option("--checkpoint", o.checkpoint,
                      "Record the finished instances in this file as the run goes (at most every\n"
-                     "--checkpoint-interval seconds, and at the end), for --resume");
+                     "--checkpoint-interval seconds, and at the end), for --resume; a search cut short\n"
+                     "writes its window of layers at the next layer boundary to FILE.layers/, and\n"
+                     "--resume continues it from that layer");
   command.add_option("--resume", o.resume,
                      "Continue the sweep recorded in this checkpoint (same specs and options); the final\n"
                      "report is the one an uninterrupted run writes. Keeps checkpointing into the same\n"
@@ -160,6 +162,14 @@ checker::SweepReport run_here(const std::vector<std::string>& specs, std::span<c
     options.checkpoint = write;
     options.checkpoint_interval = std::chrono::duration<double>(parse_seconds("--checkpoint-interval", o.checkpoint_interval));
   }
+  // The window of layers of a search cut short, beside the checkpoint
+  // (FILE.layers/; not under --distribute states).
+  std::optional<checker::LayerCheckpoints> layers;
+  if (!checkpoint.empty() && !options.exchange) {
+    layers.emplace(o.resume.empty() ? std::string() : o.resume + ".layers", checkpoint + ".layers",
+                   options.checkpoint_interval);
+    options.layer_checkpoints = &*layers;
+  }
 
   // The sweep's instances, counted before it starts: for the progress line,
   // and for a report cut short to say how much it reached, at once (under
@@ -213,6 +223,8 @@ checker::SweepReport run_here(const std::vector<std::string>& specs, std::span<c
   if (progress) progress->finish();
   // A sweep cut short says how much of it was reached.
   if (!report.all_instances_reached) report.sweep_instances = total;
+  // Every search ended on its own or at a state limit: no snapshot is left to continue.
+  if (layers && report.all_instances_reached && checker::repeatable(report)) layers->remove_all();
   if (!checkpoint.empty() && !report.complete)
     std::cerr << fmt::format("verify: the finished instances are in {}; continue with the same command and "
                              "--resume {}\n",

@@ -12,6 +12,9 @@ if(NOT TARGET mrdfs::z3)
   add_library(mrdfs::z3 ALIAS PkgConfig::Z3)
 endif()
 
+# zstd (Debian: libzstd-dev) compresses the checkpoints of a layered search.
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+
 if(BUILD_TESTING OR NOT DEFINED BUILD_TESTING)
   find_package(GTest CONFIG REQUIRED)
   find_package(rapidcheck CONFIG REQUIRED)

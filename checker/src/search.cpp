@@ -30,6 +30,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstring>
 #include <limits>
 #include <map>
@@ -39,6 +40,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "engine.hpp"
@@ -240,6 +242,18 @@ class LayeredSearch final : public Engine {
         rank_(exchange_ ? exchange_->rank() : 0),
         ranks_(exchange_ ? exchange_->ranks() : 1) {
     MRDFS_INVARIANT(ranks_ <= kPartitions, "a layer split between more ranks than it has partitions");
+    // The searches this one starts (exact mode, the stored search) are not
+    // checkpointed. A checkpointed search stops for the deadline and signals
+    // only at a layer boundary: they are set aside from the limits checked
+    // inside a layer until the search ends.
+    if (options_.checkpoint && options_.checkpoint->store && !exchange_) {
+      checkpoint_ = std::move(options_.checkpoint);
+      boundary_stop_ = options_.limits.stop;
+      boundary_deadline_ = options_.limits.deadline;
+      options_.limits.stop = nullptr;
+      options_.limits.deadline.reset();
+    }
+    options_.checkpoint.reset();
   }
   SearchResult run();
 
@@ -298,6 +312,20 @@ class LayeredSearch final : public Engine {
   std::optional<Counterexample> witness(Property::Witness w);
   SearchResult finish(bool complete);
 
+  // Checkpoints (layer_checkpoint.hpp), at the top of run()'s loop: the
+  // current layer complete and not yet expanded.
+  // Returns true iff the deadline or a signal stops a checkpointed search
+  // at this layer boundary (stopped_by_ says which).
+  bool stop_at_boundary();
+  // Puts the limits set aside back (for finish() and the stored search).
+  void restore_limits();
+  // Returns the identity of this search that its snapshot must carry.
+  std::string identity() const;
+  // Writes the snapshot of the search at this boundary.
+  void save();
+  // Reads this search's snapshot back, if the store has one; false if none.
+  bool resume();
+
   Exchange* exchange_;  // null: this process alone
   std::size_t rank_, ranks_;
   std::unique_ptr<WorkerPool> own_pool_;
@@ -317,6 +345,11 @@ class LayeredSearch final : public Engine {
   std::uint32_t min_layer_ = 0, max_layer_ = 0, min_state_ = 0, max_state_ = 0;
   // After a layer: the sizes of the pending layers' partitions over every rank, by key.
   std::map<std::uint32_t, Sizes> pending_sizes_;
+  // Checkpoints: where, the limits checked at layer boundaries only, and when the last snapshot was written.
+  std::optional<SearchCheckpoint> checkpoint_;
+  const std::atomic<bool>* boundary_stop_ = nullptr;
+  std::optional<std::chrono::steady_clock::time_point> boundary_deadline_;
+  std::chrono::steady_clock::time_point last_save_ = std::chrono::steady_clock::now();
 };
 
 void LayeredSearch::merge(Local& into, const Local& from) {
@@ -848,22 +881,252 @@ SearchResult LayeredSearch::finish(bool complete) {
   return std::move(result_);
 }
 
+bool LayeredSearch::stop_at_boundary() {
+  if (!checkpoint_) return false;
+  const char* why = nullptr;
+  if (boundary_deadline_ && std::chrono::steady_clock::now() > *boundary_deadline_)
+    why = "time-limit";
+  else if (boundary_stop_ && boundary_stop_->load())
+    why = "interrupted";
+  if (!why) return false;
+  std::lock_guard<std::mutex> guard(stop_lock_);
+  if (stopped_by_.empty()) stopped_by_ = why;
+  return true;
+}
+
+void LayeredSearch::restore_limits() {
+  if (!checkpoint_) return;
+  options_.limits.stop = boundary_stop_;
+  options_.limits.deadline = boundary_deadline_;
+}
+
+std::string LayeredSearch::identity() const {
+  const Graph& g = model_.graph();
+  std::string edges, claims;
+  for (const Edge& e : g.edges()) edges += fmt::format("{}{}-{}", edges.empty() ? "" : ",", e.u, e.v);
+  for (const Property* p : properties_) claims += (claims.empty() ? "" : ",") + std::string(p->id());
+  return fmt::format(
+      "instance {}; graph {} vertices, root {}, edges {}; robots {}; variant {}; reductions {}; claims {}; "
+      "max-states {}; exact {}; largest {}; first violation {}; enumeration {}; state bytes {}",
+      checkpoint_->instance, g.vertex_count(), g.root(), edges, model_.robots(), model_.rules().variant_name(),
+      options_.reductions.names(), claims, options_.limits.max_states, options_.exact_monitors,
+      options_.record_largest, options_.stop_at_first_violation, static_cast<int>(options_.enumeration),
+      layout_.bytes);
+}
+
+namespace {
+
+// The format of a snapshot: this line, the identity, then the fields in the
+// order LayeredSearch::save writes them (fixed-width integers as in memory:
+// a snapshot is read back on the machine that wrote it, or one alike).
+constexpr std::string_view kSnapshotMagic = "mrdfs layered search snapshot 1\n";
+
+struct Put {
+  SnapshotWriter& out;
+  template <class T>
+  void operator()(const T& value) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    out.put(&value, sizeof value);
+  }
+  template <class T>
+  void vector(const std::vector<T>& v) {
+    (*this)(static_cast<std::uint64_t>(v.size()));
+    out.put(v.data(), v.size() * sizeof(T));
+  }
+  void text(const std::string& t) {
+    (*this)(static_cast<std::uint64_t>(t.size()));
+    out.put(t.data(), t.size());
+  }
+};
+
+struct Get {
+  SnapshotReader& in;
+  template <class T>
+  T get() {
+    static_assert(std::is_trivially_copyable_v<T>);
+    T value;
+    in.get(&value, sizeof value);
+    return value;
+  }
+  std::uint64_t length(std::uint64_t most) {
+    const auto n = get<std::uint64_t>();
+    if (n > most) throw InputError(fmt::format("layer checkpoint {}: damaged (a length of {})", in.path(), n));
+    return n;
+  }
+  template <class T>
+  void vector(std::vector<T>& v) {
+    v.resize(length(std::uint64_t{1} << 40));
+    in.get(v.data(), v.size() * sizeof(T));
+  }
+  std::string text() {
+    std::string t(length(std::uint64_t{1} << 32), '\0');
+    in.get(t.data(), t.size());
+    return t;
+  }
+};
+
+}  // namespace
+
+void LayeredSearch::save() {
+  SnapshotWriter writer(checkpoint_->store->target(checkpoint_->name));
+  Put put{writer};
+  writer.put(kSnapshotMagic.data(), kSnapshotMagic.size());
+  put.text(identity());
+  // The counters and what the search found so far.
+  put(stored_), put(expanded_), put(result_.peak_states), put(result_.summary.final_states);
+  put(result_.summary.min_exploration_time), put(result_.summary.max_exploration_time);
+  put(any_final_), put(reduced_), put(min_layer_), put(max_layer_), put(min_state_), put(max_state_);
+  put.text(executions_.str());
+  put.vector(seen_);
+  // The parent links of every layer expanded (and of the current one).
+  put(static_cast<std::uint64_t>(links_.size()));
+  for (const auto& [key, links] : links_) {
+    put(key), put(links.offset), put(links.first);
+    put.vector(links.parent_layer), put.vector(links.parent), put.vector(links.hash);
+  }
+  // The window: every state of every layer not yet expanded, by partition in
+  // the order of insertion (finish_layer sorts them by their first reach).
+  put(current_->key);
+  put(static_cast<std::uint64_t>(layers_.size()));
+  for (const std::unique_ptr<Layer>& l : layers_) {
+    put(l->key);
+    for (Part& part : l->parts) {
+      put(part.size);
+      for (std::uint32_t c = 0; c * kChunkStates < part.size; ++c)
+        writer.put(part.chunks[c].get(), std::min<std::size_t>(kChunkStates, part.size - c * kChunkStates) * part.record);
+      put.vector(part.paths), put.vector(part.from);
+      put(static_cast<std::uint64_t>(part.big.size()));
+      for (const auto& [i, n] : part.big) put(i), put.text(n.str());
+    }
+  }
+  writer.put(kSnapshotMagic.data(), kSnapshotMagic.size());
+  writer.commit();
+  last_save_ = std::chrono::steady_clock::now();
+}
+
+bool LayeredSearch::resume() {
+  if (!checkpoint_) return false;
+  const std::optional<std::string> path = checkpoint_->store->existing(checkpoint_->name);
+  if (!path) return false;
+  SnapshotReader reader(*path);
+  Get get{reader};
+  auto damaged = [&](const std::string& what) {
+    throw InputError(fmt::format("layer checkpoint {}: damaged ({})", *path, what));
+  };
+  std::string magic(kSnapshotMagic.size(), '\0');
+  reader.get(magic.data(), magic.size());
+  if (magic != kSnapshotMagic) damaged("not a snapshot of a layered search of this version");
+  const std::string theirs = get.text(), mine = identity();
+  if (theirs != mine) {
+    // Names the settings that differ, one by one.
+    auto items = [](const std::string& t) {
+      std::vector<std::string> out;
+      for (std::size_t at = 0; at <= t.size();) {
+        const std::size_t end = std::min(t.find("; ", at), t.size());
+        out.push_back(t.substr(at, end - at));
+        at = end + 2;
+      }
+      return out;
+    };
+    const std::vector<std::string> a = items(theirs), b = items(mine);
+    std::string differences;
+    for (std::size_t i = 0; i < std::max(a.size(), b.size()); ++i) {
+      const std::string x = i < a.size() ? a[i] : "", y = i < b.size() ? b[i] : "";
+      if (x != y) differences += fmt::format("{}'{}' in the snapshot, '{}' in this run", differences.empty() ? "" : "; ", x, y);
+    }
+    throw InputError(fmt::format("layer checkpoint {}: the snapshot is of another search ({})", *path, differences));
+  }
+  stored_ = get.get<std::uint64_t>(), expanded_ = get.get<std::uint64_t>();
+  result_.peak_states = get.get<std::uint64_t>(), result_.summary.final_states = get.get<std::uint64_t>();
+  result_.summary.min_exploration_time = get.get<std::uint32_t>();
+  result_.summary.max_exploration_time = get.get<std::uint32_t>();
+  any_final_ = get.get<bool>(), reduced_ = get.get<bool>();
+  min_layer_ = get.get<std::uint32_t>(), max_layer_ = get.get<std::uint32_t>();
+  min_state_ = get.get<std::uint32_t>(), max_state_ = get.get<std::uint32_t>();
+  try {
+    executions_ = BigInt(get.text());
+  } catch (const std::runtime_error&) {
+    damaged("a count that is no number");
+  }
+  get.vector(seen_);
+  if (seen_.size() != properties_.size()) damaged("the claims' findings");
+  for (std::uint64_t n = get.get<std::uint64_t>(); n > 0; --n) {
+    const auto key = get.get<std::uint32_t>();
+    Links& links = links_[key];
+    links.offset = get.get<decltype(links.offset)>(), links.first = get.get<decltype(links.first)>();
+    get.vector(links.parent_layer), get.vector(links.parent), get.vector(links.hash);
+  }
+  const auto current = get.get<std::uint32_t>();
+  std::vector<std::uint8_t> state(layout_.bytes);
+  for (std::uint64_t n = get.length(kWindow); n > 0; --n) {
+    Layer& l = layer(get.get<std::uint32_t>());
+    for (Part& part : l.parts) {
+      const auto size = get.get<std::uint32_t>();
+      std::vector<std::uint8_t> states(std::size_t{size} * layout_.bytes);
+      reader.get(states.data(), states.size());
+      std::vector<Uint128> paths;
+      std::vector<From> from;
+      get.vector(paths), get.vector(from);
+      if (paths.size() != size || from.size() != size) damaged("a partition's counts");
+      std::unordered_map<std::uint32_t, BigInt> big;
+      for (std::uint64_t b = get.length(size); b > 0; --b) {
+        const auto i = get.get<std::uint32_t>();
+        try {
+          big.emplace(i, BigInt(get.text()));
+        } catch (const std::runtime_error&) {
+          damaged("a count that is no number");
+        }
+      }
+      // Inserted again in the same order: the same indices.
+      for (std::uint32_t i = 0; i < size; ++i) {
+        const std::uint8_t* s = states.data() + std::size_t{i} * layout_.bytes;
+        auto it = big.find(i);
+        insert_here(part, hash_bytes(s, layout_.identity_bytes), s,
+                    it == big.end() ? CountView{paths[i], nullptr} : CountView{0, &it->second}, from[i]);
+      }
+      if (part.size != size) damaged("a partition holds a state twice");
+    }
+  }
+  std::string end(kSnapshotMagic.size(), '\0');
+  reader.get(end.data(), end.size());
+  if (end != kSnapshotMagic) damaged("the end mark is missing");
+  reader.finish();
+  Layer* first = window_[current % kWindow];
+  if (!first || first->key != current) damaged("the current layer is missing");
+  Sizes sizes{};
+  for (std::size_t p = 0; p < kPartitions; ++p) sizes[p] = first->parts[p].size;
+  finish_layer(*first, sizes);
+  current_ = first;
+  last_save_ = std::chrono::steady_clock::now();
+  return true;
+}
+
 // The driver: layer after layer in increasing key, until none is left, a
 // limit stops the search, or a transition shows that the space is not layered.
 SearchResult LayeredSearch::run() {
   start_pool();
   seen_.assign(properties_.size(), Seen{});
-  seed_genesis();
-  bool stopped = false;
+  if (!resume()) seed_genesis();
+  bool stopped = false, saved = false;
   do {
     const std::size_t layer_states = current_->size();
-    stored_ += layer_states;
-    if (agree_stop(limit_hit(stored_, current_->key))) {
+    if (agree_stop(limit_hit(stored_ + layer_states, current_->key) || stop_at_boundary())) {
+      // Stopped by the deadline or a signal, a checkpointed search continues from here on resume.
+      saved = checkpoint_ && (stopped_by_ == "interrupted" || stopped_by_ == "time-limit");
+      if (saved) save();
       stopped = true;
       break;
     }
+    if (checkpoint_ && expanded_ > 0 &&
+        std::chrono::steady_clock::now() - last_save_ >= checkpoint_->store->interval())
+      save();
+    stored_ += layer_states;
     Local found = exchange_layer(expand_layer());
-    if (found.unlayered) return untimed_search(model_, properties_, options_);
+    if (found.unlayered) {
+      restore_limits();
+      if (checkpoint_) checkpoint_->store->remove(checkpoint_->name);
+      return untimed_search(model_, properties_, options_);
+    }
     expanded_ += layer_states;
     std::uint64_t later = 0;
     for (const auto& [key, sizes] : pending_sizes_)
@@ -877,6 +1140,9 @@ SearchResult LayeredSearch::run() {
       break;
   } while (!stopped && advance());
   const bool complete = !stopped && current_ == nullptr;
+  restore_limits();
+  // A snapshot of a search that ended (or stopped for good) is no longer needed.
+  if (checkpoint_ && !saved) checkpoint_->store->remove(checkpoint_->name);
   SearchResult result = finish(!stopped);
   result.complete = complete;
   return result;

@@ -258,6 +258,9 @@ SweepReport search_instance(const SweepInstance& instance, std::uint64_t positio
       search_options.pool = pool;
       search_options.worker = worker;
       search_options.exchange = options.exchange;
+      if (options.layer_checkpoints)
+        search_options.checkpoint = SearchCheckpoint{
+            options.layer_checkpoints, LayerCheckpoints::name(position, k, rules.variant_name()), instance.name};
       fold_search(report, instance, position, k, rules, model, search(model, properties, search_options), options);
     }
   return report;

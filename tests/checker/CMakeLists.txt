@@ -19,3 +19,6 @@ mrdfs_test(checker_reductions_tests LABEL exhaustive
 mrdfs_test(checker_distributed_tests LABEL unit
   SOURCES distributed_test.cpp
   LIBS mrdfs::report mrdfs::checker mrdfs::properties mrdfs::generators mrdfs::model fmt::fmt)
+mrdfs_test(checker_layer_checkpoint_tests LABEL unit
+  SOURCES layer_checkpoint_test.cpp
+  LIBS mrdfs::checker mrdfs::properties mrdfs::generators mrdfs::model fmt::fmt)

@@ -10,6 +10,7 @@
 
 #include <mutex>
 
+#include "describe.hpp"
 #include "instances.hpp"
 #include "mrdfs/report/report.hpp"
 #include "mrdfs/checker/search.hpp"
@@ -20,30 +21,8 @@
 namespace mrdfs::checker {
 namespace {
 
-struct AllClaims {
-  std::vector<const properties::Claim*> claims = properties::parse_claims("all");
-  std::vector<const Property*> props = properties::properties_of(claims);
-};
-
-// Everything a search reports, but its timing, as text.
-std::string describe(const SearchResult& r, const AllClaims& s) {
-  std::string out = fmt::format("complete={} stopped_by={} states={} executions={} final={} min={} max={} peak={}\n",
-                                r.complete, r.stopped_by, r.summary.states, to_string(r.summary.executions),
-                                r.summary.final_states, r.summary.min_exploration_time,
-                                r.summary.max_exploration_time, r.peak_states);
-  for (const auto& move : r.largest_execution) out += fmt::format("largest {}\n", fmt::join(move, ","));
-  for (std::size_t p = 0; p < s.props.size(); ++p) {
-    const PropertyResult& pr = r.properties[p];
-    out += fmt::format("{}: {}", s.claims[p]->id, verdict_name(pr.verdict));
-    if (pr.counterexample) {
-      const Counterexample& cx = *pr.counterexample;
-      out += fmt::format(" t={} '{}' erasures={}", cx.time, cx.explanation, fmt::join(cx.erasures, ","));
-      for (const auto& move : cx.joint_moves) out += fmt::format(" [{}]", fmt::join(move, ","));
-    }
-    out += '\n';
-  }
-  return out;
-}
+using test::AllClaims;
+using test::describe;
 
 // Searches `model` on `ranks` ranks of `threads` threads each; expects every
 // rank's result to equal `reference`.

@@ -50,6 +50,7 @@
 #include <string>
 #include <vector>
 
+#include "mrdfs/checker/layer_checkpoint.hpp"
 #include "mrdfs/checker/property.hpp"
 #include "mrdfs/model/successors.hpp"
 #include "mrdfs/model/uint128.hpp"
@@ -144,6 +145,12 @@ struct SearchOptions {
   // Search with the stored search (cycles and lassos) even where the layered
   // search applies: the cross-check of the two engines (tests/checker/async_test.cpp).
   bool stored = false;
+  // Checkpoint the layered search (layer_checkpoint.hpp): continue from the
+  // snapshot of this search if the store has one; stopped by the deadline or
+  // `limits.stop`, finish the layer being expanded and write the snapshot
+  // (and one at a layer boundary every interval). Not with `exchange` (left
+  // out: every rank would write its own part), nor in the stored search.
+  std::optional<SearchCheckpoint> checkpoint;
 };
 
 // A sequence of joint moves from genesis: moves[t][i] is the port robot i

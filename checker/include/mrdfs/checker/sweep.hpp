@@ -121,6 +121,9 @@ struct SweepOptions {
   // empty. An instance stopped by the time limit or a signal is not finished.
   std::function<void(const SweepCheckpoint&)> checkpoint;
   std::chrono::duration<double> checkpoint_interval{30.0};
+  // Where the layered searches of an instance cut short keep their window
+  // of layers, to continue from it on resume (layer_checkpoint.hpp); may be null.
+  const LayerCheckpoints* layer_checkpoints = nullptr;
   // Runs on the calling thread while the local workers search, handing
   // instances to other processes and merging what they send back (the MPI
   // layer); returns when none of its instances is outstanding. May be empty.
