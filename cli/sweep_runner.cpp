@@ -169,6 +169,9 @@ checker::SweepReport run_here(const std::vector<std::string>& specs, std::span<c
     layers.emplace(o.resume.empty() ? std::string() : o.resume + ".layers", checkpoint + ".layers",
                    options.checkpoint_interval);
     options.layer_checkpoints = &*layers;
+    if (const std::size_t n = layers->readable(); n > 0 && writer)
+      std::cerr << fmt::format("verify: {} search{} cut short continue{} from {}.layers\n", n, n == 1 ? "" : "es",
+                               n == 1 ? "s" : "", o.resume);
   }
 
   // The sweep's instances, counted before it starts: for the progress line,

@@ -206,6 +206,15 @@ std::optional<std::string> LayerCheckpoints::existing(const std::string& name) c
   return path;
 }
 
+std::size_t LayerCheckpoints::readable() const {
+  std::size_t n = 0;
+  std::error_code error;
+  if (read_.empty() || !std::filesystem::is_directory(read_, error)) return 0;
+  for (const auto& entry : std::filesystem::directory_iterator(read_, error))
+    n += entry.path().extension() == ".zst";
+  return n;
+}
+
 std::string LayerCheckpoints::target(const std::string& name) const {
   std::error_code error;
   std::filesystem::create_directories(write_, error);

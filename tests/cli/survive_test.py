@@ -199,6 +199,93 @@ class Survive(unittest.TestCase):
             self.assertIn("not written, the run is incomplete", r.stderr)
 
 
+# One instance whose last search (k = 3, async, no reduction: about 880,000
+# states in some 50 layers) takes about a second: a run stopped in it leaves
+# the window of layers of that search (issue 21, item 1).
+ONE_INSTANCE = ["verify", "star:n=5", "--robots", "2..3", "--variant", "async", "--reductions", "none", "--jobs", "1"]
+SNAPSHOT = "instance-0-k3-async.zst"
+
+
+class LayerSnapshots(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = tempfile.TemporaryDirectory()
+        cls.reference = os.path.join(cls.dir.name, "reference.json")
+        r = run(*ONE_INSTANCE, "--json", cls.reference)
+        assert r.returncode == 1, r.stdout + r.stderr  # lemma3-statement fails
+        cls.reference_text = report_text(cls.reference)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.dir.cleanup()
+
+    def start_and_kill(self, d, sig):
+        """Starts the run with a snapshot at every layer boundary; kills it once the k = 3 search has one."""
+        checkpoint = os.path.join(d, "checkpoint.json")
+        snapshot = os.path.join(checkpoint + ".layers", SNAPSHOT)
+        process = subprocess.Popen([MRDFS, *ONE_INSTANCE, "--json", os.path.join(d, "partial.json"),
+                                    "--checkpoint", checkpoint, "--checkpoint-interval", "0"],
+                                   stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        deadline = time.monotonic() + 120
+        while not os.path.exists(snapshot) and process.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.002)
+        self.assertIsNone(process.poll(), "the run ended before its k = 3 search could be stopped")
+        process.send_signal(sig)
+        stdout, stderr = process.communicate(timeout=120)
+        self.assertTrue(os.path.exists(snapshot), stderr)
+        self.assertEqual(instances_done(checkpoint), 0)  # the instance is not finished
+        return process.returncode, stdout, stderr, checkpoint
+
+    def resume_and_compare(self, d, checkpoint):
+        final = os.path.join(d, "final.json")
+        r = run(*ONE_INSTANCE, "--json", final, "--resume", checkpoint)
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertIn("verify: 1 search cut short continues from " + checkpoint + ".layers", r.stderr)
+        self.assertEqual(report_text(final), self.reference_text)
+        # A run that ended complete leaves no snapshot.
+        self.assertFalse(os.path.exists(checkpoint + ".layers"))
+
+    def test_sigint_in_a_search_resumes_from_its_layer(self):
+        with tempfile.TemporaryDirectory() as d:
+            code, stdout, stderr, checkpoint = self.start_and_kill(d, signal.SIGINT)
+            self.assertIn(code, (1, 3), stdout + stderr)
+            self.assertIn("INCOMPLETE (stopped by interrupted)", stdout)
+            with open(os.path.join(d, "partial.json")) as f:
+                self.assertEqual(json.load(f)["stopped_by"], "interrupted")
+            self.resume_and_compare(d, checkpoint)
+
+    def test_sigkill_in_a_search_resumes_from_its_last_snapshot(self):
+        with tempfile.TemporaryDirectory() as d:
+            code, _, _, checkpoint = self.start_and_kill(d, signal.SIGKILL)
+            self.assertEqual(code, -signal.SIGKILL)
+            self.assertFalse(os.path.exists(os.path.join(d, "partial.json")))
+            self.resume_and_compare(d, checkpoint)
+
+    def test_a_damaged_snapshot_or_one_of_another_search_is_refused(self):
+        with tempfile.TemporaryDirectory() as d:
+            _, _, _, checkpoint = self.start_and_kill(d, signal.SIGKILL)
+            layers = checkpoint + ".layers"
+            snapshot = os.path.join(layers, SNAPSHOT)
+            final = os.path.join(d, "final.json")
+            # The snapshot of k = 3 where the k = 2 search looks for its own.
+            other = os.path.join(layers, "instance-0-k2-async.zst")
+            os.rename(snapshot, other)
+            r = run(*ONE_INSTANCE, "--json", final, "--resume", checkpoint)
+            self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+            self.assertIn("layer checkpoint " + other + ": the snapshot is of another search ('robots 3' in the "
+                          "snapshot, 'robots 2' in this run", r.stderr)
+            self.assertFalse(os.path.exists(final))  # nothing half-written
+            with open(other, "rb") as f:
+                data = f.read()
+            with open(snapshot, "wb") as f:
+                f.write(data[:len(data) // 2])
+            os.remove(other)
+            r = run(*ONE_INSTANCE, "--json", final, "--resume", checkpoint)
+            self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+            self.assertIn("layer checkpoint " + snapshot + ": cut short", r.stderr)
+            self.assertFalse(os.path.exists(final))
+
+
 class StoppedVerdicts(unittest.TestCase):
     """Issue 20, defect 5: a sweep stopped before its end never says "holds" for a claim
     on instances it did not reach: not in the table, the JSON or the JUnit file."""

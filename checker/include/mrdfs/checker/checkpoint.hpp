@@ -6,7 +6,8 @@
 // only, with one more key, "checkpoint", listing which instances of the feed
 // they are. An instance is finished when all its searches ended on their own
 // or at the state limit; one stopped by the time limit or a signal is left
-// out and searched again on resume. Since a sweep's report is the merge of
+// out and searched again on resume (its layered search continuing from the
+// window of layers it wrote, layer_checkpoint.hpp). Since a sweep's report is the merge of
 // its instances' reports (sweep.hpp), a resumed run's final report is the one
 // an uninterrupted run writes. Writing a checkpoint as JSON and reading it
 // back are the report's (report/: checkpoint_json in report.hpp,

@@ -87,6 +87,8 @@ class LayerCheckpoints {
   static std::string name(std::uint64_t position, std::size_t robots, const std::string& variant);
   // Returns the path to read the snapshot `name` from, or nullopt if there is none.
   std::optional<std::string> existing(const std::string& name) const;
+  // Returns the number of snapshots in the read directory.
+  std::size_t readable() const;
   // Returns the path to write the snapshot `name` to (creating the directory).
   std::string target(const std::string& name) const;
   // Removes the snapshot `name` from the write directory (a search that ended).
