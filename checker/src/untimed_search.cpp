@@ -74,6 +74,8 @@ class UntimedSearch final : public Engine {
   void find_lasso();
   // Offers the end-of-run claims of a final state.
   void offer_end(std::uint32_t s);
+  // Frees the stored states and everything kept per state.
+  void release();
 
   std::vector<std::unique_ptr<std::uint8_t[]>> chunks_;
   std::uint32_t size_ = 0;
@@ -182,10 +184,14 @@ bool UntimedSearch::fair_cycle(std::vector<std::uint32_t>& members, std::uint32_
   std::vector<std::uint32_t> index(size_, kNone), low(size_, 0), component(size_, kNone);
   std::vector<std::uint8_t> on_stack(size_, 0);
   std::vector<std::uint32_t> stack;
+  // The frames' successors on one stack (a frame's are [begin, end)): a
+  // depth-first path through a component of millions of states keeps one
+  // array, not one allocation per frame.
+  std::vector<Edge> edge_stack;
   struct Frame {
     std::uint32_t state;
-    std::vector<Edge> edges;
-    std::size_t next = 0;
+    std::size_t begin, end;
+    std::size_t next;
   };
   std::uint32_t counter = 0, components = 0;
   bool any_cycle = false;
@@ -197,13 +203,15 @@ bool UntimedSearch::fair_cycle(std::vector<std::uint32_t>& members, std::uint32_
       index[v] = low[v] = counter++;
       stack.push_back(v);
       on_stack[v] = 1;
-      frames.push_back(Frame{v, edges_of(c, v), 0});
+      const std::size_t begin = edge_stack.size();
+      for (const Edge& e : edges_of(c, v)) edge_stack.push_back(e);
+      frames.push_back(Frame{v, begin, edge_stack.size(), begin});
     };
     push(root);
     while (!frames.empty()) {
       Frame& f = frames.back();
-      if (f.next < f.edges.size()) {
-        const std::uint32_t w = f.edges[f.next++].to;
+      if (f.next < f.end) {
+        const std::uint32_t w = edge_stack[f.next++].to;
         if (!leftover_[w]) continue;
         if (index[w] == kNone) {
           push(w);
@@ -246,6 +254,7 @@ bool UntimedSearch::fair_cycle(std::vector<std::uint32_t>& members, std::uint32_
         }
         ++components;
       }
+      edge_stack.resize(frames.back().begin);
       frames.pop_back();
       if (!frames.empty()) low[frames.back().state] = std::min(low[frames.back().state], low[v]);
     }
@@ -369,6 +378,21 @@ void UntimedSearch::explore() {
   }
 }
 
+void UntimedSearch::release() {
+  chunks_.clear();
+  chunks_.shrink_to_fit();
+  table_ = {};
+  hash_ = {};
+  parent_ = {};
+  indegree_ = {};
+  paths_ = {};
+  big_.clear();
+  leftover_ = {};
+  final_ = {};
+  cycle_ = {};
+  size_ = 0;
+}
+
 void UntimedSearch::offer_end(std::uint32_t s) {
   const std::uint8_t* w = at(s);
   if (model_.is_final(w) && !final_[s]) {
@@ -386,7 +410,9 @@ void UntimedSearch::evaluate_forwards() {
   paths_[0] = 1;
   leftover_.assign(size_, 1);
   std::deque<std::uint32_t> ready{0};
-  std::vector<std::uint32_t> remaining = indegree_;
+  // The incoming transitions are needed only here: counted down in place.
+  std::vector<std::uint32_t> remaining = std::move(indegree_);
+  indegree_ = {};
   while (!ready.empty()) {
     const std::uint32_t s = ready.front();
     ready.pop_front();
@@ -407,6 +433,10 @@ void UntimedSearch::evaluate_forwards() {
     });
   }
   cyclic_ = std::any_of(leftover_.begin(), leftover_.end(), [](std::uint8_t b) { return b != 0; });
+  // The counts are summed into executions_: their 16 bytes per state are
+  // free for the cycle phases.
+  paths_ = {};
+  big_.clear();
 }
 
 void UntimedSearch::join_on_cycles() {
@@ -473,6 +503,9 @@ SearchResult UntimedSearch::run() {
   if (inconclusive_) {
     MRDFS_INVARIANT(options_.reductions.robot_symmetry && layout_.robots > 1,
                     "a lasso read back without robot symmetry is not fair");
+    // Nothing of this search is reported: its states are freed before the
+    // search without robot symmetry stores its own.
+    release();
     SearchOptions o = options_;
     o.reductions.robot_symmetry = false;
     SearchResult r = untimed_search(model_, properties_, o);
