@@ -5,6 +5,7 @@ checkpoint to show that a sweep is mid-way before it is killed.
 import json
 import os
 import subprocess
+import tempfile
 import time
 
 MRDFS = os.environ.get("MRDFS", "mrdfs")
@@ -35,3 +36,13 @@ def wait_for_instances(process, checkpoint, count, seconds=120):
     while instances_done(checkpoint) < count and process.poll() is None and time.monotonic() < deadline:
         time.sleep(0.005)
     return process.poll() is None
+
+
+def reference_run(args, code):
+    """Runs `args` once with --json in a temporary directory: the uninterrupted run a test class
+    compares its stopped and resumed runs with. Returns the directory and the report's path and text."""
+    directory = tempfile.TemporaryDirectory()
+    path = os.path.join(directory.name, "reference.json")
+    r = run(*args, "--json", path)
+    assert r.returncode == code, r.stdout + r.stderr
+    return directory, path, report_text(path)

@@ -18,7 +18,7 @@ import tempfile
 import time
 import unittest
 
-from long_runs import MRDFS, instances_done, report_text, run, wait_for_instances
+from long_runs import MRDFS, instances_done, reference_run, report_text, run, wait_for_instances
 
 # About a second on one core; its first instances are tiny, its last ones
 # (9 edges, k = 3) take most of the time, so there is time to kill it mid-way.
@@ -29,11 +29,8 @@ SWEEP_INSTANCES = 1204
 class Survive(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.dir = tempfile.TemporaryDirectory()
-        cls.reference = os.path.join(cls.dir.name, "reference.json")
-        r = run(*SWEEP, "--jobs", "2", "--json", cls.reference)
-        assert r.returncode == 1, r.stdout + r.stderr  # lemma3-statement fails
-        cls.reference_text = report_text(cls.reference)
+        # lemma3-statement fails: exit code 1.
+        cls.dir, cls.reference, cls.reference_text = reference_run([*SWEEP, "--jobs", "2"], 1)
 
     @classmethod
     def tearDownClass(cls):
@@ -209,11 +206,7 @@ SNAPSHOT = "instance-0-k3-async.zst"
 class LayerSnapshots(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.dir = tempfile.TemporaryDirectory()
-        cls.reference = os.path.join(cls.dir.name, "reference.json")
-        r = run(*ONE_INSTANCE, "--json", cls.reference)
-        assert r.returncode == 1, r.stdout + r.stderr  # lemma3-statement fails
-        cls.reference_text = report_text(cls.reference)
+        cls.dir, cls.reference, cls.reference_text = reference_run(ONE_INSTANCE, 1)  # lemma3-statement fails
 
     @classmethod
     def tearDownClass(cls):
