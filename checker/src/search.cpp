@@ -26,6 +26,12 @@
 // A transition that does not raise the key (erase-finished:inf, a seeded
 // fault) is detected where it happens: the space may have cycles, and the
 // instance is searched again by the stored search (untimed_search.cpp).
+//
+// Checkpointed (SearchOptions::checkpoint, layer_checkpoint.hpp), the search
+// is stopped by the deadline and signals only at a layer boundary, where it
+// writes everything the rest of the search reads (the window of layers, the
+// parent links, the findings and the counters); resume() reads it back, so
+// the resumed search goes on from that layer as if it had never stopped.
 #include "mrdfs/checker/search.hpp"
 
 #include <algorithm>
@@ -350,6 +356,7 @@ class LayeredSearch final : public Engine {
   const std::atomic<bool>* boundary_stop_ = nullptr;
   std::optional<std::chrono::steady_clock::time_point> boundary_deadline_;
   std::chrono::steady_clock::time_point last_save_ = std::chrono::steady_clock::now();
+  std::chrono::duration<double> last_save_took_{0};
 };
 
 void LayeredSearch::merge(Local& into, const Local& from) {
@@ -968,6 +975,7 @@ struct Get {
 }  // namespace
 
 void LayeredSearch::save() {
+  const auto start = std::chrono::steady_clock::now();
   SnapshotWriter writer(checkpoint_->store->target(checkpoint_->name));
   Put put{writer};
   writer.put(kSnapshotMagic.data(), kSnapshotMagic.size());
@@ -1002,6 +1010,7 @@ void LayeredSearch::save() {
   writer.put(kSnapshotMagic.data(), kSnapshotMagic.size());
   writer.commit();
   last_save_ = std::chrono::steady_clock::now();
+  last_save_took_ = last_save_ - start;
 }
 
 bool LayeredSearch::resume() {
@@ -1117,8 +1126,10 @@ SearchResult LayeredSearch::run() {
       stopped = true;
       break;
     }
+    // Periodic snapshots take at most a tenth of the time: at least ten times
+    // the last one's writing apart, whatever the interval.
     if (checkpoint_ && expanded_ > 0 &&
-        std::chrono::steady_clock::now() - last_save_ >= checkpoint_->store->interval())
+        std::chrono::steady_clock::now() - last_save_ >= std::max(checkpoint_->store->interval(), 10 * last_save_took_))
       save();
     stored_ += layer_states;
     Local found = exchange_layer(expand_layer());
