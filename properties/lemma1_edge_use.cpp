@@ -28,6 +28,8 @@ class Lemma1 final : public checker::Property {
     return not_applicable(model, kNoErasure, "outside the claim's scope");
   }
   bool observes_steps() const override { return true; }
+  // Robot i's own arrivals, in its own monitor part.
+  checker::EventFootprint event_footprint() const override { return checker::EventFootprint::robot; }
   std::size_t robot_monitor_bytes(const Model& model) const override {
     return (model.graph().slot_count() + 7) / 8;
   }

@@ -31,6 +31,8 @@ class Remark1Work final : public checker::Property {
                           fmt::format("the work counter holds 2e + 1 for e <= {} edges", kMaxEdges));
   }
   bool observes_steps() const override { return true; }
+  // Robot i's own arrivals, counted in its own monitor byte.
+  checker::EventFootprint event_footprint() const override { return checker::EventFootprint::robot; }
   checker::MonitorJoin join() const override { return checker::MonitorJoin::byte_max; }
   std::size_t robot_monitor_bytes(const Model&) const override { return 1; }
 

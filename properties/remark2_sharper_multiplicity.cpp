@@ -90,6 +90,16 @@ class Remark2 final : public checker::Property {
     return not_applicable(model, kFaultFree, "the claim speaks of trees");
   }
   bool observes_steps() const override { return true; }
+  // "Before the first return" is an order of the events at v: its visitors'
+  // arrivals, its departures and its finished marks, all v's device. Only
+  // the vertices with two outgoing edges are read, and only until the first
+  // return there (an outgoing edge finished, for good); a retreat or a
+  // termination changes none of what is read.
+  checker::EventFootprint event_footprint() const override { return checker::EventFootprint::device; }
+  bool observes_device(const Model& model, const std::uint8_t* world, Vertex v) const override {
+    const auto ports = two_outgoing(model.graph(), v);
+    return ports && !finished(model, world, v, (*ports)[0]) && !finished(model, world, v, (*ports)[1]);
+  }
   checker::MonitorJoin join() const override { return checker::MonitorJoin::byte_max; }
   std::size_t shared_monitor_bytes(const Model& model) const override { return model.graph().vertex_count(); }
 

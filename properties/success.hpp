@@ -29,6 +29,9 @@ class Success final : public checker::Property {
   bool applies(const Model& model) const override;
   std::string not_applicable_reason(const Model& model) const override;
   bool observes_steps() const override { return true; }
+  // An arrival clears its edge's bit (the set of edges traversed is the same
+  // in every order of the same events).
+  checker::EventFootprint event_footprint() const override { return checker::EventFootprint::robot; }
   std::size_t shared_monitor_bytes(const Model& model) const override;
   void start(const Model& model, const std::uint8_t* genesis, checker::Monitor monitor) const override;
   bool step(const Model& model, const std::uint8_t* before, std::span<const Port> joint_move,

@@ -20,14 +20,23 @@ Engine::Engine(const Model& model, std::span<const Property* const> properties, 
       layout_(model, properties, options.exact_monitors) {
   for (std::size_t p = 0; p < properties.size(); ++p)
     if (layout_.slots[p].applies && properties[p]->observes_steps()) step_properties_.push_back(p);
-  // The independence argument of local_robot() is made for the rules of
-  // SEMANTICS.md; a seeded fault (mutation analysis) is searched in full.
+  // Partial-order reduction (persistent_set()). Its independence argument
+  // needs marks that only accumulate: not under erasures, nor under the
+  // seeded faults that clear a record (retreat-forgets) or leave the root
+  // again for ever (never-terminate); the other seeded faults keep it.
   // Under crash:f it is not used at all: before the budget is spent a crash
   // may come between any two events, and after it every world is also
   // reached straight from a fully expanded one by its crash, so it saved no
-  // state and only lost the count (docs/checker.md).
+  // state and only lost the count (docs/checker.md). A claim whose event()
+  // may read the whole world (EventFootprint::world) switches it off.
+  const Mutation mutation = model.rules().mutation;
   por_ = model.rules().async && options.reductions.partial_order && model.rules().erase_finished == 0 &&
-         model.rules().crash == 0 && model.rules().mutation == Mutation::none;
+         model.rules().crash == 0 && mutation != Mutation::retreat_forgets && mutation != Mutation::never_terminate;
+  for (std::size_t p : step_properties_) {
+    const EventFootprint footprint = properties[p]->event_footprint();
+    if (footprint == EventFootprint::world) por_ = false;
+    if (footprint == EventFootprint::device) device_observers_.push_back(p);
+  }
   // durations:D: a traversal takes up to D steps of time, so the default horizon is D times longer.
   horizon_ = options.limits.max_time != 0
                  ? options.limits.max_time
@@ -64,33 +73,218 @@ void Engine::genesis_state(std::uint8_t* out) const {
     if (layout_.slots[p].applies) properties_[p]->start(model_, out, layout_.monitor(out, p, exact()));
 }
 
-int Engine::local_robot(Context&, const std::uint8_t* w) const {
-  const WorldLayout& L = model_.layout();
-  const Graph& g = model_.graph();
-  Port allowed[256];
-  for (std::size_t i = 0; i < L.robots; ++i) {
-    const RobotId r = static_cast<RobotId>(i);
-    const RobotStatus s = L.status(w, i);
-    if (s == RobotStatus::ready) {
-      // A retreat or a termination: no edge is eligible, and without erasures
-      // none ever becomes eligible again, so the choice is the same whatever
-      // the others do, and it writes only the robot's own memory.
-      if (allowed_ports(model_, w, r, allowed) == 1 && choice_kind(model_, w, r, allowed[0]) != Choice::explore)
-        return static_cast<int>(i);
-    } else if (s == RobotStatus::active) {
-      // An arrival through an edge that no other robot may take at its end
-      // (finished there, or some robot's original entrance): whatever it
-      // marks changes no eligibility, now or later (without erasures marks
-      // only accumulate), and departures are untouched; what it reads is the
-      // robot's own memory. So it commutes with every event of the others.
-      const PortTarget& t = g.target(L.vertex(w, i), L.next_port(w, i));
-      bool invisible = true;
-      for (std::size_t j = 0; j < L.robots && invisible; ++j)
-        if (j != i && model_.eligible_for(w, t.neighbour, t.back, j)) invisible = false;
-      if (invisible) return static_cast<int>(i);
+namespace {
+
+constexpr std::uint8_t kArrives = 1, kEnters = 2;
+
+// Where one robot may still act, whatever the others do (an
+// over-approximation; Engine::persistent_set): the vertices where it may
+// still be ready to choose, and the port slots through which it may still
+// arrive (kArrives), and among them those through which it may enter a vertex
+// from another (kEnters; a way back after a bounce, or a retreat into a
+// vertex it left, is no entry). Without erasures (and under the seeded faults the reduction
+// allows) marks only accumulate, so a port not eligible for the robot now
+// never is again, and its retreat edges are fixed once it has visited.
+class Reach {
+ public:
+  Reach(const Model& model, const std::uint8_t* w, std::size_t robot, std::uint8_t* choose, std::uint8_t* arrive)
+      : model_(model), L_(model.layout()), g_(model.graph()), w_(w), robot_(robot), choose_(choose), arrive_(arrive) {
+    std::memset(choose_, 0, L_.vertices);
+    std::memset(arrive_, 0, L_.slots);
+  }
+
+  // The robot stands ready at v.
+  void ready_at(Vertex v) { mark_ready(v); }
+
+  // The robot leaves (or is travelling from) a through port p.
+  void travel(Vertex a, Port p) {
+    const PortTarget& t = g_.target(a, p);
+    const Vertex b = t.neighbour;
+    arrive_[g_.first_slot(b) + t.back] = kArrives | kEnters;
+    const Port entrance = L_.entrance(w_, robot_, b);
+    const bool visited = entrance != kNotVisited;
+    const bool bounce = model_.rules().algorithm == Algorithm::graph && visited && t.back != L_.last_left(w_, robot_, b);
+    if (!bounce || model_.rules().mutation == Mutation::bounce_chooses) mark_ready(b);
+    // A first visit is left again, for good, back through this edge; a
+    // bounce comes back through it at once.
+    if (!visited || bounce) {
+      arrive_[g_.first_slot(a) + p] |= kArrives;
+      mark_ready(a);
+    }
+    if (bounce) mark_ready(b);
+  }
+
+  // Closes the sets over every edge the robot may take from a vertex where
+  // it may be ready: an edge eligible for it now, or its retreat edge (for
+  // a vertex it has not visited yet, that is the edge it first arrives by,
+  // whose other end is in the set already).
+  void close() {
+    while (!queue_.empty()) {
+      const Vertex x = queue_.back();
+      queue_.pop_back();
+      const Port retreat = retreat_edge(x);
+      for (Port p = 0; p < g_.degree(x); ++p) {
+        if (p != retreat && !model_.eligible_for(w_, x, p, robot_)) continue;
+        const PortTarget& t = g_.target(x, p);
+        arrive_[g_.first_slot(t.neighbour) + t.back] = kArrives | kEnters;
+        arrive_[g_.first_slot(x) + p] |= kArrives;  // back after a bounce, or after a retreat from there
+        mark_ready(t.neighbour);
+      }
     }
   }
-  return -1;
+
+ private:
+  void mark_ready(Vertex v) {
+    if (choose_[v]) return;
+    choose_[v] = 1;
+    queue_.push_back(v);
+  }
+  // The robot's retreat edge at x if it is fixed now, else kNoPort.
+  Port retreat_edge(Vertex x) const {
+    if (x == g_.root()) return kNoPort;
+    if (model_.rules().algorithm == Algorithm::tree) {
+      for (Port p = 0; p < g_.degree(x); ++p)
+        if (L_.flags(w_, g_.first_slot(x) + p) & kVertexEntrance) return p;
+      return kNoPort;
+    }
+    const Port e = L_.entrance(w_, robot_, x);
+    return e < g_.degree(x) ? e : kNoPort;
+  }
+
+  const Model& model_;
+  const WorldLayout& L_;
+  const Graph& g_;
+  const std::uint8_t* w_;
+  std::size_t robot_;
+  std::uint8_t* choose_;
+  std::uint8_t* arrive_;
+  std::vector<Vertex> queue_;
+};
+
+// What a robot's enabled events touch: nothing another robot may ever see (a
+// retreat or a termination, forced for good), the device at its vertex (a
+// choice among eligible edges), or its edge's far end (an arrival).
+struct Footprint {
+  enum Kind : std::uint8_t { none, choose, arrive } kind = none;
+  Vertex vertex = 0;
+  Port port = kNoPort;  // arrive: the port it arrives by
+  std::size_t events = 1;
+};
+
+}  // namespace
+
+bool Engine::persistent_set(Context& c, const std::uint8_t* w) const {
+  const WorldLayout& L = model_.layout();
+  const Graph& g = model_.graph();
+  const std::size_t k = L.robots, n = L.vertices, slots = L.slots;
+  std::size_t live = 0;
+  for (std::size_t i = 0; i < k; ++i) live += model_.live(w, i);
+  if (live < 2) return false;
+  c.persistent.assign(k, 0);
+  c.may_choose.resize(k * n);
+  c.may_arrive.resize(k * slots);
+  c.conflicts.assign(k * k, 0);
+  std::vector<Footprint> foot(k);
+  Port allowed[256];
+  for (std::size_t i = 0; i < k; ++i) {
+    if (!model_.live(w, i)) continue;
+    const RobotId r = static_cast<RobotId>(i);
+    const Vertex at = L.vertex(w, i);
+    Reach reach(model_, w, i, &c.may_choose[i * n], &c.may_arrive[i * slots]);
+    Footprint& f = foot[i];
+    if (L.status(w, i) == RobotStatus::ready) {
+      f.events = allowed_ports(model_, w, r, allowed);
+      if (f.events == 1 && choice_kind(model_, w, r, allowed[0]) != Choice::explore) {
+        // No edge is eligible at v, and none becomes eligible again: the
+        // choice is the same whatever the others do, and it writes only the
+        // robot's own memory and its own "last left" (no claim reads them).
+        f.kind = Footprint::none;
+        if (allowed[0] != kNoPort) reach.travel(at, allowed[0]);
+      } else {
+        f.kind = Footprint::choose;
+        f.vertex = at;
+        reach.ready_at(at);
+      }
+    } else {
+      const PortTarget& t = g.target(at, L.next_port(w, i));
+      f.kind = Footprint::arrive;
+      f.vertex = t.neighbour;
+      f.port = t.back;
+      reach.travel(at, L.next_port(w, i));
+    }
+    reach.close();
+  }
+  const bool unsound = options_.unsound_independence_for_tests;
+  // conflicts[i * k + j]: an enabled event of i may not commute with some
+  // event j may still make (and so j must be in any persistent set with i).
+  for (std::size_t i = 0; i < k; ++i) {
+    if (!model_.live(w, i) || foot[i].kind == Footprint::none) continue;
+    const Vertex v = foot[i].vertex;
+    bool observed = false;
+    for (std::size_t p : device_observers_) observed = observed || properties_[p]->observes_device(model_, w, v);
+    for (std::size_t j = 0; j < k; ++j) {
+      if (j == i || !model_.live(w, j)) continue;
+      const std::uint8_t* choose = &c.may_choose[j * n];
+      const std::uint8_t* arrive = &c.may_arrive[j * slots] + g.first_slot(v);
+      bool conflict = false;
+      if (foot[i].kind == Footprint::choose) {
+        // i reads v's eligible edges and their departures: j's choices there
+        // change the departures, j's arrivals there through an edge
+        // eligible for i change its eligibility.
+        conflict = choose[v] != 0;
+        for (Port y = 0; y < g.degree(v) && !conflict && !unsound; ++y)
+          conflict = arrive[y] && (observed || model_.eligible_for(w, v, y, i));
+      } else if (!unsound) {
+        // i marks its arrival edge x at v (finished, or its entrance): only
+        // j's choices at v read that, and only while x is eligible for j;
+        // if j has not been at v yet and can first come only through x, x
+        // is j's own entrance (never eligible for j) whenever j chooses at v.
+        // Arrivals at one vertex commute (each reads its robot's own
+        // records); a claim that reads v's device orders them all.
+        const Port x = foot[i].port;
+        bool only_through_x = L.entrance(w, j, v) == kNotVisited;
+        bool arrives = false;
+        for (Port y = 0; y < g.degree(v); ++y) {
+          arrives = arrives || arrive[y] != 0;
+          if (arrive[y] & kEnters) only_through_x = only_through_x && y == x;
+        }
+        conflict = (observed && (arrives || choose[v])) ||
+                   (choose[v] && model_.eligible_for(w, v, x, j) && !only_through_x);
+      }
+      c.conflicts[i * k + j] = conflict;
+    }
+  }
+  // The closure of each live robot under the conflicts; keep the one with
+  // the fewest events (the lowest starting robot on ties).
+  std::vector<std::uint8_t> in(k), best;
+  std::size_t best_events = 0;
+  std::vector<std::size_t> stack;
+  for (std::size_t start = 0; start < k; ++start) {
+    if (!model_.live(w, start)) continue;
+    std::fill(in.begin(), in.end(), 0);
+    in[start] = 1;
+    stack.assign(1, start);
+    std::size_t events = 0, members = 0;
+    while (!stack.empty()) {
+      const std::size_t i = stack.back();
+      stack.pop_back();
+      events += foot[i].events;
+      ++members;
+      for (std::size_t j = 0; j < k; ++j)
+        if (c.conflicts[i * k + j] && !in[j]) {
+          in[j] = 1;
+          stack.push_back(j);
+        }
+    }
+    if (members == live) continue;
+    if (best.empty() || events < best_events) {
+      best = in;
+      best_events = events;
+    }
+  }
+  if (best.empty()) return false;
+  c.persistent = best;
+  return true;
 }
 
 Label Engine::label_of(Context& c, const std::uint8_t* state, std::uint32_t ordinal, bool reduce) {

@@ -75,6 +75,10 @@ class Engine {
     std::vector<std::uint8_t> full, canonical, scratch;
     std::vector<std::uint8_t> failed;  // the properties the current transition violates
     Label label;                       // the current transition's label, during a visit
+    // Partial-order reduction (persistent_set()): per robot, whether it is
+    // in the set, the vertices where it may still choose and the port slots
+    // it may still arrive through, and the conflicts between robots.
+    std::vector<std::uint8_t> persistent, may_choose, may_arrive, conflicts;
   };
   Context& context(std::size_t worker);
 
@@ -116,9 +120,13 @@ class Engine {
   Label concrete_label(const Symmetry& frame, const std::uint8_t* rep, const std::uint8_t* after,
                        const Label& label) const;
 
-  // Returns the persistent set's robot of an async state (the lowest robot
-  // whose next event commutes with all others forever), or -1.
-  int local_robot(Context& c, const std::uint8_t* world) const;
+  // Partial-order reduction of an async state (docs/checker.md,
+  // "Partial-order reduction"): requires por_. Marks in c.persistent a set
+  // of robots whose enabled events form a persistent set (no sequence of
+  // the other robots' events can touch what they read or write), the one
+  // with the fewest events; returns false (and marks nothing) when that set
+  // is every live robot's.
+  bool persistent_set(Context& c, const std::uint8_t* world) const;
 
   // Returns true iff the lasso `cx` (concrete, async) is a fair run: every
   // robot live where its loop starts acts in the loop. Synchronous lassos
@@ -163,6 +171,9 @@ class Engine {
   std::string stopped_by_;
   std::mutex stop_lock_;
   bool por_ = false;  // partial-order reduction in effect for this model
+  // The claims whose event() reads the device at some vertices
+  // (EventFootprint::device): there arrivals and explorations keep their order.
+  std::vector<std::size_t> device_observers_;
   std::uint64_t horizon_ = 0;
   std::atomic<std::int64_t> next_memory_check_{0};
   std::atomic<bool> memory_over_{false};
@@ -186,21 +197,24 @@ std::size_t Engine::expand(Context& c, const std::uint8_t* state, bool reduce, b
       c.canon->canonicalize(c.full.data(), c.canonical.data());
       visit(ordinal++, static_cast<const std::uint8_t*>(c.canonical.data()), std::span<const std::uint8_t>(c.failed));
     };
-    const int local = reduce && por_ ? local_robot(c, state) : -1;
-    if (local < 0) return c.events->for_each(state, one);
-    // The persistent set: the local robot's one event.
+    if (!(reduce && por_ && persistent_set(c, state))) return c.events->for_each(state, one);
+    // The persistent set: every event of its robots, in the enumerator's order.
     if (reduced) *reduced = true;
-    const RobotId r = static_cast<RobotId>(local);
-    Event e{EventKind::arrive, r, kNoPort, 0};
-    if (model_.layout().status(state, r) == RobotStatus::ready) {
-      Port allowed[256];
-      allowed_ports(model_, state, r, allowed);
-      e = Event{EventKind::choose, r, allowed[0], 0};
+    const WorldLayout& L = model_.layout();
+    Port allowed[256];
+    for (std::size_t i = 0; i < L.robots; ++i) {
+      if (!c.persistent[i]) continue;
+      const RobotId r = static_cast<RobotId>(i);
+      const std::size_t n = L.status(state, i) == RobotStatus::ready ? allowed_ports(model_, state, r, allowed) : 1;
+      for (std::size_t a = 0; a < n; ++a) {
+        const Event e = L.status(state, i) == RobotStatus::ready ? Event{EventKind::choose, r, allowed[a], 0}
+                                                                 : Event{EventKind::arrive, r, kNoPort, 0};
+        std::memcpy(c.scratch.data(), state, world);
+        apply_event(model_, c.scratch.data(), e);
+        one(e, std::span<const std::uint8_t>(c.scratch.data(), world));
+      }
     }
-    std::memcpy(c.scratch.data(), state, world);
-    apply_event(model_, c.scratch.data(), e);
-    one(e, std::span<const std::uint8_t>(c.scratch.data(), world));
-    return 1;
+    return ordinal;
   }
   return c.steps->for_each(state, [&](std::span<const Port> move, std::span<const std::uint8_t> succ) {
     c.label.joint_move.assign(move.begin(), move.end());

@@ -131,6 +131,27 @@ struct Symmetry {
 // any instance holds, with the smallest witness.
 enum class Quantifier : std::uint8_t { universal, existential };
 
+// What a claim's event() reads and writes under async, so that the
+// partial-order reduction (docs/checker.md, "Partial-order reduction") knows
+// which orders of independent events it may leave out without changing the
+// claim's verdict.
+enum class EventFootprint : std::uint8_t {
+  // Anything in the world: the reduction is off while the claim is checked.
+  world,
+  // The acting robot's own block of `before` and `after`, its own monitor
+  // part, and shared monitor bits it only sets or only clears, never failing
+  // on the shared part: the verdict is a function of each robot's own
+  // sequence of events, which every reordering of independent events keeps.
+  robot,
+  // As `robot`, and also the device (port slots and every robot's entrance
+  // there) at the vertex the event touches, for the vertices that
+  // observes_device() names: there every arrival and every exploring choice
+  // is kept in its order with the other robots' events. A vertex named in a
+  // world must be named in every world before it (what a claim reads at v
+  // may end, never begin), since the reduction asks once for what follows.
+  device,
+};
+
 // One claim, as the checker sees it. Stateless and thread-safe: all state of a
 // run lives in the monitor bytes, so one object serves every search at once.
 class Property {
@@ -151,6 +172,12 @@ class Property {
   // Returns true iff step() (synchronous) or event() (async) must be called
   // on every transition (costs time).
   virtual bool observes_steps() const { return false; }
+  // Returns what event() reads and writes (see EventFootprint); the default,
+  // `world`, is always safe.
+  virtual EventFootprint event_footprint() const { return EventFootprint::world; }
+  // For EventFootprint::device: returns true iff event() may read the device
+  // at v in `world` or in any world after it.
+  virtual bool observes_device(const Model&, const std::uint8_t* /*world*/, Vertex /*v*/) const { return true; }
   // Returns the number of shared monitor bytes for this instance.
   virtual std::size_t shared_monitor_bytes(const Model&) const { return 0; }
   // Returns the number of monitor bytes per robot for this instance.

@@ -144,6 +144,10 @@ struct SearchOptions {
   // Search with the stored search (cycles and lassos) even where the layered
   // search applies: the cross-check of the two engines (tests/checker/async_test.cpp).
   bool stored = false;
+  // Tests only: the partial-order reduction takes every arrival to commute
+  // with every other robot's events, a relation too large to be sound, so
+  // that the tests can show that their comparisons notice (reductions_test.cpp).
+  bool unsound_independence_for_tests = false;
 };
 
 // A sequence of joint moves from genesis: moves[t][i] is the port robot i
