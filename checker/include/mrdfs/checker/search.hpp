@@ -32,12 +32,14 @@
 //    representative with the robot blocks sorted.
 //  - automorphisms: root-fixing automorphisms of the instance; a state is
 //    replaced by an image in its orbit (canonical.hpp).
-//  - partial-order (async only, not under erase-finished): where a robot's
-//    next event commutes with every other robot's events forever (a retreat or
-//    termination, whose choice no later mark can change, or an arrival that
-//    changes no mark other robots read), only that event is explored (with the
-//    robot's crash, under crash:f). Verdicts stay exact; execution counts do
-//    not, and are reported as not counted.
+//  - partial-order (async only, the layered search only; not under crash:f or
+//    erase-finished, nor while a claim whose event monitor reads the whole
+//    world is checked): a state is expanded by a persistent set, the enabled
+//    events of a set of robots closed under conflicts (an event touches the
+//    acting robot and the device at one vertex; a conflict is an event of
+//    one robot that another robot may still meet at that vertex, found from
+//    an over-approximation of where each robot may still act). Verdicts stay
+//    exact; execution counts do not, and are reported as not counted.
 // Robot symmetry and automorphisms keep the counts exact by the orbit argument.
 #pragma once
 
