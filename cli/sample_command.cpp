@@ -15,20 +15,15 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
-#include <chrono>
 #include <iostream>
 #include <memory>
 #include <random>
-#include <thread>
 
 #include "commands.hpp"
-#include "mrdfs/report/report.hpp"
+#include "mrdfs/certify/counterexample_trace.hpp"
 #include "mrdfs/checker/sample.hpp"
-#include "mrdfs/certify/trace.hpp"
 #include "mrdfs/model/errors.hpp"
-#include "mrdfs/model/policy.hpp"
-#include "mrdfs/model/simulate.hpp"
+#include "mrdfs/report/sample_report.hpp"
 #include "mrdfs/properties/registry.hpp"
 #include "mrdfs/checker/long_run.hpp"
 #include "options.hpp"
@@ -52,41 +47,6 @@ struct SampleCommandOptions {
   std::string counterexamples_dir;
   bool progress = false;
 };
-
-
-// Writes the run that gave a counterexample, re-drawn from its seed, as a
-// trace with its announcements, up to the violating world; the end line only
-// if that world is final.
-void write_counterexample(const std::string& path, const checker::FoundCounterexample& found, std::uint64_t seed) {
-  Model model(found.graph, found.robots, found.rules);
-  std::unique_ptr<Policy> policy = make_policy("random", seed);
-  const WorldLayout& L = model.layout();
-  AtomicFile file(path);
-  TraceHeader header;
-  header.graph = found.graph;
-  header.robots = found.robots;
-  header.rules = found.rules;
-  header.policy = fmt::format("mrdfs sample: random(seed={}), counterexample to {}", seed, found.instance);
-  write_trace_header(file.stream(), header);
-  World world = model.genesis();
-  StepRecord record;
-  // durations:D: each traversal's duration, on the line where it begins.
-  const std::vector<std::vector<std::uint8_t>> durations = traversal_durations(found.counterexample.joint_moves);
-  for (std::size_t t = 0; t < found.counterexample.joint_moves.size(); ++t) {
-    policy_step(model, world.data(), *policy, record);
-    TraceStep step{record.time, joint_move_of(model, record, world.data()), record.choices};
-    if (found.rules.durations != 0) step.durations = durations[t];
-    MRDFS_INVARIANT(step.moves == found.counterexample.joint_moves[t],
-                    "a sampled run drawn again from its seed took another joint move");
-    write_trace_step(file.stream(), step);
-  }
-  if (model.is_final(world.data())) {
-    std::vector<std::uint32_t> finish;
-    for (std::size_t i = 0; i < found.robots; ++i) finish.push_back(L.finish_time(world.data(), i));
-    write_trace_end(file.stream(), model.exploration_time(world.data()), finish);
-  }
-  file.commit();
-}
 
 void run_sample(const SampleCommandOptions& o) {
   if (o.specs.empty()) throw InputError("sample: give at least one instance spec (mrdfs help instances)");
@@ -119,41 +79,29 @@ void run_sample(const SampleCommandOptions& o) {
   std::optional<ProgressLine> progress;
   const bool terminal = isatty(STDERR_FILENO) != 0;
   if (o.progress || terminal) {
-    std::optional<std::uint64_t> total = shard_instance_count(o.specs, 0, 1);
-    const std::uint64_t per_instance = options.runs * options.robots.size() * options.variants.size();
-    if (total && *total > UINT64_MAX / per_instance) total.reset();
-    if (total) *total *= per_instance;
+    const std::optional<std::uint64_t> total = checker::sample_run_total(shard_instance_count(o.specs, 0, 1), options);
     progress.emplace("sample", "runs", "steps", total, 0, terminal);
     options.progress = [&progress](std::uint64_t runs, std::uint64_t steps) { progress->update(runs, steps); };
   }
 
-  std::cout << fmt::format("sample: seed {} (give --seed {} to draw the same runs), {} random run{} per "
-                           "instance, robot count and variant\n",
-                           options.seed, options.seed, options.runs, options.runs == 1 ? "" : "s")
-            << std::flush;  // the seed reproduces the runs even if this one is killed
+  // The seed reproduces the runs even if this one is killed.
+  std::cout << checker::sample_seed_line(options.seed, options.runs) << std::flush;
   checker::SampleResult result = checker::sample(feed, props, options);
   if (progress) progress->finish();
   if (!result.report.all_instances_reached) result.report.sweep_instances = shard_instance_count(o.specs, 0, 1);
   const checker::SweepReport& report = result.report;
 
-  checker::print_claims_table(std::cout, report, labels);
-  std::cout << fmt::format("sampled {} runs, not exhaustive: 'holds' means the claim held on every run drawn, "
-                           "not on every execution\n",
-                           report.searches);
-  nlohmann::json j = checker::report_json(report, labels, o.specs);
-  j["seed"] = options.seed;
-  j["runs_per_combination"] = options.runs;
+  checker::print_sample_table(std::cout, report, labels);
+  const nlohmann::json j = checker::sample_json(report, labels, o.specs, options.seed, options.runs);
   if (!o.json_out.empty())
     write_file_atomically(o.json_out, [&](std::ostream& out) { out << j.dump(2) << '\n'; });
   for (std::size_t c = 0; c < report.claims.size(); ++c) {
     const checker::ClaimTotals& t = report.claims[c];
     if (!t.smallest) continue;
     const std::uint64_t seed = *result.counterexample_seeds[c];
-    std::cout << fmt::format("{}: reproduce with mrdfs simulate --family '{}' --robots {} --variant {} --policy "
-                             "random --seed {}\n",
-                             t.id, t.smallest->instance, t.smallest->robots, t.smallest->rules.variant_name(), seed);
+    std::cout << checker::sample_reproduce_line(t, seed);
     if (!o.counterexamples_dir.empty())
-      write_counterexample(o.counterexamples_dir + "/" + t.id + ".trace.jsonl", *t.smallest, seed);
+      write_sampled_counterexample(o.counterexamples_dir + "/" + t.id + ".trace.jsonl", *t.smallest, seed);
   }
   if (checker::any_claim_fails(report)) throw CommandResult{1};
   if (!report.complete) {

@@ -5,6 +5,7 @@ add_library(mrdfs_report
   src/report_reader.cpp
   src/atomic_file.cpp
   src/baseline.cpp
+  src/sample_report.cpp
 )
 add_library(mrdfs::report ALIAS mrdfs_report)
 target_include_directories(mrdfs_report PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -15,4 +16,5 @@ mrdfs_install_library(mrdfs_report report HEADERS
   mrdfs/report/baseline.hpp
   mrdfs/report/report.hpp
   mrdfs/report/report_reader.hpp
+  mrdfs/report/sample_report.hpp
 )

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include <memory>
 #include <ostream>
 
 #include "mrdfs/certify/trace.hpp"
@@ -17,6 +18,7 @@
 #include "mrdfs/certify/trace_evaluator.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "mrdfs/model/events.hpp"
+#include "mrdfs/model/policy.hpp"
 #include "mrdfs/model/step.hpp"
 
 namespace mrdfs {
@@ -146,6 +148,38 @@ void write_counterexample_files(const std::string& dir, const std::string& claim
                     fmt::format("{} fails on {}, k = {}, {}, {}: {}", claim, found.instance, found.robots,
                                 found.rules.variant_name(), when, cx.explanation));
   });
+}
+
+void write_sampled_counterexample(const std::string& path, const checker::FoundCounterexample& found,
+                                  std::uint64_t seed) {
+  Model model(found.graph, found.robots, found.rules);
+  std::unique_ptr<Policy> policy = make_policy("random", seed);
+  const WorldLayout& L = model.layout();
+  AtomicFile file(path);
+  TraceHeader header;
+  header.graph = found.graph;
+  header.robots = found.robots;
+  header.rules = found.rules;
+  header.policy = fmt::format("mrdfs sample: random(seed={}), counterexample to {}", seed, found.instance);
+  write_trace_header(file.stream(), header);
+  World world = model.genesis();
+  StepRecord record;
+  // durations:D: each traversal's duration, on the line where it begins.
+  const std::vector<std::vector<std::uint8_t>> durations = traversal_durations(found.counterexample.joint_moves);
+  for (std::size_t t = 0; t < found.counterexample.joint_moves.size(); ++t) {
+    policy_step(model, world.data(), *policy, record);
+    TraceStep step{record.time, joint_move_of(model, record, world.data()), record.choices};
+    if (found.rules.durations != 0) step.durations = durations[t];
+    MRDFS_INVARIANT(step.moves == found.counterexample.joint_moves[t],
+                    "a sampled run drawn again from its seed took another joint move");
+    write_trace_step(file.stream(), step);
+  }
+  if (model.is_final(world.data())) {
+    std::vector<std::uint32_t> finish;
+    for (std::size_t i = 0; i < found.robots; ++i) finish.push_back(L.finish_time(world.data(), i));
+    write_trace_end(file.stream(), model.exploration_time(world.data()), finish);
+  }
+  file.commit();
 }
 
 }  // namespace mrdfs

@@ -317,6 +317,12 @@ class Sampler {
 
 }  // namespace
 
+std::optional<std::uint64_t> sample_run_total(std::optional<std::uint64_t> instances, const SampleOptions& options) {
+  const std::uint64_t per_instance = options.runs * options.robots.size() * options.variants.size();
+  if (!instances || (per_instance != 0 && *instances > UINT64_MAX / per_instance)) return std::nullopt;
+  return *instances * per_instance;
+}
+
 SampleResult sample(const InstanceFeed& feed, std::span<const Property* const> properties,
                     const SampleOptions& options) {
   Sampler s(feed, properties, options);

@@ -16,3 +16,6 @@ mrdfs_test(certify_live_orders_tests LABEL exhaustive
 mrdfs_test(certify_live_orders_slow_tests LABEL slow
   SOURCES live_orders_slow_test.cpp
   LIBS mrdfs::certify mrdfs::checker mrdfs::generators mrdfs::model)
+mrdfs_test(certify_sampled_counterexample_tests LABEL unit
+  SOURCES sampled_counterexample_test.cpp
+  LIBS mrdfs::certify mrdfs::checker mrdfs::properties mrdfs::model)

@@ -22,3 +22,6 @@ mrdfs_test(checker_distributed_tests LABEL unit
 mrdfs_test(checker_sweep_settings_tests LABEL unit
   SOURCES sweep_settings_test.cpp
   LIBS mrdfs::checker mrdfs::model)
+mrdfs_test(checker_sample_tests LABEL unit
+  SOURCES sample_test.cpp
+  LIBS mrdfs::checker mrdfs::model)

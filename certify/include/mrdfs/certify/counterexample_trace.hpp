@@ -6,6 +6,7 @@
 // loop marker where a lasso's loop begins.
 #pragma once
 
+#include <cstdint>
 #include <iosfwd>
 #include <string>
 
@@ -35,5 +36,12 @@ World write_counterexample_trace(std::ostream& out, const Model& model, const ch
 // each file atomically (`mrdfs verify --counterexamples`, Python's verify).
 void write_counterexample_files(const std::string& dir, const std::string& claim,
                                 const checker::FoundCounterexample& found, const std::string& policy);
+
+// Writes a sampled run's counterexample (`mrdfs sample --counterexamples`),
+// re-drawn from its run seed under the random policy, as a trace with its
+// announcements to `path` atomically, up to the violating world; the end
+// line only if that world is final.
+void write_sampled_counterexample(const std::string& path, const checker::FoundCounterexample& found,
+                                  std::uint64_t seed);
 
 }  // namespace mrdfs

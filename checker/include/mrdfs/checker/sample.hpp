@@ -65,6 +65,11 @@ struct SampleResult {
 std::uint64_t run_seed(std::uint64_t seed, std::uint64_t position, std::size_t robots_index,
                        std::size_t variant_index, std::uint64_t run);
 
+// Returns the number of runs a sample draws from `instances` instances
+// (runs x robot counts x variants each), or nothing if the instances are not
+// known or the product does not fit in 64 bits (the progress line's total).
+std::optional<std::uint64_t> sample_run_total(std::optional<std::uint64_t> instances, const SampleOptions& options);
+
 // Draws options.runs random executions of every instance of the feed for
 // every robot count and variant and evaluates every property on each.
 // Requires runs >= 1 and thread-safe properties. Rethrows the first exception
