@@ -1,19 +1,20 @@
 // `mrdfs reproduce`: the paper's Section V experiments (Figs. 6-10), written
 // as CSV, gnuplot scripts and PNG/SVG plots. The experiments and the gnuplot
 // run are the library experiments/ (mrdfs/experiments/section5.hpp,
-// gnuplot.hpp); this file holds the options, the progress line, the files
-// and what is printed.
+// gnuplot.hpp, reproduce.hpp: the progress, the files, the bound check);
+// this file holds the options and the order in which they are called.
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
-#include <future>
 #include <iostream>
 #include <memory>
 #include <thread>
 
 #include "commands.hpp"
 #include "mrdfs/experiments/gnuplot.hpp"
+#include "mrdfs/experiments/reproduce.hpp"
 #include "mrdfs/experiments/section5.hpp"
 #include "mrdfs/model/errors.hpp"
 #include "output.hpp"
@@ -35,45 +36,6 @@ struct ReproduceOptions {
   bool no_plots = false, runs = false, quiet = false;
 };
 
-// Runs the figure while reporting progress on stderr (a rewritten line on a
-// terminal, a line every 10 seconds otherwise).
-void run_with_progress(Figure& figure, const Settings& settings, bool keep_runs, bool quiet) {
-  std::atomic<std::size_t> done{0};
-  const std::size_t total = experiments::run_count(figure);
-  const bool terminal = ::isatty(STDERR_FILENO) != 0;
-  const auto start = std::chrono::steady_clock::now();
-  auto job = std::async(std::launch::async,
-                        [&] { experiments::run_figure(figure, settings, keep_runs, done); });
-  auto last_line = start;
-  while (job.wait_for(std::chrono::milliseconds(250)) != std::future_status::ready) {
-    if (quiet) continue;
-    const auto now = std::chrono::steady_clock::now();
-    if (terminal) {
-      std::cerr << fmt::format("\r{:<50}", fmt::format("{}: {}/{} runs ({}%)", figure.name, done.load(), total,
-                                                        100 * done.load() / std::max<std::size_t>(total, 1)))
-                << std::flush;
-    } else if (now - last_line >= std::chrono::seconds(10)) {
-      std::cerr << fmt::format("{}: {}/{} runs\n", figure.name, done.load(), total);
-      last_line = now;
-    }
-  }
-  job.get();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!quiet)
-    std::cerr << fmt::format("{}{:<50}\n", terminal ? "\r" : "", fmt::format("{}: {} runs in {:.1f} s", figure.name, total, seconds));
-}
-
-// Prints the points whose runs break a bound; returns how many there are.
-std::size_t report_violations(const Figure& figure) {
-  const std::vector<experiments::BoundViolation> violations = experiments::bound_violations(figure);
-  for (const experiments::BoundViolation& v : violations) {
-    const experiments::Point& p = figure.points[v.point];
-    std::cout << fmt::format("  COUNTEREXAMPLE {} {} k={} e={}: {} of {} runs {}\n", figure.name, p.panel, p.robots,
-                             p.edges, v.runs, p.runs, v.bound);
-  }
-  return violations.size();
-}
-
 int run_reproduce(const ReproduceOptions& o) {
   const std::vector<int> numbers = experiments::figures_named(o.figure);
   Settings settings = o.settings;
@@ -84,66 +46,31 @@ int run_reproduce(const ReproduceOptions& o) {
   make_directory(o.out);
   { AtomicFile probe(o.out + "/.mrdfs-reproduce-probe"); }  // throws InputError if the directory is not writable
 
-  std::cout << fmt::format(
-      "mrdfs reproduce {}: --seed {} --trees {} --nary-runs {} --max-edges {} --points {} --long-branches {} "
-      "--wide-radius {} --policy {} (jobs: {})\n",
-      o.figure, settings.seed, settings.trees, settings.nary_runs, settings.max_edges, settings.points,
-      settings.long_branches, settings.wide_radius, settings.policy, settings.jobs);
+  std::cout << experiments::settings_line(o.figure, settings);
   bool counterexample = false, plots_skipped = false;
+  const bool terminal = ::isatty(STDERR_FILENO) != 0;
   const auto start = std::chrono::steady_clock::now();
   for (Figure& figure : figures) {
-    const auto figure_start = std::chrono::steady_clock::now();
-    run_with_progress(figure, settings, o.runs, o.quiet);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - figure_start).count();
-    const std::string stem = o.out + "/" + figure.name;
-    write_file_atomically(stem + ".csv", [&](std::ostream& out) { experiments::write_csv(out, figure); });
-    write_file_atomically(stem + ".gp",
-                          [&](std::ostream& out) { experiments::write_gnuplot_script(out, figure, settings); });
-    std::vector<std::string> written = {stem + ".csv", stem + ".gp"};
-    if (o.runs) {
-      write_file_atomically(stem + "-runs.csv", [&](std::ostream& out) { experiments::write_runs_csv(out, figure); });
-      written.push_back(stem + "-runs.csv");
-    }
+    const double seconds =
+        experiments::run_figure_with_progress(figure, settings, o.runs, o.quiet ? nullptr : &std::cerr, terminal);
+    std::vector<std::string> written = experiments::write_figure_files(o.out, figure, settings, o.runs);
     std::cout << fmt::format("{}: {} points, {} runs, {:.1f} s; ", figure.name, figure.points.size(),
                              experiments::run_count(figure), seconds);
-    const std::size_t bad = report_violations(figure);
-    if (bad == 0)
-      std::cout << "every run within its bounds (lower bound <= t_c <= Theorem 2"
-                << (figure.number == 10 ? ", Theorem 3" : "") << ")\n";
-    counterexample = counterexample || bad != 0;
+    counterexample = experiments::print_bound_check(std::cout, figure) != 0 || counterexample;
     if (!o.no_plots && !plots_skipped) {
-      switch (experiments::plot(o.gnuplot, o.out, figure.name)) {
-        case PlotResult::drawn:
-          written.push_back(stem + ".png");
-          written.push_back(stem + ".svg");
-          break;
-        case PlotResult::missing:
-          std::cerr << fmt::format("mrdfs: plots skipped: cannot run '{}' (install gnuplot, or pass --gnuplot PROG "
-                                   "or --no-plots); the CSV files and gnuplot scripts are written\n",
-                                   o.gnuplot);
-          plots_skipped = true;
-          break;
-        case PlotResult::failed:
-          std::cerr << fmt::format("mrdfs: plots skipped: '{}' failed on {}.gp (its message is above); the CSV "
-                                   "files and gnuplot scripts are written\n",
-                                   o.gnuplot, stem);
-          plots_skipped = true;
-          break;
+      const std::string stem = o.out + "/" + figure.name;
+      const PlotResult result = experiments::plot(o.gnuplot, o.out, figure.name);
+      if (result == PlotResult::drawn) {
+        written.push_back(stem + ".png");
+        written.push_back(stem + ".svg");
+      } else {
+        std::cerr << experiments::plot_skipped_message(result, o.gnuplot, stem);
+        plots_skipped = true;
       }
     }
     std::cout << "  wrote";
     for (const std::string& path : written) std::cout << ' ' << path;
-    std::cout << '\n';
-    if (figure.number == 10) {
-      using experiments::TreeKind;
-      std::cout << fmt::format(
-          "two robots against single-robot DFS (mean of 1 - t_c / 2e over the {} trees of Fig. 10 per kind):\n"
-          "  wide trees: t_c {:.1f}% below 2e (the paper: about 50%)\n"
-          "  long trees: t_c {:.1f}% below 2e (the paper: about 30%)\n",
-          settings.trees * settings.points, 100 * experiments::two_robot_reduction(figure, TreeKind::wide_tree),
-          100 * experiments::two_robot_reduction(figure, TreeKind::long_tree));
-    }
-    std::cout << std::flush;
+    std::cout << '\n' << experiments::two_robot_savings(figure, settings) << std::flush;
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << fmt::format("done in {:.1f} s{}\n", seconds, plots_skipped ? " (plots skipped)" : "");

@@ -4,6 +4,7 @@ add_library(mrdfs_experiments
   src/section5.cpp
   src/gnuplot.cpp
   src/linear_bound_study.cpp
+  src/reproduce.cpp
 )
 add_library(mrdfs::experiments ALIAS mrdfs_experiments)
 target_include_directories(mrdfs_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

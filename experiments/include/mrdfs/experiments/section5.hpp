@@ -2,8 +2,8 @@
 // as tables of points: which trees, which numbers of robots, and per point the
 // mean exploration time next to the paper's bounds; each figure written as CSV
 // and as a gnuplot script (gnuplot.hpp draws it). `mrdfs reproduce`
-// (cli/reproduce_command.cpp) parses its options, calls these and writes the
-// files; docs/reproduction.md compares the result with the paper.
+// (cli/reproduce_command.cpp) parses its options and calls these and
+// reproduce.hpp (the progress, the files, the bound check); docs/reproduction.md compares the result with the paper.
 #pragma once
 
 #include <atomic>
