@@ -13,6 +13,7 @@ add_library(mrdfs_certify
   src/protocol.cpp
   src/subprocess_implementation.cpp
   src/certification.cpp
+  src/run_tables.cpp
 )
 add_library(mrdfs::certify ALIAS mrdfs_certify)
 target_include_directories(mrdfs_certify PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -27,6 +28,7 @@ mrdfs_install_library(mrdfs_certify certify HEADERS
   mrdfs/certify/live.hpp
   mrdfs/certify/protocol.hpp
   mrdfs/certify/referee.hpp
+  mrdfs/certify/run_tables.hpp
   mrdfs/certify/simulation.hpp
   mrdfs/certify/subprocess_implementation.hpp
   mrdfs/certify/trace.hpp

@@ -8,7 +8,6 @@ add_executable(mrdfs
   prove_command.cpp
   linear_bound_command.cpp
   options.cpp
-  output.cpp
   simulate_command.cpp
   replay_command.cpp
   generate_command.cpp

@@ -2,10 +2,8 @@
 // step table and a summary, optionally written as a trace and drawn per step.
 #include <fmt/format.h>
 
-#include <filesystem>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "commands.hpp"
@@ -34,37 +32,10 @@ struct SimulateOptions {
   std::uint64_t max_steps = 0;
 };
 
-// Returns the run's summary as one JSON object: under async the work of each
-// robot, else the step summary of output.hpp.
-std::string result_json(const Model& model, const RunRecord& run) {
-  if (!model.rules().async) return summary_json(model, run.summary, run.policy);
-  std::uint64_t total = 0;
-  for (std::uint64_t w : run.work) total += w;
-  nlohmann::json j = {{"reading", model.rules().variant_name()}, {"complete", run.complete},
-                      {"events", run.events},                     {"work", run.work},
-                      {"total_work", total},                      {"multiplicity", run.multiplicity}};
-  std::vector<std::string> status;
-  for (RobotStatus st : run.status)
-    status.push_back(st == RobotStatus::terminated ? "terminated" : st == RobotStatus::crashed ? "crashed" : "live");
-  j["status"] = status;
-  return j.dump();
-}
-
 // Prints the summary in words, and writes its JSON to --json FILE.
 void print_result(const SimulateOptions& o, const Model& model, const RunRecord& run) {
-  if (!o.json.empty()) write_file_atomically(o.json, [&](std::ostream& out) { out << result_json(model, run) << '\n'; });
-  if (o.json == "-") return;
-  if (!model.rules().async) {
-    print_summary(std::cout, model, run.summary);
-    return;
-  }
-  std::uint64_t total = 0;
-  for (std::uint64_t w : run.work) total += w;
-  std::cout << fmt::format("{} ({}): {} after {} events; work (edge traversals) per robot:", model.rules().variant_name(),
-                           o.policy, run.complete ? "every robot has terminated or crashed" : "stopped", run.events);
-  for (std::size_t i = 0; i < run.work.size(); ++i)
-    std::cout << fmt::format(" {}{}", run.work[i], run.status[i] == RobotStatus::crashed ? " (crashed)" : "");
-  std::cout << fmt::format(", total {}; 2e = {}\n", total, 2 * model.graph().edge_count());
+  if (!o.json.empty()) write_file_atomically(o.json, [&](std::ostream& out) { out << run_json(model, run) << '\n'; });
+  if (o.json != "-") print_run_summary(std::cout, model, run, o.policy);
 }
 
 int run_simulate(const SimulateOptions& o) {
@@ -91,11 +62,7 @@ int run_simulate(const SimulateOptions& o) {
         StepRecord numbered = record;
         if (!rules.timed()) numbered.time = static_cast<std::uint32_t>(n);
         if (table) {
-          for (RobotId r : record.crashed)
-            print_fault_row(std::cout, numbered.time, Event{EventKind::crash, r, kNoPort, 0});
-          if (record.erased_slot != kNoSlot)
-            print_fault_row(std::cout, numbered.time, erasure_of_slot(model.graph(), record.erased_slot));
-          print_step_table_row(std::cout, model, numbered, w);
+          print_step_with_faults(std::cout, model, numbered, w);
         }
         if (!o.dot_dir.empty()) draw(fmt::format("step-{:05}", numbered.time), w, fmt::format("t = {}", numbered.time));
         ++n;

@@ -19,3 +19,6 @@ mrdfs_test(certify_live_orders_slow_tests LABEL slow
 mrdfs_test(certify_sampled_counterexample_tests LABEL unit
   SOURCES sampled_counterexample_test.cpp
   LIBS mrdfs::certify mrdfs::checker mrdfs::properties mrdfs::model)
+mrdfs_test(certify_run_tables_tests LABEL unit
+  SOURCES run_tables_test.cpp
+  LIBS mrdfs::certify mrdfs::checker mrdfs::model nlohmann_json::nlohmann_json)

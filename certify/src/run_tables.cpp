@@ -1,27 +1,17 @@
-// Shared output of the CLI (see output.hpp).
-#include "output.hpp"
+// The tables and the summary of one run (see run_tables.hpp).
+#include "mrdfs/certify/run_tables.hpp"
 
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
-#include <cerrno>
-#include <charconv>
-#include <csignal>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <iostream>
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <ostream>
 #include <string_view>
 
 #include "mrdfs/model/bounds.hpp"
+#include "mrdfs/certify/trace.hpp"
 #include "mrdfs/model/errors.hpp"
 
-namespace mrdfs::cli {
+namespace mrdfs {
 
 void print_step_table_header(std::ostream& out, const Model& model) {
   out << fmt::format("{:>5}", "t");
@@ -101,9 +91,16 @@ void print_fault_row(std::ostream& out, std::uint32_t t, const Event& e) {
     out << fmt::format("  (before t = {}: the finished mark of port {} at {} is erased)\n", t, e.port, e.vertex);
 }
 
+void print_step_with_faults(std::ostream& out, const Model& model, const StepRecord& record,
+                            const std::uint8_t* world) {
+  for (RobotId r : record.crashed) print_fault_row(out, record.time, Event{EventKind::crash, r, kNoPort, 0});
+  if (record.erased_slot != kNoSlot) print_fault_row(out, record.time, erasure_of_slot(model.graph(), record.erased_slot));
+  print_step_table_row(out, model, record, world);
+}
+
 namespace {
 
-std::string rational_text(const Rational& r) {
+std::string rational_and_value(const Rational& r) {
   if (r.p % r.q == 0) return std::to_string(r.p / r.q);
   return fmt::format("{}/{} ({:.2f})", r.p, r.q, r.value());
 }
@@ -129,11 +126,11 @@ void print_summary(std::ostream& out, const Model& model, const RunSummary& s) {
     out << fmt::format(" {}-{}:{}", g.edge(id).u, g.edge(id).v, s.multiplicity[id]);
   out << '\n';
   Rational lower = lower_bound(e, r, k, g.is_tree());
-  out << fmt::format("lower bound max({}e/k, 2r) = {}\n", g.is_tree() ? "2" : "", rational_text(lower));
+  out << fmt::format("lower bound max({}e/k, 2r) = {}\n", g.is_tree() ? "2" : "", rational_and_value(lower));
   out << fmt::format("single-robot DFS 2e = {}\n", 2 * e);
   if (g.is_tree()) {
     if (auto t2 = theorem2_bound(e, r, k))
-      out << fmt::format("Theorem 2 min(2e, 2e/k + (2/k)C(k+r,k-1)) = {}\n", rational_text(*t2));
+      out << fmt::format("Theorem 2 min(2e, 2e/k + (2/k)C(k+r,k-1)) = {}\n", rational_and_value(*t2));
     if (k == 2) out << fmt::format("Theorem 3 e + r = {}\n", theorem3_bound(e, r));
   }
 }
@@ -169,4 +166,32 @@ std::string summary_json(const Model& model, const RunSummary& s, const std::str
   return j.dump(2);
 }
 
-}  // namespace mrdfs::cli
+void print_run_summary(std::ostream& out, const Model& model, const RunRecord& run, const std::string& policy) {
+  if (!model.rules().async) {
+    print_summary(out, model, run.summary);
+    return;
+  }
+  std::uint64_t total = 0;
+  for (std::uint64_t w : run.work) total += w;
+  out << fmt::format("{} ({}): {} after {} events; work (edge traversals) per robot:", model.rules().variant_name(),
+                     policy, run.complete ? "every robot has terminated or crashed" : "stopped", run.events);
+  for (std::size_t i = 0; i < run.work.size(); ++i)
+    out << fmt::format(" {}{}", run.work[i], run.status[i] == RobotStatus::crashed ? " (crashed)" : "");
+  out << fmt::format(", total {}; 2e = {}\n", total, 2 * model.graph().edge_count());
+}
+
+std::string run_json(const Model& model, const RunRecord& run) {
+  if (!model.rules().async) return summary_json(model, run.summary, run.policy);
+  std::uint64_t total = 0;
+  for (std::uint64_t w : run.work) total += w;
+  nlohmann::json j = {{"reading", model.rules().variant_name()}, {"complete", run.complete},
+                      {"events", run.events},                     {"work", run.work},
+                      {"total_work", total},                      {"multiplicity", run.multiplicity}};
+  std::vector<std::string> status;
+  for (RobotStatus st : run.status)
+    status.push_back(st == RobotStatus::terminated ? "terminated" : st == RobotStatus::crashed ? "crashed" : "live");
+  j["status"] = status;
+  return j.dump();
+}
+
+}  // namespace mrdfs
