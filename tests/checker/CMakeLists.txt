@@ -34,3 +34,6 @@ gtest_discover_tests(checker_partial_order_tests TEST_FILTER "-PartialOrderSlow.
                      DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(checker_partial_order_tests TEST_FILTER "PartialOrderSlow.*" TEST_SUFFIX "_slow"
                      PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
+mrdfs_test(checker_sample_tests LABEL unit
+  SOURCES sample_test.cpp
+  LIBS mrdfs::checker mrdfs::model)
