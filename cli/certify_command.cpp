@@ -121,8 +121,7 @@ int run_live(const CertifyOptions& o) {
   const std::string name = o.implementation != "unnamed implementation" ? o.implementation
                            : started                                    ? started->name()
                                                                         : o.exec;
-  std::string cases;
-  std::size_t failed_cases = 0, skipped_cases = 0;
+  LiveJUnit junit;
   if (started) {
     LiveOptions options;
     options.orders = orders->first;
@@ -138,15 +137,7 @@ int run_live(const CertifyOptions& o) {
       runs_before = c.runs;
       checks_before = c.checks;
       if (progress) progress->update(checks_before, runs_before);
-      const std::string failure =
-          r.departure ? fmt::format("run {} on {} (k = {}): {}", r.run, r.instance, r.robots, r.departure->message)
-                      : r.failure;
-      const std::string skipped = r.capped        ? fmt::format("stopped at --max-runs {} with orders left", o.max_runs)
-                                  : r.interrupted ? "interrupted"
-                                                  : "";
-      failed_cases += failure.empty() ? 0 : 1;
-      skipped_cases += failure.empty() && !skipped.empty() ? 1 : 0;
-      cases += junit_case(fmt::format("{} k={}", r.instance, r.robots), failure, skipped);
+      junit.add(r, o.max_runs);
     };
     certificate = certify_live_instances(generators::named_graphs(source), robots, rules, *started, options, after_check);
     if (!certificate.bad && !certificate.interrupted) {
@@ -167,33 +158,13 @@ int run_live(const CertifyOptions& o) {
     certificate.bad = failed;
   }
   const LiveVerdict verdict = certificate.verdict();
-  if (certificate.bad) {
-    const LiveResult& bad = *certificate.bad;
-    if (bad.departure) {
-      std::cout << fmt::format("DEPARTS from the model: run {} on {} (k = {}): {}\n", bad.run, bad.instance,
-                               bad.robots, bad.departure->message);
-      print_departure(std::cout, *bad.departure);
-    } else {
-      std::cout << "FAILED: " << bad.failure << "\n";
-    }
-  }
-  for (const LiveCertificate::Claim& claim : certificate.claims)
-    if (claim.fails)
-      std::cout << fmt::format("  claim {} fails on {} of {} conforming runs (a finding about the paper, not a "
-                               "departure); first on {}\n",
-                               claim.id, claim.fails, claim.runs, claim.first_failure);
-  if (certificate.checks == 0 && cases.empty())
-    cases = junit_case("certify", "", verdict == LiveVerdict::nothing_checked ? "nothing checked: no instance x k "
-                                                                               "check in scope"
-                                                                             : "");
-  const std::size_t junit_tests = std::max<std::size_t>(certificate.checks, cases.empty() ? 0 : 1);
+  print_live_findings(std::cout, certificate);
   if (!o.json_out.empty())
     write_file_atomically(o.json_out, [&](std::ostream& out) {
       out << live_certificate_json({name, o.exec, o.traces, o.robots, hello_failure.empty()}, certificate).dump(2) << '\n';
     });
   if (!o.junit_out.empty())
-    write_junit(o.junit_out, name, junit_tests, failed_cases + (certificate.bad && failed_cases == 0 ? 1 : 0),
-                skipped_cases + (verdict == LiveVerdict::nothing_checked ? 1 : 0), cases);
+    write_file_atomically(o.junit_out, [&](std::ostream& out) { out << junit.xml(name, certificate); });
   std::string summary;
   if (!hello_failure.empty())
     summary = "FAILS before the first run (no instance was checked)";
@@ -220,41 +191,16 @@ int run_traces(const CertifyOptions& o) {
   asked.algorithm = o.algorithm_given;
   if (asked.variant || asked.algorithm) asked.rules = parse_rules(o.variant, o.algorithm);
   const std::vector<const checker::Property*> claims = properties::properties_of(properties::parse_claims(o.claims));
-  nlohmann::json runs = nlohmann::json::array();
-  std::map<std::string, std::size_t> count;
-  std::size_t steps = 0;
-  std::string junit_cases;
-  for (const std::string& path : o.traces) {
-    TraceVerdict v = certify_trace_file(path, claims, asked, std::cout, std::cerr);
-    ++count[v.verdict];
-    steps += v.steps;
-    junit_cases += junit_case(path, v.failure);
-    runs.push_back(std::move(v.json));
-  }
-  // Precedence (docs/certify.md): a departure, then an unreadable trace, then an incomplete one.
-  const char* verdict = count["departs"]      ? "departs"
-                        : count["unreadable"] ? "unreadable"
-                        : count["incomplete"] ? "incomplete"
-                                              : "conforms";
-  nlohmann::json certificate = {{"format", "mrdfs-certificate"},
-                                {"version", 2},
-                                {"suite", suite_version()},
-                                {"implementation", o.implementation},
-                                {"mode", "trace"},
-                                {"rules_asked", asked.rules ? nlohmann::json(asked.rules->variant_name()) : nlohmann::json()},
-                                {"runs", o.traces.size()},
-                                {"steps_checked", steps},
-                                {"verdict", verdict},
-                                {"traces", runs}};
+  const TraceBatch batch = certify_trace_files(o.traces, claims, asked, std::cout, std::cerr);
   if (!o.json_out.empty())
-    write_file_atomically(o.json_out, [&](std::ostream& out) { out << certificate.dump(2) << '\n'; });
+    write_file_atomically(o.json_out, [&](std::ostream& out) {
+      out << trace_certificate_json(batch, o.implementation, asked).dump(2) << '\n';
+    });
   if (!o.junit_out.empty())
-    write_junit(o.junit_out, o.implementation, o.traces.size(), o.traces.size() - count["conforms"], 0, junit_cases);
-  std::cout << fmt::format("certify: {}: {} conform{}, {} depart{}, {} incomplete, {} unreadable; {} checked\n",
-                           counted(o.traces.size(), "trace"), count["conforms"], count["conforms"] == 1 ? "s" : "",
-                           count["departs"], count["departs"] == 1 ? "s" : "", count["incomplete"],
-                           count["unreadable"], counted(steps, "step"));
-  return count["departs"] ? 1 : count["unreadable"] ? 2 : count["incomplete"] ? 3 : 0;
+    write_junit(o.junit_out, o.implementation, o.traces.size(), o.traces.size() - batch.traces_with("conforms"), 0,
+                batch.junit_cases);
+  std::cout << "certify: " << batch.summary() << "\n";
+  return batch.exit_code();
 }
 
 }  // namespace

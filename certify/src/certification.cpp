@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstring>
@@ -234,6 +235,101 @@ TraceVerdict certify_trace_file(const std::string& path, std::span<const checker
     v.json = {{"trace", path}, {"verdict", v.verdict}, {"error", e.what()}};
   }
   return v;
+}
+
+std::size_t TraceBatch::traces_with(const std::string& verdict) const {
+  const auto at = count.find(verdict);
+  return at == count.end() ? 0 : at->second;
+}
+
+std::string TraceBatch::verdict() const {
+  return traces_with("departs")      ? "departs"
+         : traces_with("unreadable") ? "unreadable"
+         : traces_with("incomplete") ? "incomplete"
+                                     : "conforms";
+}
+
+int TraceBatch::exit_code() const {
+  return traces_with("departs") ? 1 : traces_with("unreadable") ? 2 : traces_with("incomplete") ? 3 : 0;
+}
+
+std::string TraceBatch::summary() const {
+  const std::size_t conforms = traces_with("conforms"), departs = traces_with("departs");
+  return fmt::format("{}: {} conform{}, {} depart{}, {} incomplete, {} unreadable; {} checked",
+                     counted(paths.size(), "trace"), conforms, conforms == 1 ? "s" : "", departs,
+                     departs == 1 ? "s" : "", traces_with("incomplete"), traces_with("unreadable"),
+                     counted(steps, "step"));
+}
+
+TraceBatch certify_trace_files(const std::vector<std::string>& paths,
+                               std::span<const checker::Property* const> claims, const AskedRules& asked,
+                               std::ostream& out, std::ostream& err) {
+  TraceBatch batch;
+  batch.paths = paths;
+  for (const std::string& path : paths) {
+    TraceVerdict v = certify_trace_file(path, claims, asked, out, err);
+    ++batch.count[v.verdict];
+    batch.steps += v.steps;
+    batch.junit_cases += junit_case(path, v.failure);
+    batch.traces.push_back(std::move(v.json));
+  }
+  return batch;
+}
+
+nlohmann::json trace_certificate_json(const TraceBatch& batch, const std::string& implementation,
+                                      const AskedRules& asked) {
+  return {{"format", "mrdfs-certificate"},
+          {"version", 2},
+          {"suite", suite_version()},
+          {"implementation", implementation},
+          {"mode", "trace"},
+          {"rules_asked", asked.rules ? nlohmann::json(asked.rules->variant_name()) : nlohmann::json()},
+          {"runs", batch.paths.size()},
+          {"steps_checked", batch.steps},
+          {"verdict", batch.verdict()},
+          {"traces", batch.traces}};
+}
+
+void print_live_findings(std::ostream& out, const LiveCertificate& certificate) {
+  if (certificate.bad) {
+    const LiveResult& bad = *certificate.bad;
+    if (bad.departure) {
+      out << fmt::format("DEPARTS from the model: run {} on {} (k = {}): {}\n", bad.run, bad.instance, bad.robots,
+                         bad.departure->message);
+      print_departure(out, *bad.departure);
+    } else {
+      out << "FAILED: " << bad.failure << "\n";
+    }
+  }
+  for (const LiveCertificate::Claim& claim : certificate.claims)
+    if (claim.fails)
+      out << fmt::format("  claim {} fails on {} of {} conforming runs (a finding about the paper, not a "
+                         "departure); first on {}\n",
+                         claim.id, claim.fails, claim.runs, claim.first_failure);
+}
+
+void LiveJUnit::add(const LiveResult& r, std::uint64_t max_runs) {
+  const std::string failure =
+      r.departure ? fmt::format("run {} on {} (k = {}): {}", r.run, r.instance, r.robots, r.departure->message)
+                  : r.failure;
+  const std::string skip = r.capped        ? fmt::format("stopped at --max-runs {} with orders left", max_runs)
+                           : r.interrupted ? "interrupted"
+                                           : "";
+  failed += failure.empty() ? 0 : 1;
+  skipped += failure.empty() && !skip.empty() ? 1 : 0;
+  cases += junit_case(fmt::format("{} k={}", r.instance, r.robots), failure, skip);
+}
+
+std::string LiveJUnit::xml(const std::string& suite, const LiveCertificate& certificate) const {
+  const LiveVerdict verdict = certificate.verdict();
+  std::string all = cases;
+  // A certification with no check still has one case: what it did not do.
+  if (certificate.checks == 0 && all.empty())
+    all = junit_case("certify", "",
+                     verdict == LiveVerdict::nothing_checked ? "nothing checked: no instance x k check in scope" : "");
+  const std::size_t tests = std::max<std::size_t>(certificate.checks, all.empty() ? 0 : 1);
+  return junit_suite(suite, tests, failed + (certificate.bad && failed == 0 ? 1 : 0),
+                     skipped + (verdict == LiveVerdict::nothing_checked ? 1 : 0), all);
 }
 
 std::string junit_case(const std::string& name, const std::string& failure, const std::string& skipped) {

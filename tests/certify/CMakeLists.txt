@@ -22,3 +22,6 @@ mrdfs_test(certify_sampled_counterexample_tests LABEL unit
 mrdfs_test(certify_run_tables_tests LABEL unit
   SOURCES run_tables_test.cpp
   LIBS mrdfs::certify mrdfs::checker mrdfs::model nlohmann_json::nlohmann_json)
+mrdfs_test(certify_trace_batch_tests LABEL unit
+  SOURCES trace_batch_test.cpp
+  LIBS mrdfs::certify mrdfs::checker mrdfs::model nlohmann_json::nlohmann_json)

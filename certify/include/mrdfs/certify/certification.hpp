@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <iosfwd>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
@@ -84,6 +85,53 @@ struct TraceVerdict {
 // throws for a bad file: "unreadable" is its verdict.
 TraceVerdict certify_trace_file(const std::string& path, std::span<const checker::Property* const> claims,
                                 const AskedRules& asked, std::ostream& out, std::ostream& err);
+
+// A batch of trace files certified together (`mrdfs certify TRACE...`): the
+// verdict of each, and what the batch's certificate, JUnit and summary say.
+struct TraceBatch {
+  std::vector<std::string> paths;
+  std::map<std::string, std::size_t> count;  // traces per verdict
+  std::size_t steps = 0;                     // lines checked, over every trace
+  std::string junit_cases;
+  nlohmann::json traces = nlohmann::json::array();
+
+  // The batch's verdict by precedence (docs/certify.md): a departure, then an
+  // unreadable trace, then an incomplete one, else "conforms".
+  std::string verdict() const;
+  // The exit code of that verdict: 1 departs, 2 unreadable, 3 incomplete, 0 conforms.
+  int exit_code() const;
+  // The last line `mrdfs certify` prints ("N traces: ... conform, ...; M steps checked").
+  std::string summary() const;
+  // Returns the number of traces whose verdict is `verdict`.
+  std::size_t traces_with(const std::string& verdict) const;
+};
+
+// Certifies every trace file of `paths` in order (certify_trace_file, which
+// prints each verdict to `out` and `err`) and gathers the batch.
+TraceBatch certify_trace_files(const std::vector<std::string>& paths,
+                               std::span<const checker::Property* const> claims, const AskedRules& asked,
+                               std::ostream& out, std::ostream& err);
+
+// Returns the certificate of a batch of traces (docs/certify.md, "The certificate").
+nlohmann::json trace_certificate_json(const TraceBatch& batch, const std::string& implementation,
+                                      const AskedRules& asked);
+
+// Prints what a live certification found: its departure (with the model's
+// view of it) or its failure, and each claim that fails on conforming runs (a
+// finding about the paper, not a departure).
+void print_live_findings(std::ostream& out, const LiveCertificate& certificate);
+
+// The JUnit cases of a live certification, one per instance and k, gathered
+// as the checks end.
+struct LiveJUnit {
+  std::string cases;
+  std::size_t failed = 0, skipped = 0;
+
+  // Adds the case of one finished check (`max_runs`: the cap it may have stopped at).
+  void add(const LiveResult& result, std::uint64_t max_runs);
+  // Returns the JUnit XML of the whole certification, named `suite`.
+  std::string xml(const std::string& suite, const LiveCertificate& certificate) const;
+};
 
 // Returns a JUnit test case: passed, failed (`failure`), or skipped
 // (`skipped`: not checked to the end).
