@@ -39,11 +39,6 @@ namespace mrdfs::cli {
 
 namespace {
 
-void write_junit(const std::string& path, const std::string& suite, std::size_t tests, std::size_t failures,
-                 std::size_t skipped, const std::string& cases) {
-  write_file_atomically(path, [&](std::ostream& out) { out << junit_suite(suite, tests, failures, skipped, cases); });
-}
-
 struct CertifyOptions {
   std::vector<std::string> traces;  // trace files, or instance SPECs with --exec
   std::string implementation = "unnamed implementation";
@@ -197,8 +192,7 @@ int run_traces(const CertifyOptions& o) {
       out << trace_certificate_json(batch, o.implementation, asked).dump(2) << '\n';
     });
   if (!o.junit_out.empty())
-    write_junit(o.junit_out, o.implementation, o.traces.size(), o.traces.size() - batch.traces_with("conforms"), 0,
-                batch.junit_cases);
+    write_file_atomically(o.junit_out, [&](std::ostream& out) { out << batch.junit_xml(o.implementation); });
   std::cout << "certify: " << batch.summary() << "\n";
   return batch.exit_code();
 }

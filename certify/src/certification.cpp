@@ -261,6 +261,10 @@ std::string TraceBatch::summary() const {
                      counted(steps, "step"));
 }
 
+std::string TraceBatch::junit_xml(const std::string& suite) const {
+  return junit_suite(suite, paths.size(), paths.size() - traces_with("conforms"), 0, junit_cases);
+}
+
 TraceBatch certify_trace_files(const std::vector<std::string>& paths,
                                std::span<const checker::Property* const> claims, const AskedRules& asked,
                                std::ostream& out, std::ostream& err) {

@@ -84,6 +84,7 @@ TEST_F(TraceBatchTest, AnUnreadableTraceOutranksAnIncompleteOneAndNeverConforms)
   EXPECT_EQ(batch.traces_with("conforms"), 0u);
   EXPECT_EQ(batch.summary(), "2 traces: 0 conform, 0 depart, 1 incomplete, 1 unreadable; 3 steps checked");
   EXPECT_NE(batch.junit_cases.find("missing.jsonl"), std::string::npos);
+  EXPECT_NE(batch.junit_xml("impl").find(R"(tests="2" failures="2" skipped="0")"), std::string::npos);
 }
 
 TEST_F(TraceBatchTest, ADepartureOutranksEverything) {

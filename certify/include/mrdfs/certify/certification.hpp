@@ -104,6 +104,8 @@ struct TraceBatch {
   std::string summary() const;
   // Returns the number of traces whose verdict is `verdict`.
   std::size_t traces_with(const std::string& verdict) const;
+  // Returns the JUnit XML of the batch, named `suite`: a case per trace, failed unless it conforms.
+  std::string junit_xml(const std::string& suite) const;
 };
 
 // Certifies every trace file of `paths` in order (certify_trace_file, which
