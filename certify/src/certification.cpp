@@ -243,6 +243,8 @@ std::size_t TraceBatch::traces_with(const std::string& verdict) const {
 }
 
 std::string TraceBatch::verdict() const {
+  // No trace is no check: never "conforms" for an empty batch.
+  if (paths.empty()) return "nothing checked";
   return traces_with("departs")      ? "departs"
          : traces_with("unreadable") ? "unreadable"
          : traces_with("incomplete") ? "incomplete"
@@ -250,7 +252,7 @@ std::string TraceBatch::verdict() const {
 }
 
 int TraceBatch::exit_code() const {
-  return traces_with("departs") ? 1 : traces_with("unreadable") ? 2 : traces_with("incomplete") ? 3 : 0;
+  return traces_with("departs") ? 1 : traces_with("unreadable") ? 2 : traces_with("incomplete") || paths.empty() ? 3 : 0;
 }
 
 std::string TraceBatch::summary() const {

@@ -87,6 +87,13 @@ TEST_F(TraceBatchTest, AnUnreadableTraceOutranksAnIncompleteOneAndNeverConforms)
   EXPECT_NE(batch.junit_xml("impl").find(R"(tests="2" failures="2" skipped="0")"), std::string::npos);
 }
 
+TEST_F(TraceBatchTest, AnEmptyBatchChecksNothingAndNeverConforms) {
+  const TraceBatch batch = certify({});
+  EXPECT_EQ(batch.verdict(), "nothing checked");
+  EXPECT_EQ(batch.exit_code(), 3);
+  EXPECT_EQ(trace_certificate_json(batch, "x", AskedRules{})["verdict"], "nothing checked");
+}
+
 TEST_F(TraceBatchTest, ADepartureOutranksEverything) {
   const std::string path = (dir_ / "wrong.jsonl").string();
   {

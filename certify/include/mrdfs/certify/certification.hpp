@@ -96,9 +96,10 @@ struct TraceBatch {
   nlohmann::json traces = nlohmann::json::array();
 
   // The batch's verdict by precedence (docs/certify.md): a departure, then an
-  // unreadable trace, then an incomplete one, else "conforms".
+  // unreadable trace, then an incomplete one, else "conforms"; with no trace
+  // at all, "nothing checked".
   std::string verdict() const;
-  // The exit code of that verdict: 1 departs, 2 unreadable, 3 incomplete, 0 conforms.
+  // The exit code of that verdict: 1 departs, 2 unreadable, 3 incomplete or nothing checked, 0 conforms.
   int exit_code() const;
   // The last line `mrdfs certify` prints ("N traces: ... conform, ...; M steps checked").
   std::string summary() const;
